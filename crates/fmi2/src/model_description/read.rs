@@ -1,0 +1,1 @@
+//! Reading modelDescription.xml (arrives with the importer).
