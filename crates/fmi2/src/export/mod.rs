@@ -1,1 +1,226 @@
-//! Exporter.
+//! The export side: what a model implements to become an FMI 2.0 Co-Simulation FMU.
+//!
+//! A model crate (a `cdylib`) implements [`FmuModel`] in plain safe Rust — its variable table, get/set by
+//! value reference, initialization, `do_step` and a state snapshot — and calls [`export_fmu!`] once. The
+//! macro emits every FMI 2.0 CS function with its exact C name; behind them, this module owns everything the
+//! standard demands of an FMU: the instance state machine ([`instance`]), `catch_unwind` and NULL checks at
+//! every entry point ([`entry`]), value-reference and causality checks, the logger ([`logger`]), FMU state
+//! snapshots and their versioned serialization ([`snapshot`]), and `fmuResourceLocation` parsing
+//! ([`resource`]).
+
+pub mod entry;
+pub mod instance;
+pub mod logger;
+pub mod resource;
+pub mod snapshot;
+pub mod variables;
+
+use crate::model_description::{CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable};
+use crate::sys::fmi2Status;
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+pub use logger::Log;
+pub use variables::VariableTable;
+
+/// Static facts about a model, written into its modelDescription.xml.
+#[derive(Debug, Clone)]
+pub struct ModelInfo {
+    /// `modelIdentifier`: the binary's file name (`binaries/linux64/<id>.so`) and the FMU's name.
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    /// Whether `fmi2Instantiate` must be given a usable `fmuResourceLocation`.
+    pub needs_resources: bool,
+    pub default_experiment: Option<DefaultExperiment>,
+}
+
+/// What the model gets to know about its instance when it is created (and re-created by `fmi2Reset`).
+#[derive(Debug, Clone)]
+pub struct Context {
+    pub instance_name: String,
+    /// The decoded `fmuResourceLocation`, if one was given.
+    pub resource_dir: Option<PathBuf>,
+    pub visible: bool,
+}
+
+impl Context {
+    /// The resource directory, or an error that says the FMU needs one.
+    pub fn require_resources(&self) -> Result<&std::path::Path, String> {
+        self.resource_dir.as_deref().ok_or_else(|| {
+            "fmuResourceLocation is missing: this FMU needs its resources/ folder (pass a file:// URI)".to_owned()
+        })
+    }
+}
+
+/// A failure the model reports from a lifecycle call or a step. `Discard` is only meaningful from
+/// `do_step` (the step was not taken; the master may retry with a smaller step or stop).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        Self { status: fmi2Status::fmi2Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self { status: fmi2Status::fmi2Discard, message: message.into() }
+    }
+    pub fn fatal(message: impl Into<String>) -> Self {
+        Self { status: fmi2Status::fmi2Fatal, message: message.into() }
+    }
+}
+
+impl From<String> for ModelError {
+    fn from(message: String) -> Self {
+        Self::error(message)
+    }
+}
+
+/// A model that can be exported as an FMI 2.0 Co-Simulation FMU.
+///
+/// The exporter has already checked every call against the standard before it reaches these methods: the
+/// value reference exists and has this base type, the variable may be set in the current state, the
+/// instance is in a state where the call is legal. Methods therefore only do the model's own work and
+/// report model-level failures (a non-finite input, a diverging step) as `Err`.
+pub trait FmuModel: Sized + 'static {
+    /// Everything `fmi2GetFMUstate` must capture to resume bit-identically. Constant data (meshes, mode
+    /// shapes) need not be in it. Small models simply use `Self` (with `Clone`).
+    type State: Clone + serde::Serialize + serde::de::DeserializeOwned;
+
+    fn info() -> ModelInfo;
+
+    /// The variable table. Value references are those assigned by the [`VariableTable`] builder.
+    fn variables() -> Vec<ScalarVariable>;
+
+    /// Creates a model with every variable at its start value.
+    fn instantiate(ctx: &Context) -> Result<Self, String>;
+
+    fn setup_experiment(&mut self, _start_time: f64, _stop_time: Option<f64>, _tolerance: Option<f64>) {}
+    fn enter_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Parameters are final from here on: build derived data, compute the initial outputs.
+    fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// Advances from `t` to `t + h`.
+    fn do_step(&mut self, t: f64, h: f64, log: &Log) -> Result<(), ModelError>;
+    fn terminate(&mut self, _log: &Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        Err(format!("no Integer variable with value reference {vr}"))
+    }
+    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), String> {
+        Err(format!("no Integer variable with value reference {vr}"))
+    }
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        Err(format!("no Boolean variable with value reference {vr}"))
+    }
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), String> {
+        Err(format!("no Boolean variable with value reference {vr}"))
+    }
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        Err(format!("no String variable with value reference {vr}"))
+    }
+    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), String> {
+        Err(format!("no String variable with value reference {vr}"))
+    }
+
+    fn save_state(&self) -> Self::State;
+    fn restore_state(&mut self, state: &Self::State);
+}
+
+/// A model's description, generated once per process from its variable table: the data, the XML text, the
+/// GUID and the value-reference index the entry points check against.
+#[derive(Debug)]
+pub struct Described {
+    pub md: ModelDescription,
+    pub xml: CString,
+    pub needs_resources: bool,
+    /// Value reference → index into `md.variables`.
+    by_vr: HashMap<u32, usize>,
+}
+
+/// The namespace of the name-based (v5) UUIDs we use as GUIDs.
+const GUID_NAMESPACE: uuid::Uuid = uuid::Uuid::from_u128(0x6d65_6174_2d63_656c_6c2d_666d_6932_7273);
+
+impl Described {
+    /// Builds the description of `M`, checking the table for what the standard requires.
+    pub fn new<M: FmuModel>() -> Result<Self, String> {
+        let info = M::info();
+        let variables = M::variables();
+        variables::check(&variables)?;
+        let mut units: Vec<String> = variables.iter().filter_map(|v| v.kind.unit().map(str::to_owned)).collect();
+        units.sort();
+        units.dedup();
+        let mut md = ModelDescription {
+            fmi_version: "2.0".to_owned(),
+            model_name: info.model_name.to_owned(),
+            guid: String::new(),
+            description: Some(info.description.to_owned()).filter(|s| !s.is_empty()),
+            author: Some(info.author.to_owned()).filter(|s| !s.is_empty()),
+            version: Some(info.version.to_owned()).filter(|s| !s.is_empty()),
+            generation_tool: Some(format!("fmi2 (Rust) {}", env!("CARGO_PKG_VERSION"))),
+            variable_naming_convention: Some("structured".to_owned()),
+            co_simulation: Some(CoSimulation::ours(info.model_identifier)),
+            units,
+            log_categories: crate::model_description::LOG_CATEGORIES
+                .iter()
+                .map(|(n, d)| ((*n).to_owned(), Some((*d).to_owned())))
+                .collect(),
+            default_experiment: info.default_experiment.clone(),
+            model_structure: ModelStructure::derive(&variables),
+            variables,
+        };
+        // The GUID is a name-based UUID of the description written with an empty GUID: any change to the
+        // variables or capabilities changes it, and the same table always gives the same GUID.
+        let content = crate::model_description::write::to_xml(&md);
+        md.guid = format!("{{{}}}", uuid::Uuid::new_v5(&GUID_NAMESPACE, content.as_bytes()));
+        let xml = CString::new(crate::model_description::write::to_xml(&md))
+            .map_err(|_| "model description contains a NUL character".to_owned())?;
+        let by_vr = md.variables.iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
+        Ok(Self { md, xml, needs_resources: info.needs_resources, by_vr })
+    }
+
+    /// The variable with this value reference.
+    pub fn variable(&self, vr: u32) -> Option<&ScalarVariable> {
+        self.by_vr.get(&vr).and_then(|&i| self.md.variables.get(i))
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.md.guid
+    }
+
+    /// The XML text, as written into the FMU and into `modelDescription/<id>.xml`.
+    pub fn xml_text(&self) -> &str {
+        self.xml.to_str().unwrap_or("")
+    }
+}
+
+/// Exports every FMI 2.0 Co-Simulation function for the model type `$model`, which implements
+/// [`FmuModel`]. Call it once, at the root of a `cdylib` crate. It also defines
+/// `pub fn model_description() -> Result<&'static Described, String>` in the calling crate, so that the
+/// crate's tests can compare the generated XML with the checked-in copy.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        /// The generated description of this FMU (built once per process).
+        pub fn model_description() -> ::std::result::Result<&'static $crate::export::Described, ::std::string::String> {
+            static DESCRIBED: ::std::sync::OnceLock<
+                ::std::result::Result<$crate::export::Described, ::std::string::String>,
+            > = ::std::sync::OnceLock::new();
+            DESCRIBED.get_or_init(|| $crate::export::entry::describe::<$model>()).as_ref().map_err(|e| e.clone())
+        }
+        $crate::__export_fmu_functions!($model, model_description);
+    };
+}

@@ -1,0 +1,487 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine around a model.
+//!
+//! As in the Reference-FMUs, the state machine is a table: one bit per state, one mask per function, checked
+//! once at the top of every call ([`Instance::allowed`]). Calls refused for a wrong state or a bad argument
+//! (unknown value reference, a step that does not start where the last one ended) return fmi2Error and
+//! leave the state as it was: nothing was computed, nothing is corrupted. A model failure (fmi2Error from
+//! the model) moves the instance to the Error state, from which only getters, `fmi2Reset` and
+//! `fmi2FreeInstance` are allowed; fmi2Fatal poisons it until it is freed.
+
+use super::logger::{Log, Logger};
+use super::snapshot::{SavedPhase, Snapshot};
+use super::{Context, Described, FmuModel, ModelError};
+use crate::model_description::{BaseType, SetPhase, VariableKind};
+use crate::sys::fmi2Status::{self, *};
+use std::collections::HashMap;
+use std::ffi::CString;
+
+/// The instance states of FMI 2.0 Co-Simulation (§4.2.4), one bit each.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated = 1 << 0,
+    InitializationMode = 1 << 1,
+    StepComplete = 1 << 2,
+    StepFailed = 1 << 3,
+    Terminated = 1 << 4,
+    Error = 1 << 5,
+    Fatal = 1 << 6,
+}
+
+use Phase::*;
+
+/// The states in which each function may be called (FMI 2.0 CS state machine).
+pub mod mask {
+    use super::Phase::*;
+    const ALL_BUT_FATAL: u32 =
+        Instantiated as u32 | InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL;
+    pub const SETUP_EXPERIMENT: u32 = Instantiated as u32;
+    pub const ENTER_INITIALIZATION_MODE: u32 = Instantiated as u32;
+    pub const EXIT_INITIALIZATION_MODE: u32 = InitializationMode as u32;
+    pub const TERMINATE: u32 = StepComplete as u32 | StepFailed as u32;
+    pub const RESET: u32 = ALL_BUT_FATAL;
+    pub const GET: u32 = InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const SET: u32 = Instantiated as u32 | InitializationMode as u32 | StepComplete as u32;
+    pub const FMU_STATE: u32 = ALL_BUT_FATAL;
+    pub const DO_STEP: u32 = StepComplete as u32;
+    pub const GET_STATUS: u32 = StepComplete as u32 | StepFailed as u32 | Terminated as u32;
+    pub const INPUT_DERIVATIVES: u32 = Instantiated as u32 | InitializationMode as u32 | StepComplete as u32;
+    pub const OUTPUT_DERIVATIVES: u32 = StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const DIRECTIONAL_DERIVATIVE: u32 = InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const CANCEL_STEP: u32 = 0; // never: steps are synchronous, so no step is ever in progress
+}
+
+/// Two communication points are the same if they differ by rounding only.
+fn is_close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+pub struct Instance<M: FmuModel> {
+    pub(crate) desc: &'static Described,
+    pub(crate) logger: Logger,
+    ctx: Context,
+    phase: Phase,
+    model: M,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    /// Buffers behind the pointers `fmi2GetString` returned; valid until the next call, as the standard asks.
+    strings: Vec<CString>,
+    /// Live snapshots by address, so that a pointer the host passes back is checked before it is used.
+    snapshots: HashMap<usize, Box<Snapshot<M::State>>>,
+}
+
+impl<M: FmuModel> Instance<M> {
+    pub fn new(desc: &'static Described, logger: Logger, ctx: Context, model: M) -> Self {
+        logger.event(&format!("fmi2Instantiate: instance `{}` created", ctx.instance_name));
+        Self {
+            desc,
+            logger,
+            ctx,
+            phase: Instantiated,
+            model,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            strings: Vec::new(),
+            snapshots: HashMap::new(),
+        }
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// Refuses, with a log message naming the function and the state, a call the state machine forbids.
+    pub fn allowed(&self, function: &str, mask: u32) -> bool {
+        if self.phase as u32 & mask != 0 {
+            return true;
+        }
+        self.error(&format!("{function}: illegal call sequence: not allowed in state {:?}", self.phase));
+        false
+    }
+
+    /// Logs a refusal and returns fmi2Error (the state is unchanged).
+    pub fn error(&self, message: &str) -> fmi2Status {
+        self.logger.status(fmi2Error, message);
+        fmi2Error
+    }
+
+    /// Folds a model result into a status: errors are logged and move the instance to Error or Fatal.
+    fn model_result(&mut self, function: &str, r: Result<(), ModelError>, log_worst: fmi2Status) -> fmi2Status {
+        match r {
+            Ok(()) => log_worst,
+            Err(e) => {
+                self.logger.status(e.status, &format!("{function}: {}", e.message));
+                match e.status {
+                    fmi2Fatal => self.phase = Fatal,
+                    fmi2Error => self.phase = Error,
+                    _ => {}
+                }
+                e.status.max(log_worst)
+            }
+        }
+    }
+
+    /// Marks the instance as unusable after a panic inside the model.
+    pub fn poison_after_panic(&mut self, function: &str, message: &str) {
+        self.logger.status(fmi2Error, &format!("{function}: internal error (panic): {message}; call fmi2Reset"));
+        if self.phase != Fatal {
+            self.phase = Error;
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
+        match self.logger.set_debug_logging(on, categories) {
+            Ok(()) => fmi2OK,
+            Err(c) => self.error(&format!("fmi2SetDebugLogging: unknown log category `{c}`")),
+        }
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> fmi2Status {
+        if !start.is_finite() {
+            return self.error(&format!("fmi2SetupExperiment: startTime {start} is not finite"));
+        }
+        if let Some(s) = stop {
+            if s.is_nan() || s < start {
+                return self.error(&format!("fmi2SetupExperiment: stopTime {s} is before startTime {start}"));
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.last_successful_time = start;
+        self.stop_time = stop;
+        self.model.setup_experiment(start, stop, tolerance);
+        fmi2OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        let log = Log::new(&self.logger);
+        let r = self.model.enter_initialization_mode(&log);
+        let w = log.worst();
+        self.phase = InitializationMode;
+        self.model_result("fmi2EnterInitializationMode", r, w)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        let log = Log::new(&self.logger);
+        let r = self.model.exit_initialization_mode(&log);
+        let w = log.worst();
+        self.phase = StepComplete;
+        self.model_result("fmi2ExitInitializationMode", r, w)
+    }
+
+    pub fn terminate(&mut self) -> fmi2Status {
+        let log = Log::new(&self.logger);
+        let r = self.model.terminate(&log);
+        let w = log.worst();
+        self.phase = Terminated;
+        self.model_result("fmi2Terminate", r, w)
+    }
+
+    /// `fmi2Reset`: back to Instantiated with a model freshly created from its start values. Snapshots
+    /// taken before stay valid.
+    pub fn reset(&mut self) -> fmi2Status {
+        match M::instantiate(&self.ctx) {
+            Ok(m) => {
+                self.model = m;
+                self.phase = Instantiated;
+                self.time = 0.0;
+                self.start_time = 0.0;
+                self.stop_time = None;
+                self.last_successful_time = 0.0;
+                fmi2OK
+            }
+            Err(e) => {
+                self.phase = Error;
+                self.error(&format!("fmi2Reset: cannot re-create the model: {e}"))
+            }
+        }
+    }
+
+    /// Looks up `vr` and checks its base type, naming the function and the reference if it does not fit.
+    fn lookup(&self, function: &str, vr: u32, ty: BaseType) -> Result<&'static crate::model_description::ScalarVariable, fmi2Status> {
+        let desc: &'static Described = self.desc;
+        match desc.variable(vr) {
+            None => Err(self.error(&format!("{function}: unknown value reference {vr}"))),
+            Some(v) if v.kind.base_type() != ty => Err(self.error(&format!(
+                "{function}: value reference {vr} is `{}`, a {:?} variable, not {ty:?}",
+                v.name,
+                v.kind.base_type()
+            ))),
+            Some(v) => Ok(v),
+        }
+    }
+
+    fn set_phase(&self) -> SetPhase {
+        match self.phase {
+            Instantiated => SetPhase::Instantiated,
+            InitializationMode => SetPhase::InitializationMode,
+            _ => SetPhase::StepComplete,
+        }
+    }
+
+    /// Checks that `vr` of type `ty` may be set now; returns the variable.
+    fn settable(&self, function: &str, vr: u32, ty: BaseType) -> Result<&'static crate::model_description::ScalarVariable, fmi2Status> {
+        let v = self.lookup(function, vr, ty)?;
+        if !v.settable_in(self.set_phase()) {
+            return Err(self.error(&format!(
+                "{function}: `{}` (causality {:?}, variability {:?}) cannot be set in state {:?}",
+                v.name, v.causality, v.variability, self.phase
+            )));
+        }
+        Ok(v)
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup("fmi2GetReal", *vr, BaseType::Real) {
+                return s;
+            }
+            match self.model.get_real(*vr) {
+                Ok(x) => *slot = x,
+                Err(e) => return self.error(&format!("fmi2GetReal: value reference {vr}: {e}")),
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        for (vr, &x) in vrs.iter().zip(values) {
+            let v = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let VariableKind::Real { min, max, .. } = &v.kind {
+                if min.is_some_and(|m| !(x >= m)) || max.is_some_and(|m| !(x <= m)) {
+                    return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+                }
+            }
+            if let Err(e) = self.model.set_real(*vr, x) {
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", v.name));
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup("fmi2GetInteger", *vr, BaseType::Integer) {
+                return s;
+            }
+            match self.model.get_integer(*vr) {
+                Ok(x) => *slot = x,
+                Err(e) => return self.error(&format!("fmi2GetInteger: value reference {vr}: {e}")),
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        for (vr, &x) in vrs.iter().zip(values) {
+            let v = match self.settable("fmi2SetInteger", *vr, BaseType::Integer) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let VariableKind::Integer { min, max, .. } = &v.kind {
+                if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                    return self.error(&format!("fmi2SetInteger: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+                }
+            }
+            if let Err(e) = self.model.set_integer(*vr, x) {
+                return self.error(&format!("fmi2SetInteger: `{}` = {x}: {e}", v.name));
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> fmi2Status {
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            if let Err(s) = self.lookup("fmi2GetBoolean", *vr, BaseType::Boolean) {
+                return s;
+            }
+            match self.model.get_boolean(*vr) {
+                Ok(x) => *slot = x,
+                Err(e) => return self.error(&format!("fmi2GetBoolean: value reference {vr}: {e}")),
+            }
+        }
+        fmi2OK
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
+        for (vr, &x) in vrs.iter().zip(values) {
+            let v = match self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(e) = self.model.set_boolean(*vr, x) {
+                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", v.name));
+            }
+        }
+        fmi2OK
+    }
+
+    /// Returns the strings' buffers; the pointers stay valid until the next call on this instance.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], fmi2Status> {
+        self.strings.clear();
+        for vr in vrs {
+            self.lookup("fmi2GetString", *vr, BaseType::String)?;
+            match self.model.get_string(*vr) {
+                Ok(s) => self.strings.push(CString::new(s.replace('\0', " ")).unwrap_or_default()),
+                Err(e) => return Err(self.error(&format!("fmi2GetString: value reference {vr}: {e}"))),
+            }
+        }
+        Ok(&self.strings)
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> fmi2Status {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = match self.settable("fmi2SetString", *vr, BaseType::String) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(e) = self.model.set_string(*vr, x) {
+                return self.error(&format!("fmi2SetString: `{}` = {x:?}: {e}", v.name));
+            }
+        }
+        fmi2OK
+    }
+
+    /// `fmi2DoStep`: refuses a step that does not start at the current time, is not positive and finite, or
+    /// goes past the declared stop time; otherwise advances the model. Time after the step is the master's
+    /// `t + h`, never a running sum of step sizes.
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        if !t.is_finite() || !is_close(t, self.time) {
+            return self.error(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the instance time {}",
+                self.time
+            ));
+        }
+        if !(h > 0.0) || !h.is_finite() {
+            return self.error(&format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop && !is_close(t + h, stop) {
+                return self.error(&format!("fmi2DoStep: step to {} goes past stopTime {stop}", t + h));
+            }
+        }
+        let log = Log::new(&self.logger);
+        let r = self.model.do_step(t, h, &log);
+        let w = log.worst();
+        match &r {
+            Ok(()) => {
+                self.time = t + h;
+                self.last_successful_time = self.time;
+            }
+            Err(e) if e.status == fmi2Discard => self.phase = StepFailed,
+            Err(_) => {}
+        }
+        self.model_result("fmi2DoStep", r, w)
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    fn saved_phase(&self) -> Result<SavedPhase, fmi2Status> {
+        Ok(match self.phase {
+            Instantiated => SavedPhase::Instantiated,
+            InitializationMode => SavedPhase::InitializationMode,
+            StepComplete => SavedPhase::StepComplete,
+            StepFailed => SavedPhase::StepFailed,
+            Terminated => SavedPhase::Terminated,
+            Error | Fatal => {
+                return Err(self.error("fmi2GetFMUstate: the instance is in the Error state; its state is not worth saving"))
+            }
+        })
+    }
+
+    fn snapshot(&self) -> Result<Snapshot<M::State>, fmi2Status> {
+        Ok(Snapshot {
+            phase: self.saved_phase()?,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            model: self.model.save_state(),
+        })
+    }
+
+    /// `fmi2GetFMUstate`. `existing` is the host's pointer (NULL for a new snapshot); a known one is
+    /// overwritten in place, an unknown non-NULL one is refused.
+    pub fn get_fmu_state(&mut self, existing: usize) -> Result<usize, fmi2Status> {
+        let snap = self.snapshot()?;
+        if existing != 0 {
+            return match self.snapshots.get_mut(&existing) {
+                Some(b) => {
+                    **b = snap;
+                    Ok(existing)
+                }
+                None => Err(self.error("fmi2GetFMUstate: the FMU state pointer was not created by this instance")),
+            };
+        }
+        let b = Box::new(snap);
+        let key = &*b as *const Snapshot<M::State> as usize;
+        self.snapshots.insert(key, b);
+        Ok(key)
+    }
+
+    fn restore(&mut self, s: &Snapshot<M::State>) {
+        self.phase = match s.phase {
+            SavedPhase::Instantiated => Instantiated,
+            SavedPhase::InitializationMode => InitializationMode,
+            SavedPhase::StepComplete => StepComplete,
+            SavedPhase::StepFailed => StepFailed,
+            SavedPhase::Terminated => Terminated,
+        };
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.last_successful_time = s.last_successful_time;
+        self.model.restore_state(&s.model);
+    }
+
+    pub fn set_fmu_state(&mut self, key: usize) -> fmi2Status {
+        let Some(s) = self.snapshots.remove(&key) else {
+            return self.error("fmi2SetFMUstate: the FMU state pointer was not created by this instance (or was freed)");
+        };
+        self.restore(&s);
+        self.snapshots.insert(key, s);
+        fmi2OK
+    }
+
+    pub fn free_fmu_state(&mut self, key: usize) -> fmi2Status {
+        match self.snapshots.remove(&key) {
+            Some(_) => fmi2OK,
+            None => self.error("fmi2FreeFMUstate: the FMU state pointer was not created by this instance (or was freed)"),
+        }
+    }
+
+    pub fn serialize_fmu_state(&self, key: usize) -> Result<Vec<u8>, fmi2Status> {
+        let Some(s) = self.snapshots.get(&key) else {
+            return Err(self.error("fmi2SerializeFMUstate: the FMU state pointer was not created by this instance"));
+        };
+        s.to_bytes(self.desc.guid()).map_err(|e| self.error(&format!("fmi2SerializeFMUstate: {e}")))
+    }
+
+    /// `fmi2DeSerializeFMUstate`: into the known snapshot `existing` if non-NULL, else into a new one.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: usize) -> Result<usize, fmi2Status> {
+        let snap: Snapshot<M::State> = Snapshot::from_bytes(bytes, self.desc.guid())
+            .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
+        if existing != 0 {
+            return match self.snapshots.get_mut(&existing) {
+                Some(b) => {
+                    **b = snap;
+                    Ok(existing)
+                }
+                None => Err(self.error("fmi2DeSerializeFMUstate: the FMU state pointer was not created by this instance")),
+            };
+        }
+        let b = Box::new(snap);
+        let key = &*b as *const Snapshot<M::State> as usize;
+        self.snapshots.insert(key, b);
+        Ok(key)
+    }
+}
