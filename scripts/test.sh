@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The whole test suite, on a fresh machine: creates .venv with the pinned Python tools, builds and packs
+# the FMUs into target/fmu/, runs the Rust tests of every crate, then the Python (fmpy, ctypes) tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+
+echo "== build and pack the FMUs"
+cargo run --quiet -p xtask -- pack
+
+echo "== cargo test"
+cargo test --workspace --quiet
+
+echo "== pytest"
+.venv/bin/python -m pytest tests/python -q
