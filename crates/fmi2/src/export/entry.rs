@@ -554,8 +554,10 @@ pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: c_int, val
 #[macro_export]
 macro_rules! __export_fmu_functions {
     ($m:ty, $describe:ident) => {
+        /// The exported FMI 2.0 functions (public so that the crate's own tests can call the C ABI directly).
+        #[doc(hidden)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        mod __fmi2_exports {
+        pub mod __fmi2_exports {
             use super::*;
             use $crate::export::entry as e;
             use $crate::export::instance::mask;

@@ -255,7 +255,8 @@ impl<M: FmuModel> Instance<M> {
                 Err(s) => return s,
             };
             if let VariableKind::Real { min, max, .. } = &v.kind {
-                if min.is_some_and(|m| !(x >= m)) || max.is_some_and(|m| !(x <= m)) {
+                // NaN is never a meaningful value to set: refused here, once for every model.
+                if x.is_nan() || min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
                     return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
                 }
             }
@@ -359,7 +360,7 @@ impl<M: FmuModel> Instance<M> {
                 self.time
             ));
         }
-        if !(h > 0.0) || !h.is_finite() {
+        if h.is_nan() || h <= 0.0 || !h.is_finite() {
             return self.error(&format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"));
         }
         if let Some(stop) = self.stop_time {

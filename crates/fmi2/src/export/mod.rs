@@ -224,3 +224,153 @@ macro_rules! export_fmu {
         $crate::__export_fmu_functions!($model, model_description);
     };
 }
+
+/// Compares the generated model description with its checked-in copy (`modelDescription/<id>.xml`) and
+/// says how to regenerate it when they differ. FMU crates call this from a test, so a change to a variable
+/// table that is not reflected in the checked-in file fails CI.
+pub fn check_checked_in(desc: &Described, path: &std::path::Path) -> Result<(), String> {
+    let id = desc.md.model_identifier().unwrap_or("?");
+    let regen = format!("regenerate it with `cargo run -p xtask -- descriptions {id}` and commit the result");
+    let on_disk = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}; {regen}", path.display()))?;
+    let generated = desc.xml_text();
+    if on_disk == generated {
+        return Ok(());
+    }
+    let first = on_disk
+        .lines()
+        .zip(generated.lines())
+        .position(|(a, b)| a != b)
+        .unwrap_or_else(|| on_disk.lines().count().min(generated.lines().count()));
+    Err(format!(
+        "{} is stale: it differs from the generated model description from line {}: \n  checked in: {}\n  generated:  {}\n{regen}",
+        path.display(),
+        first + 1,
+        on_disk.lines().nth(first).unwrap_or("<end of file>"),
+        generated.lines().nth(first).unwrap_or("<end of file>"),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model_description::{Causality, Initial, Variability, VariableKind};
+
+    /// A toy model whose variable table the test chooses.
+    struct Toy;
+    thread_local! {
+        static TABLE: std::cell::RefCell<Vec<ScalarVariable>> = const { std::cell::RefCell::new(Vec::new()) };
+    }
+    impl FmuModel for Toy {
+        type State = ();
+        fn info() -> ModelInfo {
+            ModelInfo {
+                model_identifier: "toy",
+                model_name: "toy",
+                description: "",
+                author: "",
+                version: "",
+                needs_resources: false,
+                default_experiment: None,
+            }
+        }
+        fn variables() -> Vec<ScalarVariable> {
+            TABLE.with(|t| t.borrow().clone())
+        }
+        fn instantiate(_: &Context) -> Result<Self, String> {
+            Ok(Toy)
+        }
+        fn do_step(&mut self, _: f64, _: f64, _: &Log) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn get_real(&mut self, _: u32) -> Result<f64, String> {
+            Ok(0.0)
+        }
+        fn set_real(&mut self, _: u32, _: f64) -> Result<(), String> {
+            Ok(())
+        }
+        fn save_state(&self) {}
+        fn restore_state(&mut self, _: &()) {}
+    }
+
+    fn describe(build: impl FnOnce(&mut VariableTable)) -> Result<Described, String> {
+        let mut t = VariableTable::new();
+        build(&mut t);
+        TABLE.with(|cell| *cell.borrow_mut() = t.build());
+        Described::new::<Toy>()
+    }
+
+    #[test]
+    fn guid_is_stable_and_changes_with_the_content() {
+        let a = describe(|t| {
+            t.real_input("u", 0.0, "N", "");
+        })
+        .unwrap();
+        let again = describe(|t| {
+            t.real_input("u", 0.0, "N", "");
+        })
+        .unwrap();
+        let other_unit = describe(|t| {
+            t.real_input("u", 0.0, "N.m", "");
+        })
+        .unwrap();
+        assert_eq!(a.guid(), again.guid());
+        assert_ne!(a.guid(), other_unit.guid());
+        assert!(a.xml_text().contains(a.guid()));
+    }
+
+    #[test]
+    fn model_structure_lists_outputs_and_initial_unknowns() {
+        let d = describe(|t| {
+            t.real_parameter("p", 1.0, "", "");
+            t.real_input("u", 0.0, "", "");
+            t.real_output("y", "", "");
+            t.push("c", Causality::CalculatedParameter, Variability::Fixed, None, VariableKind::Real { start: None, unit: None, min: None, max: None }, "");
+            t.push("y_exact", Causality::Output, Variability::Discrete, Some(Initial::Exact), VariableKind::Integer { start: Some(1), min: None, max: None }, "");
+        })
+        .unwrap();
+        let idx = |l: &[crate::model_description::Unknown]| l.iter().map(|u| u.index).collect::<Vec<_>>();
+        assert_eq!(idx(&d.md.model_structure.outputs), vec![3, 5]);
+        // an output with initial = exact is known at start, so it is not an initial unknown
+        assert_eq!(idx(&d.md.model_structure.initial_unknowns), vec![3, 4]);
+        assert_eq!(d.md.units, Vec::<String>::new());
+    }
+
+    #[test]
+    fn invalid_tables_are_refused_naming_the_variable() {
+        let dup = describe(|t| {
+            t.real_output("y", "", "");
+            t.real_output("y", "", "");
+        });
+        assert!(dup.unwrap_err().contains("`y` is used twice"));
+        let input_without_start = describe(|t| {
+            t.push("u", Causality::Input, Variability::Continuous, None, VariableKind::Real { start: None, unit: None, min: None, max: None }, "");
+        });
+        assert!(input_without_start.unwrap_err().contains("`u`"));
+        let calculated_with_start = describe(|t| {
+            t.push("y", Causality::Output, Variability::Continuous, None, VariableKind::Real { start: Some(1.0), unit: None, min: None, max: None }, "");
+        });
+        assert!(calculated_with_start.unwrap_err().contains("calculated"));
+        let start_out_of_range = describe(|t| {
+            let vr = t.real_parameter("p", -1.0, "", "");
+            t.with_range(vr, Some(0.0), None);
+        });
+        assert!(start_out_of_range.unwrap_err().contains("outside"));
+    }
+
+    #[test]
+    fn settable_rules_follow_the_standard() {
+        use crate::model_description::SetPhase::*;
+        let d = describe(|t| {
+            t.real_parameter("fixed", 1.0, "", "");
+            t.real_tunable("tunable", 1.0, "", "");
+            t.real_input("u", 0.0, "", "");
+            t.real_output("y", "", "");
+        })
+        .unwrap();
+        let can = |name: &str, phase| d.md.variable(name).unwrap().settable_in(phase);
+        assert!(can("fixed", Instantiated) && can("fixed", InitializationMode) && !can("fixed", StepComplete));
+        assert!(can("tunable", StepComplete));
+        assert!(can("u", Instantiated) && can("u", InitializationMode) && can("u", StepComplete));
+        assert!(!can("y", Instantiated) && !can("y", InitializationMode) && !can("y", StepComplete));
+    }
+}
