@@ -22,6 +22,8 @@ pub struct FmuCrate {
 pub const FMUS: &[FmuCrate] = &[
     FmuCrate { package: "oscillator-fmu", id: "oscillator", lib: "oscillator", resources: None },
     FmuCrate { package: "wide-fmu", id: "wide", lib: "wide", resources: None },
+    FmuCrate { package: "arm-fmu", id: "arm", lib: "arm", resources: None },
+    FmuCrate { package: "pd-fmu", id: "pd", lib: "pd", resources: None },
 ];
 
 /// The workspace root (this crate's parent folder).

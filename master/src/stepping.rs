@@ -1,0 +1,449 @@
+//! The fixed-step co-simulation loop.
+//!
+//! **Time.** Communication points are `t_n = t0 + n·h` for `n < N` and `t_N = stop`, with
+//! `N = ⌈(stop − t0)/h⌉` (a remainder below 1e-9·h is taken as none): time is never a running sum, so a
+//! long run does not drift. When `stop − t0` is not a multiple of `h`, the last step is shorter; that needs
+//! every FMU to declare `canHandleVariableCommunicationStepSize`.
+//!
+//! **Initialization.** Each instance: `fmi2SetupExperiment(t0, stop)`, the `--set` values,
+//! `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode` (inputs keep their start values); then every
+//! output is read at `t0` and recorded.
+//!
+//! **Order of a step** from `t_n` to `t_{n+1}`:
+//! - Jacobi (default): every FMU's inputs are set from the outputs at `t_n`, then every FMU steps, then all
+//!   outputs are read at `t_{n+1}`. The controller therefore reads the plant's outputs at `t`, both step
+//!   together, and the torque computed from them reaches the plant one step later, as in a sampled loop.
+//! - Gauss–Seidel: FMU by FMU in the given order (`--plant` before `--controller`, positional FMUs as
+//!   written): set its inputs from the latest outputs, step it, read its outputs. A later FMU so sees the
+//!   earlier ones' outputs at `t_{n+1}`.
+//!
+//! **Exchange.** All read variables live on one bus per base type; each component reads its outputs with
+//! one `fmi2Get*` call per type into a contiguous range of the bus and sets its inputs with one `fmi2Set*`
+//! call per type from a preallocated buffer gathered from bus slots. No allocation per step (except for
+//! String inputs, which the C API passes as pointers).
+//!
+//! **Failures** (FMI 2.0 §4.2.3): fmi2Discard from `fmi2DoStep` ends the run normally when the FMU reports
+//! `fmi2Terminated` (it wants the simulation to stop), and is an error otherwise (this master does not
+//! roll back); fmi2Error and fmi2Fatal end the run with the importer's error, which names the FMU, the
+//! function, the variables and the time. The instance then is only freed (after Error) or left alone
+//! (after Fatal); the other FMUs are terminated and freed normally.
+
+use crate::connections::Connections;
+use crate::error::{Error, Result};
+use crate::results::LogHub;
+use crate::system::{Setting, System, Value, VarRef};
+use fmi2::import::{Instance, StepOutcome};
+use fmi2::model_description::BaseType;
+use fmi2::sys::fmi2StatusKind;
+use std::collections::{BTreeSet, HashMap};
+use std::sync::Arc;
+
+/// The stepping order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Order {
+    #[default]
+    Jacobi,
+    GaussSeidel,
+}
+
+/// The communication points `t_n = t0 + n·h`, the last one clamped to `stop`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Schedule {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+    pub steps: u64,
+}
+
+impl Schedule {
+    pub fn new(start: f64, stop: f64, step: f64) -> Result<Schedule> {
+        if !(start.is_finite() && stop.is_finite() && step.is_finite()) {
+            return Err(Error::config(format!("start {start}, stop {stop} and step {step} must be finite")));
+        }
+        if step <= 0.0 {
+            return Err(Error::config(format!("the communication step must be positive, not {step}")));
+        }
+        if stop < start {
+            return Err(Error::config(format!("stop time {stop} is before start time {start}")));
+        }
+        let n = ((stop - start) / step - 1e-9).ceil().max(0.0);
+        if n > 1e15 {
+            return Err(Error::config(format!("{n} steps is too many")));
+        }
+        Ok(Schedule { start, stop, step, steps: n as u64 })
+    }
+
+    /// The communication point `t_n`.
+    #[inline]
+    pub fn time(&self, n: u64) -> f64 {
+        if n >= self.steps {
+            self.stop
+        } else {
+            self.start + n as f64 * self.step
+        }
+    }
+
+    /// Whether the last step is shorter than the others.
+    pub fn has_short_last_step(&self) -> bool {
+        self.steps > 0 && (self.time(self.steps) - self.time(self.steps - 1) - self.step).abs() > 1e-9 * self.step
+    }
+}
+
+/// Where a variable's current value lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Slot {
+    pub kind: BaseType,
+    pub index: usize,
+}
+
+/// The current value of every read variable, by base type.
+#[derive(Debug, Default)]
+pub struct Bus {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
+    pub string: Vec<String>,
+}
+
+impl Bus {
+    /// The value at `slot` as a number (Boolean 0/1; a String reads as NaN), for statistics and plots.
+    pub fn number(&self, slot: Slot) -> f64 {
+        match slot.kind {
+            BaseType::Real => self.real.get(slot.index).copied().unwrap_or(f64::NAN),
+            BaseType::Integer => self.integer.get(slot.index).map_or(f64::NAN, |&v| f64::from(v)),
+            BaseType::Boolean => self.boolean.get(slot.index).map_or(f64::NAN, |&v| f64::from(u8::from(v))),
+            BaseType::String => f64::NAN,
+        }
+    }
+}
+
+/// The inputs of one type of one component: value references, a value buffer, and the bus slots feeding it.
+#[derive(Debug, Default)]
+struct Inputs<T> {
+    vrs: Vec<u32>,
+    values: Vec<T>,
+    sources: Vec<usize>,
+}
+
+/// The variables of one type one component reads after each step: one contiguous bus range.
+#[derive(Debug, Default)]
+struct Reads {
+    vrs: Vec<u32>,
+    start: usize,
+}
+
+impl Reads {
+    fn range(&self) -> std::ops::Range<usize> {
+        self.start..self.start + self.vrs.len()
+    }
+}
+
+/// One instance and its exchange plan.
+struct Node {
+    name: String,
+    model: String,
+    instance: Instance,
+    in_real: Inputs<f64>,
+    in_integer: Inputs<i32>,
+    in_boolean: Inputs<bool>,
+    in_string: Inputs<String>,
+    read: [Reads; 4],
+}
+
+fn kind_index(kind: BaseType) -> usize {
+    match kind {
+        BaseType::Real => 0,
+        BaseType::Integer => 1,
+        BaseType::Boolean => 2,
+        BaseType::String => 3,
+    }
+}
+
+impl Node {
+    fn write_inputs(&mut self, bus: &Bus) -> Result<()> {
+        if !self.in_real.vrs.is_empty() {
+            for (v, &s) in self.in_real.values.iter_mut().zip(&self.in_real.sources) {
+                *v = bus.real.get(s).copied().unwrap_or(f64::NAN);
+            }
+            self.instance.set_real(&self.in_real.vrs, &self.in_real.values)?;
+        }
+        if !self.in_integer.vrs.is_empty() {
+            for (v, &s) in self.in_integer.values.iter_mut().zip(&self.in_integer.sources) {
+                *v = bus.integer.get(s).copied().unwrap_or_default();
+            }
+            self.instance.set_integer(&self.in_integer.vrs, &self.in_integer.values)?;
+        }
+        if !self.in_boolean.vrs.is_empty() {
+            for (v, &s) in self.in_boolean.values.iter_mut().zip(&self.in_boolean.sources) {
+                *v = bus.boolean.get(s).copied().unwrap_or_default();
+            }
+            self.instance.set_boolean(&self.in_boolean.vrs, &self.in_boolean.values)?;
+        }
+        if !self.in_string.vrs.is_empty() {
+            let values: Vec<&str> = self.in_string.sources.iter().map(|&s| bus.string.get(s).map_or("", String::as_str)).collect();
+            self.instance.set_string(&self.in_string.vrs, &values)?;
+        }
+        Ok(())
+    }
+
+    fn read_outputs(&mut self, bus: &mut Bus) -> Result<()> {
+        let [r, i, b, s] = &self.read;
+        if !r.vrs.is_empty() {
+            if let Some(dst) = bus.real.get_mut(r.range()) {
+                self.instance.get_real(&r.vrs, dst)?;
+            }
+        }
+        if !i.vrs.is_empty() {
+            if let Some(dst) = bus.integer.get_mut(i.range()) {
+                self.instance.get_integer(&i.vrs, dst)?;
+            }
+        }
+        if !b.vrs.is_empty() {
+            if let Some(dst) = bus.boolean.get_mut(b.range()) {
+                self.instance.get_boolean(&b.vrs, dst)?;
+            }
+        }
+        if !s.vrs.is_empty() {
+            if let Some(dst) = bus.string.get_mut(s.range()) {
+                self.instance.get_string(&s.vrs, dst)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// One `fmi2DoStep`; `Ok(true)` when the FMU asked to terminate.
+    fn step(&mut self, t: f64, h: f64) -> Result<bool> {
+        match self.instance.do_step(t, h, true)? {
+            StepOutcome::Completed => Ok(false),
+            StepOutcome::Discarded => {
+                if let Ok(true) = self.instance.get_boolean_status(fmi2StatusKind::fmi2Terminated) {
+                    return Ok(true);
+                }
+                let last_successful = self.instance.get_real_status(fmi2StatusKind::fmi2LastSuccessfulTime).ok();
+                Err(Error::Discarded { model: self.model.clone(), instance: self.name.clone(), t, h, last_successful })
+            }
+        }
+    }
+}
+
+/// Why a run ended early without an error.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Terminated {
+    pub instance: String,
+    pub time: f64,
+}
+
+/// Options of a simulation.
+#[derive(Debug, Clone)]
+pub struct SimOptions {
+    pub schedule: Schedule,
+    pub tolerance: Option<f64>,
+    pub order: Order,
+    pub debug_logging: bool,
+}
+
+/// Instantiated FMUs, their exchange plan and the bus.
+pub struct Simulation {
+    nodes: Vec<Node>,
+    pub bus: Bus,
+    slots: HashMap<VarRef, Slot>,
+    pub options: SimOptions,
+    /// Steps completed: the current time is `schedule.time(steps_done)`.
+    pub steps_done: u64,
+    initialized: bool,
+}
+
+impl Simulation {
+    /// Instantiates every component and plans the exchange: the connections' sources and `record` are read
+    /// after each step.
+    pub fn new(system: &System, connections: &Connections, record: &[VarRef], options: SimOptions, logs: &Arc<LogHub>) -> Result<Simulation> {
+        if options.schedule.has_short_last_step() {
+            for c in &system.components {
+                let cs = c.fmu.model_description().co_simulation.as_ref();
+                if cs.is_some_and(|cs| !cs.can_handle_variable_communication_step_size) {
+                    return Err(Error::config(format!(
+                        "stop − start = {} s is not a multiple of the step {} s, and FMU {} (instance `{}`) cannot handle a variable communication step size: choose a step that divides the interval",
+                        options.schedule.stop - options.schedule.start,
+                        options.schedule.step,
+                        c.model(),
+                        c.name
+                    )));
+                }
+            }
+        }
+        // What each component reads, in variable order per component.
+        let mut reads: BTreeSet<VarRef> = record.iter().copied().collect();
+        reads.extend(connections.connections.iter().map(|c| c.from));
+        let mut bus = Bus::default();
+        let mut slots = HashMap::new();
+        let mut plans: Vec<[Reads; 4]> = (0..system.components.len()).map(|_| Default::default()).collect();
+        for ci in 0..system.components.len() {
+            for r in reads.iter().filter(|r| r.component == ci) {
+                let Some(v) = system.variable(*r) else { continue };
+                let kind = v.kind.base_type();
+                let Some(plan) = plans.get_mut(ci).and_then(|p| p.get_mut(kind_index(kind))) else { continue };
+                let index = match kind {
+                    BaseType::Real => push(&mut bus.real, 0.0),
+                    BaseType::Integer => push(&mut bus.integer, 0),
+                    BaseType::Boolean => push(&mut bus.boolean, false),
+                    BaseType::String => push(&mut bus.string, String::new()),
+                };
+                if plan.vrs.is_empty() {
+                    plan.start = index;
+                }
+                plan.vrs.push(v.value_reference);
+                slots.insert(*r, Slot { kind, index });
+            }
+        }
+        let mut nodes = Vec::with_capacity(system.components.len());
+        for (ci, (c, read)) in system.components.iter().zip(plans).enumerate() {
+            let instance = c.fmu.instantiate(&c.name, false, options.debug_logging, logs.sink(&c.name))?;
+            let mut node = Node {
+                name: c.name.clone(),
+                model: c.model().to_owned(),
+                instance,
+                in_real: Inputs::default(),
+                in_integer: Inputs::default(),
+                in_boolean: Inputs::default(),
+                in_string: Inputs::default(),
+                read,
+            };
+            for conn in connections.connections.iter().filter(|k| k.to.component == ci) {
+                let (Some(v), Some(slot)) = (system.variable(conn.to), slots.get(&conn.from)) else {
+                    return Err(Error::config(format!("internal: connection {} has no bus slot", system.qualified(conn.to))));
+                };
+                let vr = v.value_reference;
+                match slot.kind {
+                    BaseType::Real => add_input(&mut node.in_real, vr, slot.index, 0.0),
+                    BaseType::Integer => add_input(&mut node.in_integer, vr, slot.index, 0),
+                    BaseType::Boolean => add_input(&mut node.in_boolean, vr, slot.index, false),
+                    BaseType::String => add_input(&mut node.in_string, vr, slot.index, String::new()),
+                }
+            }
+            nodes.push(node);
+        }
+        Ok(Simulation { nodes, bus, slots, options, steps_done: 0, initialized: false })
+    }
+
+    /// The bus slot of a read variable.
+    pub fn slot(&self, r: VarRef) -> Option<Slot> {
+        self.slots.get(&r).copied()
+    }
+
+    /// The current communication point.
+    pub fn time(&self) -> f64 {
+        self.options.schedule.time(self.steps_done)
+    }
+
+    /// Sets up and initializes every instance, applying `settings` before initialization, then reads the
+    /// outputs at `t0`.
+    pub fn initialize(&mut self, system: &System, settings: &[Setting]) -> Result<()> {
+        let s = self.options.schedule;
+        for (ci, node) in self.nodes.iter_mut().enumerate() {
+            node.instance.setup_experiment(self.options.tolerance, s.start, Some(s.stop))?;
+            for set in settings.iter().filter(|x| x.target.component == ci) {
+                let Some(v) = system.variable(set.target) else { continue };
+                let vr = [v.value_reference];
+                match &set.value {
+                    Value::Real(x) => node.instance.set_real(&vr, &[*x])?,
+                    Value::Integer(x) => node.instance.set_integer(&vr, &[*x])?,
+                    Value::Boolean(x) => node.instance.set_boolean(&vr, &[*x])?,
+                    Value::String(x) => node.instance.set_string(&vr, &[x.as_str()])?,
+                }
+            }
+            node.instance.enter_initialization_mode()?;
+            node.instance.exit_initialization_mode()?;
+        }
+        for node in &mut self.nodes {
+            node.read_outputs(&mut self.bus)?;
+        }
+        self.initialized = true;
+        Ok(())
+    }
+
+    /// Whether every step has been taken.
+    pub fn finished(&self) -> bool {
+        self.steps_done >= self.options.schedule.steps
+    }
+
+    /// One communication step from `t_n` to `t_{n+1}`. `Ok(Some(_))` when an FMU asked to terminate: the
+    /// run ends at `t_n`, the last point where every FMU is consistent.
+    pub fn step(&mut self) -> Result<Option<Terminated>> {
+        if !self.initialized {
+            return Err(Error::config("internal: step before initialize"));
+        }
+        let sched = self.options.schedule;
+        let n = self.steps_done;
+        let t = sched.time(n);
+        let h = sched.time(n + 1) - t;
+        let mut terminated = None;
+        match self.options.order {
+            Order::Jacobi => {
+                for node in &mut self.nodes {
+                    node.write_inputs(&self.bus)?;
+                }
+                for node in &mut self.nodes {
+                    if node.step(t, h)? && terminated.is_none() {
+                        terminated = Some(Terminated { instance: node.name.clone(), time: t });
+                    }
+                }
+                if terminated.is_none() {
+                    for node in &mut self.nodes {
+                        node.read_outputs(&mut self.bus)?;
+                    }
+                }
+            }
+            Order::GaussSeidel => {
+                for node in &mut self.nodes {
+                    node.write_inputs(&self.bus)?;
+                    if node.step(t, h)? {
+                        terminated = Some(Terminated { instance: node.name.clone(), time: t });
+                        break;
+                    }
+                    node.read_outputs(&mut self.bus)?;
+                }
+            }
+        }
+        if terminated.is_none() {
+            self.steps_done = n + 1;
+        }
+        Ok(terminated)
+    }
+}
+
+fn push<T>(v: &mut Vec<T>, x: T) -> usize {
+    v.push(x);
+    v.len() - 1
+}
+
+fn add_input<T>(inputs: &mut Inputs<T>, vr: u32, source: usize, zero: T) {
+    inputs.vrs.push(vr);
+    inputs.sources.push(source);
+    inputs.values.push(zero);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn schedule_counts_steps_without_drift() {
+        let s = Schedule::new(0.0, 1.0, 0.1).expect("valid");
+        assert_eq!(s.steps, 10);
+        assert_eq!(s.time(3), 0.30000000000000004, "3·0.1, not 0.1+0.1+0.1");
+        assert_eq!(s.time(10), 1.0);
+        assert!(!s.has_short_last_step());
+        let long = Schedule::new(0.0, 1000.0, 1e-3).expect("valid");
+        assert_eq!(long.steps, 1_000_000);
+        assert_eq!(long.time(999_999), 999.999);
+        let short = Schedule::new(0.0, 1.05, 0.1).expect("valid");
+        assert_eq!(short.steps, 11);
+        assert!(short.has_short_last_step());
+        assert_eq!(short.time(11), 1.05);
+        assert!(Schedule::new(0.0, 1.0, 0.0).is_err());
+        assert!(Schedule::new(1.0, 0.0, 0.1).is_err());
+        assert!(Schedule::new(0.0, f64::NAN, 0.1).is_err());
+        assert_eq!(Schedule::new(2.0, 2.0, 0.1).expect("valid").steps, 0);
+    }
+}
