@@ -84,6 +84,17 @@ impl Schedule {
         }
     }
 
+    /// The step from `t_n`: exactly `step` (as FMUs expect to be told), except a shorter last step that lands
+    /// on `stop`.
+    #[inline]
+    pub fn step_size(&self, n: u64) -> f64 {
+        if n + 1 >= self.steps && self.has_short_last_step() {
+            self.stop - self.time(n)
+        } else {
+            self.step
+        }
+    }
+
     /// Whether the last step is shorter than the others.
     pub fn has_short_last_step(&self) -> bool {
         self.steps > 0 && (self.time(self.steps) - self.time(self.steps - 1) - self.step).abs() > 1e-9 * self.step
@@ -376,7 +387,7 @@ impl Simulation {
         let sched = self.options.schedule;
         let n = self.steps_done;
         let t = sched.time(n);
-        let h = sched.time(n + 1) - t;
+        let h = sched.step_size(n);
         let mut terminated = None;
         match self.options.order {
             Order::Jacobi => {
@@ -441,6 +452,8 @@ mod tests {
         assert_eq!(short.steps, 11);
         assert!(short.has_short_last_step());
         assert_eq!(short.time(11), 1.05);
+        assert_eq!(short.step_size(3), 0.1);
+        assert!((short.step_size(10) - 0.05).abs() < 1e-12);
         assert!(Schedule::new(0.0, 1.0, 0.0).is_err());
         assert!(Schedule::new(1.0, 0.0, 0.1).is_err());
         assert!(Schedule::new(0.0, f64::NAN, 0.1).is_err());
