@@ -1,1 +1,5 @@
-//! The controller FMU: its model arrives in its own issue; nothing is exported until it is real.
+//! The controller of the meat-cutting cell (Long, Khalil & Martinet, ICAR 2013, §II-D and §III) and its
+//! FMI 2.0 Co-Simulation glue (model identifier `controller`).
+#![deny(unsafe_code)]
+
+pub mod trajectory;
