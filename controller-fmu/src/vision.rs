@@ -1,0 +1,383 @@
+//! Vision processing (§II-D): from the intact aponeurosis links' midpoints, the surface y(x, z) by
+//! Delaunay-based linear interpolation (as Matlab's `TriScatteredInterp`; the triangulation is `spade`'s),
+//! the guide line at the maximum intact height (per column, the top intact layer), its least-squares
+//! quadratic fit (eq. 7), and the camera: sampled every `vision_period`, held in between.
+
+use crate::trajectory::Quadratic;
+use serde::{Deserialize, Serialize};
+use spade::{DelaunayTriangulation, FloatTriangulation, HasPosition, Point2, Triangulation};
+
+/// One link as the plant publishes it: midpoint (world, m) and whether it is intact.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LinkObservation {
+    pub p: [f64; 3],
+    pub intact: bool,
+}
+
+/// Why no guide line came out of a camera sample.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VisionError {
+    /// No intact link with a plausible midpoint.
+    NoIntactLinks,
+    /// Fewer than three columns with an intact link: a quadratic cannot be fitted.
+    TooFewColumns(usize),
+    /// The fit is ill-conditioned or gives an implausible curve (non-finite, or steeper than
+    /// [`MAX_GUIDE_SLOPE`] over the block).
+    BadFit(String),
+}
+
+impl std::fmt::Display for VisionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            VisionError::NoIntactLinks => write!(f, "no intact link with a plausible midpoint"),
+            VisionError::TooFewColumns(n) => write!(f, "only {n} column(s) with an intact link; a quadratic needs 3"),
+            VisionError::BadFit(m) => write!(f, "guide line cannot be fitted: {m}"),
+        }
+    }
+}
+
+/// Steepest guide line accepted (|dy/dx|, i.e. 45°); the cell's is at most 0.22 (12.6°).
+pub const MAX_GUIDE_SLOPE: f64 = 1.0;
+/// Midpoints farther than this from the world origin (m) are treated as sensor garbage and ignored.
+pub const PLAUSIBLE_RADIUS: f64 = 5.0;
+/// Guide-line samples per segment between neighbouring columns' top links.
+pub const SAMPLES_PER_SEGMENT: usize = 4;
+
+#[derive(Clone, Copy, Debug)]
+struct Vertex {
+    position: Point2<f64>,
+    y: f64,
+}
+
+impl HasPosition for Vertex {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.position
+    }
+}
+
+/// The surface y(x, z) interpolated linearly over a Delaunay triangulation of scattered (x, z) points.
+pub struct Surface {
+    tri: DelaunayTriangulation<Vertex>,
+}
+
+impl Surface {
+    /// Triangulates points [x, y, z]; non-finite or implausible ones are skipped (returns how many).
+    pub fn new(points: impl IntoIterator<Item = [f64; 3]>) -> (Self, usize) {
+        let mut tri = DelaunayTriangulation::<Vertex>::new();
+        let mut skipped = 0;
+        for [x, y, z] in points {
+            let ok = [x, y, z].iter().all(|c| c.is_finite()) && (x * x + y * y + z * z).sqrt() < PLAUSIBLE_RADIUS;
+            if !ok || tri.insert(Vertex { position: Point2::new(x, z), y }).is_err() {
+                skipped += 1;
+            }
+        }
+        (Self { tri }, skipped)
+    }
+
+    pub fn num_points(&self) -> usize {
+        self.tri.num_vertices()
+    }
+
+    /// y at (x, z), or None outside the convex hull of the points.
+    pub fn y_at(&self, x: f64, z: f64) -> Option<f64> {
+        if !(x.is_finite() && z.is_finite()) {
+            return None;
+        }
+        self.tri.barycentric().interpolate(|v| v.data().y, Point2::new(x, z))
+    }
+}
+
+/// The guide line of one camera sample: points (x, y) along the top intact layer, and their fit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GuideLine {
+    pub points: Vec<[f64; 2]>,
+    pub curve: Quadratic,
+    /// Mean height of the top intact links (m).
+    pub z_top: f64,
+    pub intact: usize,
+}
+
+/// Extracts the guide line from the links (ordered column-major, `layers` per column, top layer first
+/// in the nominal grid; the top link is found by height, not by index) and fits eq. (7).
+pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine, VisionError> {
+    let plausible = |l: &&LinkObservation| l.intact && l.p.iter().all(|c| c.is_finite()) && norm(&l.p) < PLAUSIBLE_RADIUS;
+    let intact: Vec<&LinkObservation> = links.iter().filter(plausible).collect();
+    if intact.is_empty() {
+        return Err(VisionError::NoIntactLinks);
+    }
+    let (surface, _) = Surface::new(intact.iter().map(|l| l.p));
+    // Per column, the top intact link.
+    let mut tops: Vec<[f64; 3]> = links
+        .chunks(layers.max(1))
+        .filter_map(|col| {
+            col.iter().filter(plausible).max_by(|a, b| a.p[2].total_cmp(&b.p[2])).map(|l| l.p)
+        })
+        .collect();
+    tops.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    if tops.len() < 3 {
+        return Err(VisionError::TooFewColumns(tops.len()));
+    }
+    // Sample the surface along the polyline through the tops (each segment lies in the convex hull of
+    // the points, so the interpolation is defined there; the fallback only guards rounding at the hull).
+    let mut points = Vec::with_capacity(tops.len() * SAMPLES_PER_SEGMENT);
+    for w in tops.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        for i in 0..SAMPLES_PER_SEGMENT {
+            let u = i as f64 / SAMPLES_PER_SEGMENT as f64;
+            let (x, z) = (a[0] + u * (b[0] - a[0]), a[2] + u * (b[2] - a[2]));
+            let y = surface.y_at(x, z).unwrap_or(a[1] + u * (b[1] - a[1]));
+            points.push([x, y]);
+        }
+    }
+    if let Some(last) = tops.last() {
+        points.push([last[0], last[1]]);
+    }
+    let curve = fit_quadratic(&points)?;
+    let (x_lo, x_hi) = (tops[0][0], tops[tops.len() - 1][0]);
+    let steepest = curve.slope(x_lo).abs().max(curve.slope(x_hi).abs());
+    if !(steepest <= MAX_GUIDE_SLOPE) {
+        return Err(VisionError::BadFit(format!("slope {steepest:.3} exceeds {MAX_GUIDE_SLOPE}")));
+    }
+    let z_top = tops.iter().map(|p| p[2]).sum::<f64>() / tops.len() as f64;
+    Ok(GuideLine { points, curve, z_top, intact: intact.len() })
+}
+
+fn norm(p: &[f64; 3]) -> f64 {
+    (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
+}
+
+/// Least-squares fit of y = a₂x² + a₁x + a₀ (eq. 7). The abscissae are centred and scaled before the
+/// normal equations are solved, so the 3×3 system stays well conditioned.
+pub fn fit_quadratic(points: &[[f64; 2]]) -> Result<Quadratic, VisionError> {
+    let n = points.len();
+    if n < 3 {
+        return Err(VisionError::BadFit(format!("{n} points")));
+    }
+    let mean = points.iter().map(|p| p[0]).sum::<f64>() / n as f64;
+    let spread = points.iter().map(|p| (p[0] - mean).abs()).fold(0.0, f64::max);
+    if !(spread > 1e-6) {
+        return Err(VisionError::BadFit("all points at the same x".into()));
+    }
+    let mut ata = nalgebra::Matrix3::<f64>::zeros();
+    let mut aty = nalgebra::Vector3::<f64>::zeros();
+    for p in points {
+        let u = (p[0] - mean) / spread;
+        let row = nalgebra::Vector3::new(1.0, u, u * u);
+        ata += row * row.transpose();
+        aty += row * p[1];
+    }
+    let b = ata
+        .cholesky()
+        .map(|c| c.solve(&aty))
+        .filter(|b| b.iter().all(|x| x.is_finite()))
+        .ok_or_else(|| VisionError::BadFit("the points do not determine a quadratic (fewer than 3 distinct x)".into()))?;
+    // y = b0 + b1 u + b2 u², u = (x − m)/s.
+    let (m, s) = (mean, spread);
+    let a2 = b[2] / (s * s);
+    let a1 = b[1] / s - 2.0 * b[2] * m / (s * s);
+    let a0 = b[0] - b[1] * m / s + b[2] * m * m / (s * s);
+    let q = Quadratic { a0, a1, a2 };
+    if !q.is_finite() {
+        return Err(VisionError::BadFit("non-finite coefficients".into()));
+    }
+    Ok(q)
+}
+
+/// The camera: samples at t = n·period (n = 0, 1, …), holds the last guide line in between. A sample
+/// that yields no guide line keeps the previous one (and says so once per run of failures).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Camera {
+    pub period: f64,
+    /// Index of the next sample.
+    next: u64,
+    /// The latest good guide line and the time of its sample.
+    pub held: Option<(f64, GuideLine)>,
+    /// Whether the latest sample failed.
+    pub failing: bool,
+}
+
+/// What a call to [`Camera::update`] did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CameraEvent {
+    None,
+    Sampled,
+    /// The sample failed (first failure of a run: `first` is true, so callers log once).
+    Failed { error: VisionError, first: bool },
+    Recovered,
+}
+
+impl Camera {
+    pub fn new(period: f64) -> Self {
+        Self { period: if period > 0.0 { period } else { 0.04 }, next: 0, held: None, failing: false }
+    }
+
+    /// Takes a sample if one is due at time `t` (the communication point, zero-order hold of the inputs).
+    pub fn update(&mut self, t: f64, links: &[LinkObservation], layers: usize) -> CameraEvent {
+        let due = self.next as f64 * self.period;
+        if t + 1e-9 * self.period.max(1.0) < due {
+            return CameraEvent::None;
+        }
+        // Next sample: the first multiple of the period after t (a long step skips samples, no backlog).
+        self.next = ((t / self.period + 1e-9).floor() as u64).saturating_add(1);
+        match guide_line(links, layers) {
+            Ok(g) => {
+                self.held = Some((t, g));
+                let was = std::mem::replace(&mut self.failing, false);
+                if was {
+                    CameraEvent::Recovered
+                } else {
+                    CameraEvent::Sampled
+                }
+            }
+            Err(error) => {
+                let first = !self.failing;
+                self.failing = true;
+                CameraEvent::Failed { error, first }
+            }
+        }
+    }
+
+    pub fn curve(&self) -> Option<Quadratic> {
+        self.held.as_ref().map(|(_, g)| g.curve)
+    }
+}
+
+/// The cell's nominal aponeurosis grid (DESIGN §2), for defaults and tests: 13 columns x = 0.38…0.62,
+/// 10 layers z = 0.365…0.275 (top first), on y_s(x, z) = 0.22 + 0.8(x − 0.5)² + 0.15(z − 0.32).
+pub fn nominal_links() -> Vec<LinkObservation> {
+    let mut v = Vec::with_capacity(130);
+    for c in 0..13 {
+        for l in 0..10 {
+            let x = 0.38 + 0.02 * c as f64;
+            let z = 0.365 - 0.01 * l as f64;
+            v.push(LinkObservation { p: [x, nominal_surface(x, z), z], intact: true });
+        }
+    }
+    v
+}
+
+/// y_s(x, z) of DESIGN §2 (m).
+pub fn nominal_surface(x: f64, z: f64) -> f64 {
+    0.22 + 0.8 * (x - 0.5) * (x - 0.5) + 0.15 * (z - 0.32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(f: impl Fn(f64, f64) -> f64) -> Vec<[f64; 3]> {
+        let mut v = vec![];
+        for c in 0..13 {
+            for l in 0..10 {
+                let (x, z) = (0.38 + 0.02 * c as f64, 0.365 - 0.01 * l as f64);
+                v.push([x, f(x, z), z]);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn interpolation_reproduces_a_plane_everywhere() {
+        let plane = |x: f64, z: f64| 0.1 + 0.3 * x - 0.7 * z;
+        let (s, skipped) = Surface::new(grid(plane));
+        assert_eq!((s.num_points(), skipped), (130, 0));
+        for p in grid(plane) {
+            assert!((s.y_at(p[0], p[2]).unwrap() - p[1]).abs() < 1e-14);
+        }
+        for i in 0..50 {
+            let (x, z) = (0.381 + 0.0047 * i as f64, 0.276 + 0.0017 * i as f64);
+            assert!((s.y_at(x, z).unwrap() - plane(x, z)).abs() < 1e-13, "at {x} {z}");
+        }
+        assert_eq!(s.y_at(0.2, 0.3), None);
+    }
+
+    #[test]
+    fn interpolation_of_a_quadratic_surface_within_linear_error() {
+        let (s, _) = Surface::new(grid(nominal_surface));
+        for p in grid(nominal_surface) {
+            assert!((s.y_at(p[0], p[2]).unwrap() - p[1]).abs() < 1e-14);
+        }
+        // Linear interpolation on triangles of legs hx = 0.02, hz = 0.01: the error of a function with
+        // y_xx = 1.6, y_zz = 0 is at most y_xx·hx²/8 = 8e-5 m.
+        let bound = 1.6 * 0.02 * 0.02 / 8.0;
+        let mut worst: f64 = 0.0;
+        for i in 0..200 {
+            let (x, z) = (0.38 + 0.24 * ((i as f64 * 0.618) % 1.0), 0.275 + 0.09 * ((i as f64 * 0.377) % 1.0));
+            let e = (s.y_at(x, z).unwrap() - nominal_surface(x, z)).abs();
+            worst = worst.max(e);
+        }
+        assert!(worst <= bound * (1.0 + 1e-9) && worst > 0.0, "{worst} vs {bound}");
+    }
+
+    #[test]
+    fn fit_recovers_known_coefficients() {
+        let q = Quadratic { a0: 0.42, a1: -0.8, a2: 0.8 };
+        let pts: Vec<[f64; 2]> = (0..29).map(|i| 0.36 + 0.01 * i as f64).map(|x| [x, q.y(x)]).collect();
+        let f = fit_quadratic(&pts).unwrap();
+        assert!((f.a0 - q.a0).abs() < 1e-11 && (f.a1 - q.a1).abs() < 1e-11 && (f.a2 - q.a2).abs() < 1e-11, "{f:?}");
+        assert!(fit_quadratic(&[[0.4, 0.2], [0.4, 0.3], [0.4, 0.1]]).is_err());
+        assert!(fit_quadratic(&[[0.4, 0.2], [0.5, 0.3]]).is_err());
+    }
+
+    #[test]
+    fn guide_line_of_the_nominal_grid_is_the_surface_at_the_top_layer() {
+        let links = nominal_links();
+        let g = guide_line(&links, 10).unwrap();
+        // The top layer z = 0.365: y = 0.22 + 0.8(x−0.5)² + 0.15·0.045 — points between columns carry the
+        // linear-interpolation error (≤ 8e-5 m), so the fit is close but not exact.
+        assert!((g.z_top - 0.365).abs() < 1e-12 && g.intact == 130);
+        let want = Quadratic { a0: 0.42 + 0.15 * 0.045, a1: -0.8, a2: 0.8 };
+        for x in [0.36, 0.5, 0.64] {
+            assert!((g.curve.y(x) - want.y(x)).abs() < 1e-4, "x {x}");
+        }
+        // Cut the top two layers: the guide moves down to z = 0.345.
+        let mut cut = links.clone();
+        for (k, l) in cut.iter_mut().enumerate() {
+            if k % 10 < 2 {
+                l.intact = false;
+            }
+        }
+        let g2 = guide_line(&cut, 10).unwrap();
+        assert!((g2.z_top - 0.345).abs() < 1e-12 && g2.intact == 104);
+        assert!((g2.curve.y(0.5) - want.y(0.5) + 0.15 * 0.02).abs() < 1e-4);
+    }
+
+    #[test]
+    fn bad_inputs_give_errors_not_panics() {
+        let mut links = nominal_links();
+        links.iter_mut().for_each(|l| l.intact = false);
+        assert_eq!(guide_line(&links, 10), Err(VisionError::NoIntactLinks));
+        // Only two columns left.
+        for k in 0..20 {
+            links[k].intact = true;
+        }
+        assert_eq!(guide_line(&links, 10), Err(VisionError::TooFewColumns(2)));
+        // Garbage midpoints are ignored; NaN too.
+        let mut links = nominal_links();
+        links[3].p = [f64::NAN, 0.0, 0.0];
+        links[4].p = [1e9, 0.2, 0.3];
+        assert!(guide_line(&links, 10).is_ok());
+        // A wildly steep "surface" is rejected.
+        let mut steep = nominal_links();
+        steep.iter_mut().for_each(|l| l.p[1] = 30.0 * (l.p[0] - 0.5) * (l.p[0] - 0.5));
+        assert!(matches!(guide_line(&steep, 10), Err(VisionError::BadFit(_))));
+        assert_eq!(guide_line(&[], 10), Err(VisionError::NoIntactLinks));
+    }
+
+    #[test]
+    fn camera_samples_at_multiples_of_the_period_and_holds() {
+        let links = nominal_links();
+        let mut cam = Camera::new(0.04);
+        assert_eq!(cam.update(0.0, &links, 10), CameraEvent::Sampled);
+        assert_eq!(cam.update(0.001, &links, 10), CameraEvent::None);
+        assert_eq!(cam.update(0.039, &links, 10), CameraEvent::None);
+        assert_eq!(cam.update(0.04, &links, 10), CameraEvent::Sampled);
+        let mut none = links.clone();
+        none.iter_mut().for_each(|l| l.intact = false);
+        assert!(matches!(cam.update(0.08, &none, 10), CameraEvent::Failed { first: true, .. }));
+        assert!(matches!(cam.update(0.12, &none, 10), CameraEvent::Failed { first: false, .. }));
+        assert_eq!(cam.held.as_ref().map(|h| h.0), Some(0.04)); // held, not lost
+        assert_eq!(cam.update(0.16, &links, 10), CameraEvent::Recovered);
+    }
+}
