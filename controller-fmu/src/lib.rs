@@ -4,3 +4,6 @@
 
 pub mod trajectory;
 pub mod vision;
+pub mod cutting_robot;
+pub mod pulling_robot;
+pub mod sequencer;

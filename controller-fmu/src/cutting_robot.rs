@@ -1,0 +1,141 @@
+//! The cutting robot's control law (§III-B): Cartesian computed torque (eq. 15), redundancy resolution in
+//! joint space with null-space damping (eq. 16 as DESIGN §3 corrects it) and the joint torques (eq. 17).
+//! The shared pieces (the controller's robot model, the pseudo-inverse, the null-space projection) live
+//! here too; the pulling robot uses them.
+
+use crate::trajectory::{knife_rotation, Desired};
+use lwr::{Data, Matrix6, Matrix6x7, Matrix7, Model, Robot, Vector3, Vector6, Vector7};
+use serde::{Deserialize, Serialize};
+
+/// The controller's own copy of a robot's model (the plant's is not visible to it) and its workspace.
+#[derive(Clone, Debug)]
+pub struct RobotModel {
+    pub model: Model,
+    pub data: Data,
+}
+
+impl RobotModel {
+    /// The LWR4+ of `robot` with viscous friction `friction` (N·m·s/rad, every joint; DESIGN §3: the
+    /// nominal 0.1 of the plant) and every link's mass and inertia multiplied by `mass_scale` (a model
+    /// error for robustness tests; 1 = exact). Invalid values fall back to 0 friction / scale 1.
+    pub fn new(robot: Robot, friction: f64, mass_scale: f64) -> Self {
+        let mut model = Model::lwr4_robot(robot);
+        let _ = model.set_viscous_friction(Vector7::repeat(friction.max(0.0)));
+        if mass_scale.is_finite() && mass_scale > 0.0 && mass_scale != 1.0 {
+            let _ = model.scale_inertials(mass_scale);
+        }
+        let data = Data::new(&model);
+        Self { model, data }
+    }
+
+    /// FK, J, J̇q̇, tool velocity, A and H at (q, q̇), all in `self.data`.
+    pub fn update(&mut self, q: &Vector7, qd: &Vector7) {
+        self.data.update_all(&self.model, q, qd);
+    }
+}
+
+/// J⁺ = Jᵀ(JJᵀ)⁻¹ (the right pseudo-inverse of a full-rank 6×7 Jacobian). Near a singularity, where the
+/// Cholesky factorization fails, a damped inverse Jᵀ(JJᵀ + λ²I)⁻¹ with λ = 1e-3 keeps it finite.
+pub fn pseudo_inverse(j: &Matrix6x7) -> lwr::Matrix7x6 {
+    let jjt: Matrix6 = j * j.transpose();
+    if let Some(ch) = jjt.cholesky() {
+        return j.transpose() * ch.inverse();
+    }
+    let damped = jjt + Matrix6::identity() * 1e-6;
+    match damped.cholesky() {
+        Some(ch) => j.transpose() * ch.inverse(),
+        None => lwr::Matrix7x6::zeros(),
+    }
+}
+
+/// w = J⁺w_x + P Z with P = I − J⁺J and Z = −k_n q̇ (eq. 16 with the projection in joint space, as
+/// DESIGN §3 corrects it: the paper's J⁺(w_x + P Z) adds a joint vector to a Cartesian one).
+pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) -> Vector7 {
+    let jp = pseudo_inverse(j);
+    let p: Matrix7 = Matrix7::identity() - jp * j;
+    jp * wx + p * (-kn * qd)
+}
+
+/// The pose error [Δp; Δφ] (world axes): Δp = p^d − p, Δφ = log(R^d Rᵀ) (axis-angle).
+pub fn pose_error(p_d: &Vector3, r_d: &lwr::Matrix3, data: &Data) -> Vector6 {
+    let dp = p_d - data.tool.translation;
+    let dphi = lwr::math::log3(&(r_d * data.tool.rotation.transpose()));
+    Vector6::new(dp[0], dp[1], dp[2], dphi[0], dphi[1], dphi[2])
+}
+
+/// Gains of eq. (15), the same on every Cartesian axis (DESIGN §3: ω = 50 rad/s, ζ = 1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CuttingGains {
+    /// K_p (s⁻²).
+    pub kp: f64,
+    /// K_d (s⁻¹).
+    pub kd: f64,
+    /// Null-space damping k_n (s⁻¹).
+    pub kn: f64,
+}
+
+impl Default for CuttingGains {
+    fn default() -> Self {
+        Self { kp: 2500.0, kd: 100.0, kn: 10.0 }
+    }
+}
+
+/// Result of one evaluation of the law.
+#[derive(Clone, Copy, Debug)]
+pub struct CuttingCommand {
+    pub tau: Vector7,
+    /// [Δp; Δφ] at this step.
+    pub error: Vector6,
+}
+
+/// Eqs. (15)–(17): w_x = ẍ^d + K_d Δẋ + K_p Δx − J̇q̇; w = J⁺w_x + P(−k_n q̇); τ = A w + H.
+pub fn cutting_torque(robot: &mut RobotModel, q: &Vector7, qd: &Vector7, d: &Desired, g: &CuttingGains) -> CuttingCommand {
+    robot.update(q, qd);
+    let data = &robot.data;
+    let r_d = knife_rotation(d.theta);
+    let error = pose_error(&d.position(), &r_d, data);
+    // Desired twist and acceleration: ω^d = θ̇ e_z, ω̇^d = θ̈ e_z (see trajectory::knife_rotation).
+    let xd_d = Vector6::new(d.v[0], d.v[1], d.v[2], 0.0, 0.0, d.theta_d);
+    let xdd_d = Vector6::new(d.a[0], d.a[1], d.a[2], 0.0, 0.0, d.theta_dd);
+    let dxd = xd_d - data.tool_velocity;
+    // eq. (15)
+    let wx = xdd_d + dxd * g.kd + error * g.kp - data.jdot_qd;
+    // eq. (16), corrected
+    let w = joint_acceleration(&data.jacobian, &wx, qd, g.kn);
+    // eq. (17)
+    let tau = data.mass_matrix * w + data.nonlinear_effects;
+    CuttingCommand { tau, error }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pseudo_inverse_and_projector() {
+        let mut r = RobotModel::new(Robot::Cutter, 0.1, 1.0);
+        let q = Robot::Cutter.initial_configuration();
+        r.update(&q, &Vector7::zeros());
+        let j = r.data.jacobian;
+        let jp = pseudo_inverse(&j);
+        assert!((j * jp - Matrix6::identity()).norm() < 1e-10);
+        // The damping term lies in the null space: J P Z = 0.
+        let qd = Vector7::from([0.1, -0.2, 0.3, 0.0, 0.5, -0.1, 0.2]);
+        let w = joint_acceleration(&j, &Vector6::zeros(), &qd, 10.0);
+        assert!((j * w).norm() < 1e-10);
+        // A singular Jacobian still gives a finite answer.
+        let zero = Matrix6x7::zeros();
+        assert!(pseudo_inverse(&zero).iter().all(|x| x.is_finite()));
+    }
+
+    #[test]
+    fn at_rest_on_target_the_law_is_gravity_compensation() {
+        let mut r = RobotModel::new(Robot::Cutter, 0.1, 1.0);
+        let q = Robot::Cutter.initial_configuration();
+        let d = Desired::at_rest([0.36, 0.21, 0.45], 0.0);
+        let c = cutting_torque(&mut r, &q, &Vector7::zeros(), &d, &CuttingGains::default());
+        let g = lwr::rnea::gravity(&r.model, &mut r.data, &q);
+        assert!(c.error.norm() < 1e-9, "{:?}", c.error);
+        assert!((c.tau - g).norm() < 1e-5, "{} vs {}", c.tau, g);
+    }
+}
