@@ -133,3 +133,40 @@ pub fn assemble(mesh: &HexMesh, mat: &Material, dofs: &DofMap) -> Result<(Triple
     }
     Ok((Triplets::merge(dofs.n_free, kr), Triplets::merge(dofs.n_free, mr)))
 }
+
+/// Strain energy `½ ∫ εᵀ D ε dV` (J) of nodal displacements `u` (m, 3 per node, all nodes),
+/// evaluated element by element so a rigid motion gives round-off of the strain, not of `K u`.
+pub fn strain_energy(mesh: &HexMesh, mat: &Material, u: &[[f64; 3]]) -> Result<f64, MeatError> {
+    let d = mat.d_matrix();
+    let mut e_tot = 0.0;
+    for (e, conn) in mesh.elements.iter().enumerate() {
+        let x = element_nodes(mesh, e);
+        let mut ue = [[0.0; 3]; 8];
+        for (a, &n) in conn.iter().enumerate() {
+            ue[a] = u.get(n).copied().unwrap_or([0.0; 3]);
+        }
+        for xi in element::gauss_points() {
+            let (_, det) = element::strain_displacement(&x, xi).ok_or(MeatError::DegenerateElement(e))?;
+            let s = element::strain(&x, &ue, xi).ok_or(MeatError::DegenerateElement(e))?;
+            let sv = nalgebra::SVector::<f64, 6>::from(s);
+            e_tot += 0.5 * sv.dot(&(d * sv)) * det;
+        }
+    }
+    Ok(e_tot)
+}
+
+/// Solves `A x = b` for each column of `rhs` with a sparse Cholesky factorization of the
+/// symmetric positive definite `a` (full FE statics).
+pub fn solve_spd(a: &Triplets, rhs: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, MeatError> {
+    use faer::linalg::solvers::Solve;
+    let sp = a.to_sparse()?;
+    let llt = sp.sp_cholesky(faer::Side::Lower).map_err(|e| MeatError::Sparse(format!("{e:?}")))?;
+    let mut b = Mat::<f64>::zeros(a.n, rhs.len());
+    for (j, col) in rhs.iter().enumerate() {
+        for (i, v) in col.iter().enumerate() {
+            b[(i, j)] = *v;
+        }
+    }
+    llt.solve_in_place(b.as_mut());
+    Ok((0..rhs.len()).map(|j| (0..a.n).map(|i| b[(i, j)]).collect()).collect())
+}

@@ -1,0 +1,270 @@
+//! Modal dynamics of the two muscles (paper §II-B): modal stiffness and damping, the
+//! aponeurosis links, table friction on B, and the grasp wrench; plus energy and a
+//! velocity-Verlet helper.
+//!
+//! Per mode i (modal mass m_i = 1): `m_i q̈_i = −ω_i² q_i − 2ζω_i q̇_i + Q_i`, with
+//! `Q = −K_L (q + (c/k) q̇) + Σ_p R_pᵀ f_p + G_gᵀ w`. Because every link has the same k and c in
+//! every direction, the link damping matrix is `(c/k) K_L` and one n × n product gives both.
+//! Friction at point p: `f_p = −μ N_p v_p / √(|v_p|² + v_reg²)` on the in-plane velocity
+//! `v_p = R_p q̇_B`. Gravity is not applied: the rest state is the loaded equilibrium
+//! (small-displacement linear model), gravity only sets the table normal forces.
+
+use crate::model::MeatModel;
+use crate::state::{MeatState, MeatWorkspace};
+
+/// Rebuilds `K_L` if the intact flags changed. Always rebuilt from scratch in link order, so the
+/// matrix is a deterministic function of the flags (FMU state restore gives identical bits).
+pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {
+    if ws.built_for.as_deref() == Some(intact) {
+        return;
+    }
+    let (na, nb) = (model.n_a, model.n_b);
+    let n = na + nb;
+    let k = model.params.link_stiffness;
+    ws.link_matrix.iter_mut().for_each(|x| *x = 0.0);
+    let mut g = vec![0.0; n];
+    for (l, &ok) in intact.iter().enumerate().take(model.n_links()) {
+        if !ok {
+            continue;
+        }
+        for c in 0..3 {
+            let ra = &model.link_rows_a[(l * 3 + c) * na..(l * 3 + c + 1) * na];
+            let rb = &model.link_rows_b[(l * 3 + c) * nb..(l * 3 + c + 1) * nb];
+            // Δ = u_B − u_A = G q with G = [−R_A, R_B]
+            for (gi, r) in g[..na].iter_mut().zip(ra) {
+                *gi = -r;
+            }
+            g[na..].copy_from_slice(rb);
+            for j in 0..n {
+                let gj = k * g[j];
+                if gj == 0.0 {
+                    continue;
+                }
+                let col = &mut ws.link_matrix[j * n..(j + 1) * n];
+                for (cij, gi) in col.iter_mut().zip(&g) {
+                    *cij += gi * gj;
+                }
+            }
+        }
+    }
+    ws.built_for = Some(intact.to_vec());
+}
+
+/// Modal accelerations q̈ (returned in `ws.acc`) for the state and the grasp wrench
+/// `w = [F (N); M (N·m)]` applied to the meat at [`MeatModel::grasp_reference`], world frame.
+pub fn modal_accelerations<'w>(
+    model: &MeatModel,
+    state: &MeatState,
+    grasp_wrench: &[f64; 6],
+    ws: &'w mut MeatWorkspace,
+) -> &'w [f64] {
+    update_link_matrix(model, &state.intact, ws);
+    let (na, nb) = (model.n_a, model.n_b);
+    let n = na + nb;
+    let tau = if model.params.link_stiffness != 0.0 {
+        model.params.link_damping / model.params.link_stiffness
+    } else {
+        0.0
+    };
+    // modal stiffness and damping
+    for i in 0..n {
+        ws.acc[i] = -model.stiffness[i] * state.q[i] - model.damping[i] * state.v[i];
+        ws.tmp[i] = state.q[i] + tau * state.v[i];
+    }
+    // links: acc −= K_L (q + τ q̇), column by column (contiguous, vectorizes)
+    for j in 0..n {
+        let xj = ws.tmp[j];
+        if xj == 0.0 {
+            continue;
+        }
+        let col = &ws.link_matrix[j * n..(j + 1) * n];
+        for (a, c) in ws.acc.iter_mut().zip(col) {
+            *a -= c * xj;
+        }
+    }
+    let vb = &state.v[na..];
+    let acc_b = &mut ws.acc[na..];
+    // table friction on B
+    let mu = model.params.friction;
+    if mu > 0.0 {
+        let vr2 = model.params.friction_velocity.powi(2);
+        for (p, nf) in model.friction_normal.iter().enumerate() {
+            let rx = &model.friction_rows[(2 * p) * nb..(2 * p + 1) * nb];
+            let ry = &model.friction_rows[(2 * p + 1) * nb..(2 * p + 2) * nb];
+            let (mut vx, mut vy) = (0.0, 0.0);
+            for i in 0..nb {
+                vx += rx[i] * vb[i];
+                vy += ry[i] * vb[i];
+            }
+            let s = -mu * nf / (vx * vx + vy * vy + vr2).sqrt();
+            let (fx, fy) = (s * vx, s * vy);
+            for i in 0..nb {
+                acc_b[i] += rx[i] * fx + ry[i] * fy;
+            }
+        }
+    }
+    // grasp wrench, projected in by the transpose of the patch motion map
+    for (r, &w) in grasp_wrench.iter().enumerate() {
+        if w != 0.0 {
+            for (a, g) in acc_b.iter_mut().zip(&model.grasp_rows[r * nb..(r + 1) * nb]) {
+                *a += g * w;
+            }
+        }
+    }
+    for (a, im) in ws.acc.iter_mut().zip(&model.inv_mass) {
+        *a *= im;
+    }
+    &ws.acc
+}
+
+/// Mechanical energy (J): modal kinetic + modal strain + link spring energy.
+pub fn energy(model: &MeatModel, state: &MeatState, ws: &mut MeatWorkspace) -> f64 {
+    update_link_matrix(model, &state.intact, ws);
+    let n = model.n_modes();
+    let mut e = 0.0;
+    for i in 0..n {
+        e += 0.5 * (state.v[i] * state.v[i] / model.inv_mass[i] + model.stiffness[i] * state.q[i] * state.q[i]);
+    }
+    for j in 0..n {
+        let col = &ws.link_matrix[j * n..(j + 1) * n];
+        let kq: f64 = col.iter().zip(&state.q).map(|(c, q)| c * q).sum();
+        e += 0.5 * state.q[j] * kq;
+    }
+    e
+}
+
+/// Patch motion: displacement (m) and small rotation (rad) of the grasp patch about
+/// [`MeatModel::grasp_reference`], and their rates, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraspMotion {
+    /// Weighted mean displacement (m).
+    pub displacement: [f64; 3],
+    /// Least-squares small rotation vector (rad).
+    pub rotation: [f64; 3],
+    /// Velocity (m/s).
+    pub velocity: [f64; 3],
+    /// Angular velocity (rad/s).
+    pub angular_velocity: [f64; 3],
+}
+
+/// The grasp patch's RBE3-style motion.
+pub fn grasp_patch_motion(model: &MeatModel, state: &MeatState) -> GraspMotion {
+    let (na, nb) = (model.n_a, model.n_b);
+    let mut u = [0.0; 6];
+    let mut v = [0.0; 6];
+    for r in 0..6 {
+        let row = &model.grasp_rows[r * nb..(r + 1) * nb];
+        u[r] = row.iter().zip(&state.q[na..]).map(|(g, q)| g * q).sum();
+        v[r] = row.iter().zip(&state.v[na..]).map(|(g, q)| g * q).sum();
+    }
+    GraspMotion {
+        displacement: [u[0], u[1], u[2]],
+        rotation: [u[3], u[4], u[5]],
+        velocity: [v[0], v[1], v[2]],
+        angular_velocity: [v[3], v[4], v[5]],
+    }
+}
+
+fn row_dot(rows: &[f64], n: usize, r: usize, x: &[f64]) -> f64 {
+    rows[r * n..(r + 1) * n].iter().zip(x).map(|(a, b)| a * b).sum()
+}
+
+/// Displacements of link `k`'s two ends (A end, B end) (m).
+pub fn link_end_displacements(model: &MeatModel, q: &[f64], k: usize) -> ([f64; 3], [f64; 3]) {
+    let (na, nb) = (model.n_a, model.n_b);
+    let mut ua = [0.0; 3];
+    let mut ub = [0.0; 3];
+    for c in 0..3 {
+        ua[c] = row_dot(&model.link_rows_a, na, 3 * k + c, &q[..na]);
+        ub[c] = row_dot(&model.link_rows_b, nb, 3 * k + c, &q[na..]);
+    }
+    (ua, ub)
+}
+
+/// Current positions of link `k`'s two ends (A end, B end) (m, world).
+pub fn link_end_positions(model: &MeatModel, state: &MeatState, k: usize) -> ([f64; 3], [f64; 3]) {
+    let (ua, ub) = link_end_displacements(model, &state.q, k);
+    let pa = model.link_rest_a[k];
+    let pb = model.link_rest_b[k];
+    ([pa[0] + ua[0], pa[1] + ua[1], pa[2] + ua[2]], [pb[0] + ub[0], pb[1] + ub[1], pb[2] + ub[2]])
+}
+
+/// Force of each link on its B end (N, world; A's end gets the opposite); zero for cut links.
+/// `f = −k Δ − c Δ̇` with Δ the displacement of the B end relative to the A end.
+pub fn link_forces(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
+    let (k, c) = (model.params.link_stiffness, model.params.link_damping);
+    (0..model.n_links())
+        .map(|l| {
+            if !state.intact.get(l).copied().unwrap_or(false) {
+                return [0.0; 3];
+            }
+            let (ua, ub) = link_end_displacements(model, &state.q, l);
+            let (va, vb) = link_end_displacements(model, &state.v, l);
+            [0, 1, 2].map(|i| -k * (ub[i] - ua[i]) - c * (vb[i] - va[i]))
+        })
+        .collect()
+}
+
+/// Midpoint of each link's two ends (m, world): the vision primitive of §II-D.
+pub fn link_midpoints(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
+    (0..model.n_links())
+        .map(|l| {
+            let (a, b) = link_end_positions(model, state, l);
+            [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])]
+        })
+        .collect()
+}
+
+/// Mean layer opening (m): mean over intact links of Δ_y (the links lie along y at rest, so this
+/// is the widening of the layer); over all links when none is intact.
+pub fn mean_opening(model: &MeatModel, state: &MeatState) -> f64 {
+    let mut s = 0.0;
+    let mut n = 0usize;
+    let any = state.intact.iter().any(|&b| b);
+    for l in 0..model.n_links() {
+        if any && !state.intact.get(l).copied().unwrap_or(false) {
+            continue;
+        }
+        let (ua, ub) = link_end_displacements(model, &state.q, l);
+        s += ub[1] - ua[1];
+        n += 1;
+    }
+    if n == 0 {
+        0.0
+    } else {
+        s / n as f64
+    }
+}
+
+/// Displacements (m) of a muscle's kept nodes (surface and patch), for visualisation.
+pub fn node_displacements(model: &MeatModel, state: &MeatState, muscle: crate::mesh::Muscle) -> Vec<[f64; 3]> {
+    let (m, q) = match muscle {
+        crate::mesh::Muscle::A => (&model.data.a, &state.q[..model.n_a]),
+        crate::mesh::Muscle::B => (&model.data.b, &state.q[model.n_a..]),
+    };
+    (0..m.node_ids.len())
+        .map(|node| [0, 1, 2].map(|c| m.row(node, c).iter().zip(q).map(|(a, b)| a * b).sum()))
+        .collect()
+}
+
+/// One velocity-Verlet (kick-drift-kick) step of length `h` (s) with a constant grasp wrench.
+/// Second order and symplectic without damping and friction; velocity-dependent forces use the
+/// half-step velocity (explicit). A helper for tests; the plant may use its own integrator.
+pub fn integrate_verlet(model: &MeatModel, state: &mut MeatState, grasp_wrench: &[f64; 6], h: f64, ws: &mut MeatWorkspace) {
+    let mut tmp = ws.state_tmp.take().unwrap_or_else(|| state.clone());
+    {
+        let a = modal_accelerations(model, state, grasp_wrench, ws);
+        for i in 0..state.q.len() {
+            state.v[i] += 0.5 * h * a[i];
+            state.q[i] += h * state.v[i];
+        }
+    }
+    tmp.q.clone_from(&state.q);
+    tmp.v.clone_from(&state.v);
+    tmp.intact.clone_from(&state.intact);
+    let a = modal_accelerations(model, &tmp, grasp_wrench, ws);
+    for i in 0..state.q.len() {
+        state.v[i] += 0.5 * h * a[i];
+    }
+    ws.state_tmp = Some(tmp);
+}
