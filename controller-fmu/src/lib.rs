@@ -7,3 +7,4 @@ pub mod vision;
 pub mod cutting_robot;
 pub mod pulling_robot;
 pub mod sequencer;
+pub mod controller;

@@ -1,0 +1,412 @@
+//! The whole controller of the cell, plain Rust: parameters, inputs, outputs and one `step` per
+//! communication point. Vision, trajectory, both control laws and the sequencer come from their modules;
+//! this file wires them and gives every bad input a defined, logged behaviour (never a panic, never a
+//! non-finite torque).
+
+use crate::cutting_robot::{cutting_torque, CuttingGains, RobotModel};
+use crate::pulling_robot::{pull_set_point, pulling_torque, PullingGains};
+use crate::sequencer::{Phase, SequenceConfig, Sequencer, SequencerEvent};
+use crate::trajectory::{heading_of, Desired, Quadratic};
+use crate::vision::{Camera, CameraEvent, LinkObservation};
+use lwr::{Matrix3, Robot, Vector3, Vector6, Vector7};
+use serde::{Deserialize, Serialize};
+
+/// Number of aponeurosis links (DESIGN §2: 13 columns × 10 layers) and layers per column.
+pub const LINKS: usize = 130;
+pub const LAYERS: usize = 10;
+
+/// Every gain, duration and depth (SI units; see the FMU's parameter descriptions).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub cutting: CuttingGains,
+    pub pulling: PullingGains,
+    /// Pull set point along +y (N) and its ramp time (s).
+    pub pull_force: f64,
+    pub pull_ramp: f64,
+    pub sequence: SequenceConfig,
+    /// Camera sample period (s).
+    pub vision_period: f64,
+    /// Experiment 2 (eqs. 18–19) when true, Experiment 1 when false.
+    pub local_update: bool,
+    /// Time constant of the Δy low-pass (s).
+    pub dy_filter: f64,
+    /// Mass/inertia scale of the controller's robot model (1 = exact).
+    pub mass_scale: f64,
+    /// Viscous joint friction of the controller's robot model (N·m·s/rad).
+    pub friction: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            cutting: CuttingGains::default(),
+            pulling: PullingGains::default(),
+            pull_force: 100.0,
+            pull_ramp: 1.0,
+            sequence: SequenceConfig::default(),
+            vision_period: 0.04,
+            local_update: false,
+            dy_filter: 0.1,
+            mass_scale: 1.0,
+            friction: 0.1,
+        }
+    }
+}
+
+/// What the controller reads (the plant's outputs of the same names).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub cutter_q: [f64; 7],
+    pub cutter_qd: [f64; 7],
+    pub puller_q: [f64; 7],
+    pub puller_qd: [f64; 7],
+    /// [fx, fy, fz, mx, my, mz] the puller exerts on the meat (world, moment about the tool point).
+    pub puller_wrench: [f64; 6],
+    pub links: Vec<LinkObservation>,
+}
+
+impl Default for Inputs {
+    /// Sensible defaults: both robots at rest in their initial configurations, no wrench, the undeformed
+    /// grid all intact (so the controller alone runs meaningfully).
+    fn default() -> Self {
+        Self {
+            cutter_q: Robot::Cutter.initial_configuration().into(),
+            cutter_qd: [0.0; 7],
+            puller_q: Robot::Puller.initial_configuration().into(),
+            puller_qd: [0.0; 7],
+            puller_wrench: [0.0; 6],
+            links: crate::vision::nominal_links(),
+        }
+    }
+}
+
+/// What the controller writes.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    pub cutter_tau: [f64; 7],
+    pub puller_tau: [f64; 7],
+    /// Desired knife tip (m).
+    pub target: [f64; 3],
+    /// The latest camera guide line (eq. 7 coefficients; zeros before the first good sample).
+    pub guide: [f64; 3],
+    /// The filtered local update Δy (m; 0 in Experiment 1).
+    pub dy: f64,
+    /// 1-based passage (0 before the first, number of passages + 1 when done).
+    pub passage: i32,
+    pub phase: i32,
+}
+
+/// A message for the log: `warning` ones are defined behaviours for bad input.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Message {
+    pub warning: bool,
+    pub text: String,
+}
+
+/// Everything that evolves (what an FMU state snapshot holds).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    pub camera: Camera,
+    pub sequencer: Option<Sequencer>,
+    /// Filtered Δy (m) and its rate (m/s).
+    pub dy: f64,
+    pub dy_rate: f64,
+    /// The puller's set-point pose, taken from its first valid measurement.
+    pub puller_hold: Option<([f64; 3], [[f64; 3]; 3])>,
+    /// Start time of the run (the pull ramp starts here).
+    pub t0: Option<f64>,
+    pub last_cutter_tau: [f64; 7],
+    pub last_puller_tau: [f64; 7],
+    /// Whether each robot's inputs are currently rejected (so a run of bad inputs is logged once).
+    pub cutter_bad: bool,
+    pub puller_bad: bool,
+    pub outputs: Outputs,
+    /// Largest position and orientation tracking errors of the cutter during cuts (m, rad): diagnostics.
+    pub max_cut_error: [f64; 2],
+}
+
+/// The controller: parameters, the controller's robot models (derived from the parameters) and state.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    pub params: Params,
+    cutter: RobotModel,
+    puller: RobotModel,
+    pub state: State,
+}
+
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Joint readings farther than this outside the limits (rad), or faster than this multiple of the
+/// velocity limits, are sensor garbage.
+const Q_SLACK: f64 = 0.5;
+const QD_FACTOR: f64 = 3.0;
+/// A measured force (N) or moment (N·m) beyond these is garbage.
+const MAX_FORCE: f64 = 5000.0;
+const MAX_MOMENT: f64 = 500.0;
+
+impl Controller {
+    pub fn new(params: Params) -> Self {
+        let cutter = RobotModel::new(Robot::Cutter, params.friction, params.mass_scale);
+        let puller = RobotModel::new(Robot::Puller, params.friction, params.mass_scale);
+        let state = State {
+            camera: Camera::new(params.vision_period),
+            sequencer: None,
+            dy: 0.0,
+            dy_rate: 0.0,
+            puller_hold: None,
+            t0: None,
+            last_cutter_tau: [0.0; 7],
+            last_puller_tau: [0.0; 7],
+            cutter_bad: false,
+            puller_bad: false,
+            outputs: Outputs::default(),
+            max_cut_error: [0.0; 2],
+        };
+        Self { params, cutter, puller, state }
+    }
+
+    /// Rebuilds the derived robot models after the parameters changed (before the run starts).
+    pub fn reset(&mut self) {
+        *self = Self::new(self.params.clone());
+    }
+
+    fn joints_plausible(&self, robot: &RobotModel, q: &[f64; 7], qd: &[f64; 7]) -> bool {
+        let l = robot.model.limits();
+        finite(q)
+            && finite(qd)
+            && (0..7).all(|i| {
+                q[i] >= l.q_min[i] - Q_SLACK && q[i] <= l.q_max[i] + Q_SLACK && qd[i].abs() <= QD_FACTOR * l.qd_max[i]
+            })
+    }
+
+    /// The commands at communication point `t` from the inputs at `t` (held over the step that follows).
+    /// Idempotent in `t`: calling it twice at the same time gives the same outputs.
+    pub fn compute(&mut self, t: f64, inp: &Inputs, log: &mut Vec<Message>) -> Outputs {
+        let warn = |log: &mut Vec<Message>, text: String| log.push(Message { warning: true, text });
+        let t0 = *self.state.t0.get_or_insert(t);
+
+        // ---- vision (sample-and-hold) ----
+        match self.state.camera.update(t - t0, &inp.links, LAYERS) {
+            CameraEvent::Failed { error, first: true } => {
+                warn(log, format!("t = {t:.3} s: vision: {error}; holding the last guide line"))
+            }
+            CameraEvent::Recovered => log.push(Message { warning: false, text: format!("t = {t:.3} s: vision recovered") }),
+            _ => {}
+        }
+        let guide = self.state.camera.curve();
+
+        // ---- cutting robot ----
+        let cutter_ok = self.joints_plausible(&self.cutter, &inp.cutter_q, &inp.cutter_qd);
+        if cutter_ok != !self.state.cutter_bad {
+            self.state.cutter_bad = !cutter_ok;
+            if cutter_ok {
+                log.push(Message { warning: false, text: format!("t = {t:.3} s: cutter sensors plausible again") });
+            } else {
+                warn(log, format!("t = {t:.3} s: implausible cutter joint readings; holding the last good torques"));
+            }
+        }
+        let q = Vector7::from(inp.cutter_q);
+        let qd = Vector7::from(inp.cutter_qd);
+        if self.state.sequencer.is_none() && cutter_ok {
+            let pose = *lwr::kinematics::forward(&self.cutter.model, &mut self.cutter.data, &q);
+            let p = pose.translation;
+            self.state.sequencer = Some(Sequencer::new(t, [p[0], p[1], p[2]], heading_of(&pose.rotation)));
+        }
+        let mut target = self.state.outputs.target;
+        if let Some(seq) = self.state.sequencer.as_mut() {
+            let mut events = vec![];
+            // Local update (eqs. 18-19, DESIGN reading): Δy = y_g(x^d) − y^d(x^d), filtered.
+            let dy = if self.params.local_update && seq.is_cutting() { self.state.dy } else { 0.0 };
+            let mut d: Desired = seq.step(t, guide, dy, &self.params.sequence, &mut events);
+            if self.params.local_update && seq.is_cutting() {
+                d.v[1] += self.state.dy_rate;
+            }
+            for e in events {
+                match e {
+                    SequencerEvent::PassageStarted { passage, curve } => log.push(Message {
+                        warning: false,
+                        text: format!("t = {t:.3} s: passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}", curve.a2, curve.a1, curve.a0),
+                    }),
+                    SequencerEvent::NoGuide { passage } => {
+                        warn(log, format!("t = {t:.3} s: no guide line for passage {passage}; retracting and waiting"))
+                    }
+                    SequencerEvent::PhaseChanged(_) => {}
+                }
+            }
+            target = d.p;
+            if cutter_ok {
+                let c = cutting_torque(&mut self.cutter, &q, &qd, &d, &self.params.cutting);
+                let tau = saturate(&c.tau, &self.cutter.model.limits().tau_max);
+                if finite(tau.as_slice()) {
+                    self.state.last_cutter_tau = tau.into();
+                }
+                if seq.is_cutting() {
+                    let e = &mut self.state.max_cut_error;
+                    e[0] = e[0].max(c.error.fixed_rows::<3>(0).norm());
+                    e[1] = e[1].max(c.error.fixed_rows::<3>(3).norm());
+                }
+            }
+        }
+
+        // ---- pulling robot ----
+        let w = inp.puller_wrench;
+        let wrench_ok = finite(&w) && w[..3].iter().all(|f| f.abs() <= MAX_FORCE) && w[3..].iter().all(|m| m.abs() <= MAX_MOMENT);
+        let puller_ok = self.joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_ok;
+        if puller_ok != !self.state.puller_bad {
+            self.state.puller_bad = !puller_ok;
+            if puller_ok {
+                log.push(Message { warning: false, text: format!("t = {t:.3} s: puller sensors plausible again") });
+            } else {
+                warn(log, format!("t = {t:.3} s: implausible puller joint or wrench readings; holding the last good torques"));
+            }
+        }
+        if puller_ok {
+            let q = Vector7::from(inp.puller_q);
+            let qd = Vector7::from(inp.puller_qd);
+            if self.state.puller_hold.is_none() {
+                let pose = *lwr::kinematics::forward(&self.puller.model, &mut self.puller.data, &q);
+                self.state.puller_hold = Some((pose.translation.into(), pose.rotation.into()));
+            }
+            if let Some((p, r)) = self.state.puller_hold {
+                let h_d = Vector6::new(0.0, pull_set_point(self.params.pull_force, self.params.pull_ramp, t - t0), 0.0, 0.0, 0.0, 0.0);
+                let c = pulling_torque(&mut self.puller, &q, &qd, &Vector3::from(p), &Matrix3::from(r), &h_d, &Vector6::from(w), &self.params.pulling);
+                let tau = saturate(&c.tau, &self.puller.model.limits().tau_max);
+                if finite(tau.as_slice()) {
+                    self.state.last_puller_tau = tau.into();
+                }
+            }
+        }
+
+        let seq = self.state.sequencer.as_ref();
+        let (passage, phase) = match seq {
+            Some(s) => (s.passage as i32 + if s.phase == Phase::Hold && s.curve.is_none() { 0 } else { 1 }, s.phase as i32),
+            None => (0, Phase::Hold as i32),
+        };
+        let g = guide.unwrap_or(Quadratic { a0: 0.0, a1: 0.0, a2: 0.0 });
+        self.state.outputs = Outputs {
+            cutter_tau: self.state.last_cutter_tau,
+            puller_tau: self.state.last_puller_tau,
+            target,
+            guide: [g.a0, g.a1, g.a2],
+            dy: self.state.dy,
+            passage,
+            phase,
+        };
+        self.state.outputs.clone()
+    }
+
+    /// Advances the internal filters over the step [t, t + h] (after [`Controller::compute`] at t).
+    pub fn advance(&mut self, h: f64) {
+        let seq = match self.state.sequencer.as_ref() {
+            Some(s) => s,
+            None => return,
+        };
+        let raw = match (self.params.local_update, seq.cut_curve(), self.state.camera.curve()) {
+            (true, Some(fitted), Some(current)) => {
+                let x = self.state.outputs.target[0];
+                current.y(x) - fitted.y(x)
+            }
+            (true, Some(_), None) => self.state.dy, // no camera: hold
+            _ => 0.0,
+        };
+        if !(h > 0.0) {
+            return;
+        }
+        // First-order low-pass, exact for a held input: y += (u − y)(1 − e^{−h/T}).
+        let tf = self.params.dy_filter;
+        let a = if tf > 0.0 { 1.0 - (-h / tf).exp() } else { 1.0 };
+        let next = self.state.dy + (raw - self.state.dy) * a;
+        self.state.dy_rate = if tf > 0.0 { (raw - next) / tf } else { 0.0 };
+        self.state.dy = if next.is_finite() { next } else { 0.0 };
+        if !self.state.dy_rate.is_finite() {
+            self.state.dy_rate = 0.0;
+        }
+    }
+
+    /// One communication step: outputs from the inputs at `t`, then the filters advanced to `t + h`.
+    pub fn step(&mut self, t: f64, h: f64, inp: &Inputs, log: &mut Vec<Message>) -> Outputs {
+        let out = self.compute(t, inp, log);
+        self.advance(h);
+        out
+    }
+}
+
+/// Clamps each torque to ±its limit (N·m); a non-finite entry becomes 0 (and the caller holds).
+fn saturate(tau: &Vector7, max: &Vector7) -> Vector7 {
+    Vector7::from_fn(|i, _| {
+        let t = tau[i];
+        if t.is_finite() {
+            t.clamp(-max[i], max[i])
+        } else {
+            f64::NAN
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_inputs_give_finite_torques_and_start_passage_one() {
+        let mut c = Controller::new(Params::default());
+        let mut log = vec![];
+        let inp = Inputs::default();
+        let out = c.step(0.0, 1e-3, &inp, &mut log);
+        assert!(finite(&out.cutter_tau) && finite(&out.puller_tau));
+        assert_eq!((out.passage, out.phase), (1, Phase::Approach as i32));
+        assert!(log.iter().all(|m| !m.warning), "{log:?}");
+        // At rest at home and on the grasp, with no wrench yet: the torques are the gravity torques.
+        assert!((out.cutter_tau[1] - 16.842).abs() < 0.01, "{:?}", out.cutter_tau);
+    }
+
+    #[test]
+    fn bad_inputs_hold_the_last_command_and_log_once() {
+        let mut c = Controller::new(Params::default());
+        let mut log = vec![];
+        let good = Inputs::default();
+        let first = c.step(0.0, 1e-3, &good, &mut log);
+        let mut bad = good.clone();
+        bad.cutter_q[2] = 1e6;
+        bad.puller_wrench[1] = f64::NAN;
+        bad.links.iter_mut().for_each(|l| l.intact = false);
+        let mut outs = vec![];
+        for i in 1..100 {
+            outs.push(c.step(i as f64 * 1e-3, 1e-3, &bad, &mut log));
+        }
+        for o in &outs {
+            assert_eq!(o.cutter_tau, first.cutter_tau);
+            assert_eq!(o.puller_tau, first.puller_tau);
+        }
+        let warnings = log.iter().filter(|m| m.warning).count();
+        assert_eq!(warnings, 3, "{log:?}"); // cutter, puller, vision: once each
+        let back = c.step(0.1, 1e-3, &good, &mut log);
+        assert!(finite(&back.cutter_tau));
+    }
+
+    #[test]
+    fn without_any_guide_line_the_cutter_waits_at_a_safe_height() {
+        let mut c = Controller::new(Params::default());
+        let mut log = vec![];
+        let mut inp = Inputs::default();
+        inp.links.clear();
+        for i in 0..50 {
+            let o = c.step(i as f64 * 1e-3, 1e-3, &inp, &mut log);
+            assert_eq!(o.phase, Phase::Hold as i32);
+            assert!(finite(&o.cutter_tau) && o.target[2] >= 0.45 - 1e-9);
+        }
+        assert!(log.iter().any(|m| m.warning && m.text.contains("vision")));
+    }
+
+    #[test]
+    fn compute_is_idempotent_in_time() {
+        let mut c = Controller::new(Params { local_update: true, ..Params::default() });
+        let mut log = vec![];
+        let inp = Inputs::default();
+        let a = c.compute(0.0, &inp, &mut log);
+        let b = c.compute(0.0, &inp, &mut log);
+        assert_eq!(a, b);
+    }
+}
