@@ -1,0 +1,343 @@
+//! Reduction, modal file, dynamics, cutting and statics on a coarse mesh (fast in the dev profile),
+//! with the default-mesh statics comparison as an ignored test.
+
+use std::sync::OnceLock;
+
+use meat::cutting::{cut, instantaneous_cuts, swept_cuts, CutParams, CutTest};
+use meat::dynamics::{energy, grasp_patch_motion, integrate_verlet, link_forces, mean_opening, modal_accelerations};
+use meat::error::ModalFileError;
+use meat::mesh::Resolution;
+use meat::modal_file::ModalData;
+use meat::model::MeatModel;
+use meat::pipeline::{ReduceParams, Reduction};
+use meat::reduction::{in_plane_rigid_motions, ModeKind, MuscleModes};
+use meat::state::{MeatState, MeatWorkspace};
+use meat::statics::{full_fe_statics, modal_statics, top_layers_cut};
+
+struct Coarse {
+    red: Reduction,
+    ma: MuscleModes,
+    mb: MuscleModes,
+    data: ModalData,
+}
+
+fn coarse() -> &'static Coarse {
+    static C: OnceLock<Coarse> = OnceLock::new();
+    C.get_or_init(|| {
+        let params = ReduceParams { resolution: Resolution { nx: 6, ny: 3, nz: 5 }, modes_a: 20, modes_b: 20, ..Default::default() };
+        let red = Reduction::new(params).expect("reduce");
+        let (ma, mb) = red.modes(20, 20, true).expect("modes");
+        let data = red.modal_data(&ma, &mb);
+        Coarse { red, ma, mb, data }
+    })
+}
+
+#[test]
+fn b_rigid_modes_are_zero_frequency_and_rigid_in_plane() {
+    let c = coarse();
+    let fe = &c.red.fe_b;
+    assert_eq!(&c.mb.kind[..4], &[ModeKind::Rigid, ModeKind::Rigid, ModeKind::Rigid, ModeKind::Elastic]);
+    let w1 = c.mb.omega[3];
+    for i in 0..3 {
+        assert!(fe.rigid_omega[i].abs() < 1e-6 * w1, "rigid ω {} vs first elastic {w1}", fe.rigid_omega[i]);
+    }
+    // the unprojected dense solver agrees that K has exactly three zero modes
+    let raw = meat::eigen::GeneralizedEigen::solve(&fe.k.to_dense(), &fe.m.to_dense(), &[]).expect("eig");
+    assert!(raw.eigenvalues[2].abs() < 1e-8 * raw.eigenvalues[3], "{:?}", &raw.eigenvalues[..4]);
+    // each rigid mode is a combination of x, y, yaw and has no z motion
+    let nodes = fe.mesh.mesh.nodes.len();
+    let basis: Vec<Vec<[f64; 3]>> = in_plane_rigid_motions(&fe.mesh);
+    for i in 0..3 {
+        let u: Vec<[f64; 3]> = (0..nodes).map(|n| c.mb.node_shape(&fe.dofs, n)[i]).collect();
+        // least squares fit on the 3 rigid fields
+        let mut ata = nalgebra::Matrix3::<f64>::zeros();
+        let mut atb = nalgebra::Vector3::<f64>::zeros();
+        for n in 0..nodes {
+            for comp in 0..3 {
+                for a in 0..3 {
+                    atb[a] += basis[a][n][comp] * u[n][comp];
+                    for b in 0..3 {
+                        ata[(a, b)] += basis[a][n][comp] * basis[b][n][comp];
+                    }
+                }
+            }
+        }
+        let coef = ata.try_inverse().expect("basis independent") * atb;
+        let mut res2 = 0.0;
+        let mut nrm2 = 0.0;
+        for n in 0..nodes {
+            for comp in 0..3 {
+                let fit: f64 = (0..3).map(|a| coef[a] * basis[a][n][comp]).sum();
+                res2 += (u[n][comp] - fit).powi(2);
+                nrm2 += u[n][comp].powi(2);
+            }
+            assert!(u[n][2].abs() < 1e-12);
+        }
+        assert!(res2.sqrt() < 1e-9 * nrm2.sqrt(), "mode {i} not rigid");
+    }
+}
+
+#[test]
+fn modes_are_mass_normalized_and_diagonalize_k() {
+    let c = coarse();
+    for (fe, m) in [(&c.red.fe_a, &c.ma), (&c.red.fe_b, &c.mb)] {
+        let n = m.len();
+        let cols: Vec<Vec<f64>> = (0..n).map(|j| (0..fe.dofs.n_free).map(|i| m.shapes[(i, j)]).collect()).collect();
+        for i in 0..n {
+            let mi = fe.m.mul_vec(&cols[i]);
+            let ki = fe.k.mul_vec(&cols[i]);
+            for j in 0..n {
+                let mij: f64 = mi.iter().zip(&cols[j]).map(|(a, b)| a * b).sum();
+                let kij: f64 = ki.iter().zip(&cols[j]).map(|(a, b)| a * b).sum();
+                let want_m = if i == j { 1.0 } else { 0.0 };
+                let want_k = if i == j { m.omega[i].powi(2) } else { 0.0 };
+                assert!((mij - want_m).abs() < 1e-8, "M[{i},{j}] = {mij}");
+                let scale = m.omega[n - 1].powi(2);
+                assert!((kij - want_k).abs() < 1e-8 * scale, "K[{i},{j}] = {kij} want {want_k}");
+            }
+        }
+    }
+}
+
+#[test]
+fn modal_file_round_trips_and_rejects_bad_input() {
+    let c = coarse();
+    let bytes = c.data.to_bytes();
+    assert_eq!(ModalData::from_bytes(&bytes).expect("parse"), c.data);
+    let mut wrong = bytes.clone();
+    wrong[8] = 99;
+    assert!(matches!(ModalData::from_bytes(&wrong), Err(ModalFileError::UnsupportedVersion { found: 99, supported: 1 })));
+    assert!(matches!(ModalData::from_bytes(b"NOTMEAT!xxxx"), Err(ModalFileError::BadMagic)));
+    for cut_at in [4, 12, 20, bytes.len() / 2, bytes.len() - 1] {
+        assert!(matches!(ModalData::from_bytes(&bytes[..cut_at]), Err(ModalFileError::Truncated(_)) | Err(ModalFileError::BadMagic)));
+    }
+    let dir = std::env::temp_dir().join(format!("meat-test-{}.modes", std::process::id()));
+    c.data.write(&dir).expect("write");
+    let m = MeatModel::load(&dir).expect("load");
+    assert_eq!(m.n_links(), 130);
+    let _ = std::fs::remove_file(&dir);
+    assert!(matches!(MeatModel::load(std::path::Path::new("/nonexistent/meat.modes")), Err(ModalFileError::Io(_))));
+}
+
+#[test]
+fn link_forces_vanish_at_rest_and_match_stiffness() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let mut s = MeatState::new(&model);
+    assert!(link_forces(&model, &s).iter().all(|f| f == &[0.0; 3]));
+    s.q[model.n_a] = 1e-3; // first rigid mode of B
+    let f = link_forces(&model, &s);
+    let (ua, ub) = meat::dynamics::link_end_displacements(&model, &s.q, 5);
+    for i in 0..3 {
+        assert!((f[5][i] + model.params.link_stiffness * (ub[i] - ua[i])).abs() < 1e-12);
+    }
+    // generalized link force from K_L equals Σ Gᵀ f over the links
+    let mut ws = MeatWorkspace::new(&model);
+    let mut m0 = model.clone();
+    m0.params.friction = 0.0;
+    let acc = modal_accelerations(&m0, &s, &[0.0; 6], &mut ws).to_vec();
+    let mut q_link = vec![0.0; model.n_modes()];
+    for (l, fl) in f.iter().enumerate() {
+        for cmp in 0..3 {
+            for i in 0..model.n_a {
+                q_link[i] -= model.link_rows_a[(3 * l + cmp) * model.n_a + i] * fl[cmp];
+            }
+            for i in 0..model.n_b {
+                q_link[model.n_a + i] += model.link_rows_b[(3 * l + cmp) * model.n_b + i] * fl[cmp];
+            }
+        }
+    }
+    for i in 0..model.n_modes() {
+        let want = -model.stiffness[i] * s.q[i] + q_link[i];
+        assert!((acc[i] - want).abs() < 1e-9 * (1.0 + want.abs()), "mode {i}: {} vs {want}", acc[i]);
+    }
+    // mean opening equals the y relative displacement for a pure y translation of B
+    let mut s2 = MeatState::new(&model);
+    let yrow: Vec<f64> = (0..model.n_b).map(|i| model.grasp_rows[model.n_b + i]).collect();
+    let _ = yrow;
+    s2.q[model.n_a + 1] = 1e-3;
+    let g = grasp_patch_motion(&model, &s2);
+    assert!((mean_opening(&model, &s2) - g.displacement[1]).abs() < 1e-9, "rigid shift: opening = patch y");
+}
+
+#[test]
+fn released_predeformation_conserves_energy_to_second_order() {
+    let c = coarse();
+    let mut model = MeatModel::new(c.data.clone()).expect("model");
+    model.params.friction = 0.0;
+    model.params.link_damping = 0.0;
+    model.damping.iter_mut().for_each(|d| *d = 0.0);
+    let mut ws = MeatWorkspace::new(&model);
+    let run = |h: f64, ws: &mut MeatWorkspace| {
+        let mut s = MeatState::new(&model);
+        s.q[0] = 2e-3;
+        s.q[model.n_a + 3] = -1e-3;
+        s.q[model.n_a + 1] = 5e-3;
+        let e0 = energy(&model, &s, ws);
+        let steps = (0.2 / h).round() as usize;
+        let mut max_err = 0.0f64;
+        for _ in 0..steps {
+            integrate_verlet(&model, &mut s, &[0.0; 6], h, ws);
+            max_err = max_err.max((energy(&model, &s, ws) - e0).abs() / e0);
+        }
+        max_err
+    };
+    let e1 = run(1e-4, &mut ws);
+    let e2 = run(5e-5, &mut ws);
+    println!("relative energy error: h = 0.1 ms {e1:.3e}, h = 0.05 ms {e2:.3e}, ratio {:.2}", e1 / e2);
+    assert!(e1 < 1e-2);
+    assert!(e1 / e2 > 3.5 && e1 / e2 < 4.5, "second order: ratio {}", e1 / e2);
+}
+
+#[test]
+fn damping_and_friction_dissipate() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let mut ws = MeatWorkspace::new(&model);
+    let mut s = MeatState::new(&model);
+    s.v[model.n_a] = 0.05; // B sliding along x
+    s.intact.iter_mut().for_each(|b| *b = false);
+    let e0 = energy(&model, &s, &mut ws);
+    for _ in 0..400 {
+        integrate_verlet(&model, &mut s, &[0.0; 6], 2.5e-4, &mut ws);
+    }
+    let e1 = energy(&model, &s, &mut ws);
+    assert!(e1 < 0.5 * e0, "friction should slow B: {e0} -> {e1}");
+}
+
+// ---- cutting: hand-made cases against one link along y at x = 0.5, y 0.218..0.222, z 0.3
+
+const A: [f64; 3] = [0.5, 0.218, 0.3];
+const B: [f64; 3] = [0.5, 0.222, 0.3];
+const D: f64 = 2e-3;
+
+#[test]
+fn cut_crossing() {
+    assert!(swept_cuts([0.45, 0.22, 0.29], [0.55, 0.22, 0.29], A, B, D));
+}
+#[test]
+fn cut_grazing_an_endpoint() {
+    assert!(swept_cuts([0.45, 0.222, 0.29], [0.55, 0.222, 0.29], A, B, D));
+    assert!(swept_cuts([0.45, 0.222 + 0.99 * D, 0.29], [0.55, 0.222 + 0.99 * D, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.222 + 1.01 * D, 0.29], [0.55, 0.222 + 1.01 * D, 0.29], A, B, D));
+}
+#[test]
+fn cut_parallel_to_the_link() {
+    // along the link's own line: passes through it
+    assert!(swept_cuts([0.5, 0.20, 0.29], [0.5, 0.24, 0.29], A, B, D));
+    // parallel, 1.5 mm aside: inside tolerance; 2.5 mm: outside
+    assert!(swept_cuts([0.5015, 0.20, 0.29], [0.5015, 0.24, 0.29], A, B, D));
+    assert!(!swept_cuts([0.5025, 0.20, 0.29], [0.5025, 0.24, 0.29], A, B, D));
+}
+#[test]
+fn cut_not_above_the_link() {
+    assert!(!swept_cuts([0.45, 0.22, 0.301], [0.55, 0.22, 0.301], A, B, D));
+    // exactly at the link's height counts as below (eq. 3 is ≤)
+    assert!(swept_cuts([0.45, 0.22, 0.3], [0.55, 0.22, 0.3], A, B, D));
+    // descending through the link's height before reaching it: cut; after passing it: not
+    assert!(swept_cuts([0.45, 0.22, 0.32], [0.51, 0.22, 0.28], A, B, D));
+}
+#[test]
+fn cut_inside_and_just_outside_tolerance() {
+    // path along x passing 1.9 mm beyond the B end: inside; 2.1 mm: outside
+    assert!(swept_cuts([0.45, 0.2239, 0.29], [0.55, 0.2239, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.2241, 0.29], [0.55, 0.2241, 0.29], A, B, D));
+    // a path ending 1.9 mm before the link: inside; 2.1 mm: outside
+    assert!(swept_cuts([0.45, 0.22, 0.29], [0.4981, 0.22, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.22, 0.29], [0.4979, 0.22, 0.29], A, B, D));
+}
+#[test]
+fn paper_instantaneous_test_option() {
+    assert!(instantaneous_cuts([0.5005, 0.22, 0.29], A, B, D));
+    assert!(!instantaneous_cuts([0.5005, 0.22, 0.31], A, B, D));
+    assert!(!instantaneous_cuts([0.503, 0.22, 0.29], A, B, D));
+    // a fast knife jumps over the link between two samples: the instantaneous test misses it
+    assert!(!instantaneous_cuts([0.45, 0.22, 0.29], A, B, D) && !instantaneous_cuts([0.55, 0.22, 0.29], A, B, D));
+    assert!(swept_cuts([0.45, 0.22, 0.29], [0.55, 0.22, 0.29], A, B, D));
+}
+
+/// The same knife path (the guide curve at the surface, descending) cuts the same links at
+/// every sampling, and with the swept test no link is skipped.
+#[test]
+fn cut_set_is_independent_of_sampling() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let g = meat::geometry::BlockGeometry::default();
+    let path = |s: f64| {
+        let x = 0.36 + 0.28 * s;
+        let z = 0.35 - 0.03 * s; // descends from 0.35 to 0.32 along the cut
+        [x, g.surface.y(x, z), z]
+    };
+    let run = |ds: f64, test: CutTest| {
+        let mut st = MeatState::new(&model);
+        let n = (0.28 / ds).ceil() as usize;
+        let mut prev = path(0.0);
+        for i in 1..=n {
+            let now = path(i as f64 / n as f64);
+            cut(&model, &mut st, prev, now, &CutParams { tolerance: D, test });
+            prev = now;
+        }
+        st.intact
+    };
+    let fine = run(1e-5, CutTest::Swept);
+    let coarse5 = run(5e-3, CutTest::Swept);
+    let n_cut = fine.iter().filter(|b| !**b).count();
+    assert!(n_cut >= 13 * 2, "cut {n_cut}");
+    assert_eq!(fine, coarse5);
+    let n_inst = run(5e-3, CutTest::Instantaneous).iter().filter(|b| !**b).count();
+    println!("swept cuts {n_cut} links at any sampling; instantaneous at 5 mm sampling cuts {n_inst}");
+    // determinism: same bits twice
+    assert_eq!(run(5e-3, CutTest::Swept), coarse5);
+}
+
+fn statics_table(red: &Reduction, ma: &MuscleModes, mb: &MuscleModes, label: &str) -> Vec<(f64, f64)> {
+    let k = red.params.stored.link_stiffness;
+    let f = [0.0, 100.0, 0.0];
+    println!("{label}");
+    println!("| intact | mean opening FE / modal (mm) | F/(nk) | max |Δ| FE / modal (mm) | grasp y FE / modal (mm) | peak strain FE / modal | p90 strain |");
+    let mut out = Vec::new();
+    for cut_layers in [0, 2, 4, 6, 8] {
+        let intact = top_layers_cut(red.links.len(), red.params.links.n_layers, cut_layers);
+        let n = intact.iter().filter(|b| **b).count();
+        let fe = full_fe_statics(red, &intact, f, k).expect("fe");
+        let md = modal_statics(red, ma, mb, &intact, f, k).expect("modal");
+        let exact = 100.0 / (n as f64 * k);
+        println!(
+            "| {n} | {:.3} / {:.3} | {:.3} | {:.3} / {:.3} | {:.2} / {:.2} | {:.3} / {:.3} | {:.3} |",
+            1e3 * fe.mean_opening,
+            1e3 * md.mean_opening,
+            1e3 * exact,
+            1e3 * fe.max_elongation,
+            1e3 * md.max_elongation,
+            1e3 * fe.grasp_displacement[1],
+            1e3 * md.grasp_displacement[1],
+            fe.peak_strain,
+            md.peak_strain,
+            fe.strain_p90
+        );
+        assert!((fe.mean_opening - exact).abs() < 1e-9 * exact, "FE mean opening must be F/(nk)");
+        assert!((md.mean_opening - exact).abs() < 1e-6 * exact, "modal mean opening must be F/(nk)");
+        out.push((fe.grasp_displacement[1], md.grasp_displacement[1]));
+    }
+    out
+}
+
+#[test]
+fn statics_under_pull_coarse_mesh() {
+    let c = coarse();
+    let g = statics_table(&c.red, &c.ma, &c.mb, "coarse mesh 6x3x5, 20+20(+3) modes");
+    assert!(100.0 / (130.0 * 400.0) < 3e-3);
+    assert!(g[4].0 - g[0].0 >= 0.015, "grasp moves {} mm more with 26 links", 1e3 * (g[4].0 - g[0].0));
+}
+
+/// Default mesh (12 × 6 × 10), DESIGN's mode counts and the effect of the mode count.
+#[test]
+#[ignore = "default mesh: about a minute in release"]
+fn statics_under_pull_default_mesh() {
+    let red = Reduction::new(ReduceParams::default()).expect("reduce");
+    for (na, nb, corr) in [(30, 30, false), (60, 60, false), (60, 60, true), (120, 120, true)] {
+        let (ma, mb) = red.modes(na, nb, corr).expect("modes");
+        let g = statics_table(&red, &ma, &mb, &format!("default mesh, {na}+{nb} modes, corrections {corr}"));
+        assert!(g[4].0 - g[0].0 >= 0.015);
+    }
+}
