@@ -164,7 +164,7 @@ fn an_fmu_error_mid_run_keeps_the_rows_and_names_fmu_function_and_time() {
         ]);
         let all = text(&o);
         assert_eq!(o.status.code(), Some(1), "{all}");
-        assert!(all.contains(&format!("FMU arm (instance `plant`): fmi2DoStep")), "{all}");
+        assert!(all.contains("FMU arm (instance `plant`): fmi2DoStep"), "{all}");
         assert!(all.contains(status) && all.contains("t = 0.5 s"), "{all}");
         assert!(all.contains("plant: [") && all.contains("injected fault"), "the FMU's own message, with its name: {all}");
         let (h, rows) = read_csv(&out.path().join("results.csv"));
