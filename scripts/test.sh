@@ -13,6 +13,8 @@ echo "== build and pack the FMUs"
 cargo run --quiet -p xtask -- pack
 
 echo "== cargo test"
+# The importer tests skip when a test FMU is missing (for a bare `cargo test`); here it was just packed, so a missing one is a failure.
+export FMI2_REQUIRE_TEST_FMUS=1
 cargo test --workspace --quiet
 
 echo "== pytest"

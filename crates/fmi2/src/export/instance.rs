@@ -9,8 +9,8 @@
 
 use super::logger::{Log, Logger};
 use super::snapshot::{SavedPhase, Snapshot};
-use super::{Context, Described, FmuModel, ModelError};
-use crate::model_description::{BaseType, SetPhase, VariableKind};
+use super::{Context, Described, FmuModel, ModelError, Slot};
+use crate::model_description::{BaseType, ScalarVariable, SetPhase, VariableKind};
 use crate::sys::fmi2Status::{self, *};
 use std::collections::HashMap;
 use std::ffi::CString;
@@ -201,17 +201,25 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Looks up `vr` and checks its base type, naming the function and the reference if it does not fit.
-    fn lookup(&self, function: &str, vr: u32, ty: BaseType) -> Result<&'static crate::model_description::ScalarVariable, fmi2Status> {
-        let desc: &'static Described = self.desc;
-        match desc.variable(vr) {
-            None => Err(self.error(&format!("{function}: unknown value reference {vr}"))),
-            Some(v) if v.kind.base_type() != ty => Err(self.error(&format!(
+    /// Checks that `vr` is a variable of base type `ty` (one table access on the fast path).
+    #[inline(always)]
+    fn lookup(&self, function: &str, vr: u32, ty: BaseType) -> Result<Slot, fmi2Status> {
+        match self.desc.slot(vr) {
+            Some(s) if s.base == ty => Ok(s),
+            _ => Err(self.lookup_error(function, vr, ty)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn lookup_error(&self, function: &str, vr: u32, ty: BaseType) -> fmi2Status {
+        match self.desc.variable(vr) {
+            None => self.error(&format!("{function}: unknown value reference {vr}")),
+            Some(v) => self.error(&format!(
                 "{function}: value reference {vr} is `{}`, a {:?} variable, not {ty:?}",
                 v.name,
                 v.kind.base_type()
-            ))),
-            Some(v) => Ok(v),
+            )),
         }
     }
 
@@ -223,16 +231,30 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Checks that `vr` of type `ty` may be set now; returns the variable.
-    fn settable(&self, function: &str, vr: u32, ty: BaseType) -> Result<&'static crate::model_description::ScalarVariable, fmi2Status> {
-        let v = self.lookup(function, vr, ty)?;
-        if !v.settable_in(self.set_phase()) {
-            return Err(self.error(&format!(
-                "{function}: `{}` (causality {:?}, variability {:?}) cannot be set in state {:?}",
-                v.name, v.causality, v.variability, self.phase
-            )));
+    /// Checks that `vr` of type `ty` may be set now.
+    #[inline(always)]
+    fn settable(&self, function: &str, vr: u32, ty: BaseType) -> Result<Slot, fmi2Status> {
+        let s = self.lookup(function, vr, ty)?;
+        if s.settable_in(self.set_phase()) {
+            return Ok(s);
         }
-        Ok(v)
+        Err(self.not_settable_error(function, s))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_settable_error(&self, function: &str, s: Slot) -> fmi2Status {
+        let v = self.var(s);
+        self.error(&format!(
+            "{function}: `{}` (causality {:?}, variability {:?}) cannot be set in state {:?}",
+            v.name, v.causality, v.variability, self.phase
+        ))
+    }
+
+    /// The variable behind a slot (for messages and bounds, off the fast path).
+    fn var(&self, s: Slot) -> &'static ScalarVariable {
+        let desc: &'static Described = self.desc;
+        &desc.md.variables[s.index as usize]
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
@@ -250,18 +272,23 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
         for (vr, &x) in vrs.iter().zip(values) {
-            let v = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
-                Ok(v) => v,
-                Err(s) => return s,
+            let s = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
+                Ok(s) => s,
+                Err(st) => return st,
             };
-            if let VariableKind::Real { min, max, .. } = &v.kind {
-                // NaN is never a meaningful value to set: refused here, once for every model.
-                if x.is_nan() || min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                    return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+            // NaN is never a meaningful value to set: refused here, once for every model.
+            if x.is_nan() {
+                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.var(s).name));
+            }
+            if s.bounded {
+                if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
+                    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                        return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
+                    }
                 }
             }
             if let Err(e) = self.model.set_real(*vr, x) {
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", v.name));
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.var(s).name));
             }
         }
         fmi2OK
@@ -283,7 +310,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
         for (vr, &x) in vrs.iter().zip(values) {
             let v = match self.settable("fmi2SetInteger", *vr, BaseType::Integer) {
-                Ok(v) => v,
+                Ok(s) => self.var(s),
                 Err(s) => return s,
             };
             if let VariableKind::Integer { min, max, .. } = &v.kind {
@@ -314,7 +341,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
         for (vr, &x) in vrs.iter().zip(values) {
             let v = match self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
-                Ok(v) => v,
+                Ok(s) => self.var(s),
                 Err(s) => return s,
             };
             if let Err(e) = self.model.set_boolean(*vr, x) {
@@ -340,7 +367,7 @@ impl<M: FmuModel> Instance<M> {
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> fmi2Status {
         for (vr, x) in vrs.iter().zip(values) {
             let v = match self.settable("fmi2SetString", *vr, BaseType::String) {
-                Ok(v) => v,
+                Ok(s) => self.var(s),
                 Err(s) => return s,
             };
             if let Err(e) = self.model.set_string(*vr, x) {

@@ -15,7 +15,9 @@ pub mod resource;
 pub mod snapshot;
 pub mod variables;
 
-use crate::model_description::{CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable};
+use crate::model_description::{
+    BaseType, CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SetPhase, VariableKind,
+};
 use crate::sys::fmi2Status;
 use std::collections::HashMap;
 use std::ffi::CString;
@@ -147,8 +149,41 @@ pub struct Described {
     pub md: ModelDescription,
     pub xml: CString,
     pub needs_resources: bool,
-    /// Value reference → index into `md.variables`.
-    by_vr: HashMap<u32, usize>,
+    /// Value reference → [`Slot`]: a dense table when the references are dense (as [`VariableTable`]
+    /// assigns them), so the per-value check of every get/set is one array access.
+    by_vr: VrIndex,
+}
+
+/// What the entry points check per value, packed small: the variable's index, base type, the phases in
+/// which it may be set (bit per [`SetPhase`]) and whether it has `min`/`max`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Slot {
+    pub index: u32,
+    pub base: BaseType,
+    settable: u8,
+    pub bounded: bool,
+}
+
+impl Slot {
+    #[inline]
+    pub fn settable_in(self, phase: SetPhase) -> bool {
+        self.settable & phase_bit(phase) != 0
+    }
+}
+
+#[derive(Debug)]
+enum VrIndex {
+    Dense(Vec<Option<Slot>>),
+    Sparse(HashMap<u32, Slot>),
+}
+
+#[inline]
+fn phase_bit(phase: SetPhase) -> u8 {
+    match phase {
+        SetPhase::Instantiated => 1,
+        SetPhase::InitializationMode => 2,
+        SetPhase::StepComplete => 4,
+    }
 }
 
 /// The namespace of the name-based (v5) UUIDs we use as GUIDs.
@@ -188,13 +223,42 @@ impl Described {
         md.guid = format!("{{{}}}", uuid::Uuid::new_v5(&GUID_NAMESPACE, content.as_bytes()));
         let xml = CString::new(crate::model_description::write::to_xml(&md))
             .map_err(|_| "model description contains a NUL character".to_owned())?;
-        let by_vr = md.variables.iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
+        let phases = [SetPhase::Instantiated, SetPhase::InitializationMode, SetPhase::StepComplete];
+        let slot = |i: usize, v: &ScalarVariable| Slot {
+            index: i as u32,
+            base: v.kind.base_type(),
+            settable: phases.iter().filter(|p| v.settable_in(**p)).map(|p| phase_bit(*p)).sum(),
+            bounded: match &v.kind {
+                VariableKind::Real { min, max, .. } => min.is_some() || max.is_some(),
+                VariableKind::Integer { min, max, .. } => min.is_some() || max.is_some(),
+                _ => false,
+            },
+        };
+        let max_vr = md.variables.iter().map(|v| v.value_reference as usize).max().unwrap_or(0);
+        let by_vr = if max_vr < 4 * md.variables.len() + 1024 {
+            let mut dense = vec![None; max_vr + 1];
+            for (i, v) in md.variables.iter().enumerate() {
+                dense[v.value_reference as usize] = Some(slot(i, v));
+            }
+            VrIndex::Dense(dense)
+        } else {
+            VrIndex::Sparse(md.variables.iter().enumerate().map(|(i, v)| (v.value_reference, slot(i, v))).collect())
+        };
         Ok(Self { md, xml, needs_resources: info.needs_resources, by_vr })
     }
 
     /// The variable with this value reference.
     pub fn variable(&self, vr: u32) -> Option<&ScalarVariable> {
-        self.by_vr.get(&vr).and_then(|&i| self.md.variables.get(i))
+        self.slot(vr).and_then(|s| self.md.variables.get(s.index as usize))
+    }
+
+    /// The per-value facts of `vr`, if it is a variable of this model.
+    #[inline]
+    pub fn slot(&self, vr: u32) -> Option<Slot> {
+        match &self.by_vr {
+            VrIndex::Dense(d) => d.get(vr as usize).copied().flatten(),
+            VrIndex::Sparse(m) => m.get(&vr).copied(),
+        }
     }
 
     pub fn guid(&self) -> &str {
