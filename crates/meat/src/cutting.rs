@@ -156,10 +156,9 @@ pub fn instantaneous_cuts(k: [f64; 3], a: [f64; 3], b: [f64; 3], d: f64) -> bool
 /// (m, world); returns how many were cut now. Deterministic: links are visited in order.
 pub fn cut(model: &MeatModel, state: &mut MeatState, knife_prev: [f64; 3], knife_now: [f64; 3], params: &CutParams) -> usize {
     let d = params.tolerance;
-    let (na, nb) = (model.n_a, model.n_b);
+    let na = model.n_a;
     let qa = state.q[..na].iter().map(|x| x * x).sum::<f64>().sqrt();
     let qb = state.q[na..].iter().map(|x| x * x).sum::<f64>().sqrt();
-    let _ = nb;
     let (k0, k1) = match params.test {
         CutTest::Swept => (knife_prev, knife_now),
         CutTest::Instantaneous => (knife_now, knife_now),

@@ -204,7 +204,7 @@ impl<'a> R<'a> {
         let n = self.u64(what)?;
         let n = usize::try_from(n).map_err(|_| ModalFileError::Truncated(what))?;
         // refuse lengths the remaining bytes cannot hold (also guards the allocation)
-        if n.checked_mul(elem).map_or(true, |b| b > self.b.len() - self.at) {
+        if n.checked_mul(elem).is_none_or(|b| b > self.b.len() - self.at) {
             return Err(ModalFileError::Truncated(what));
         }
         Ok(n)

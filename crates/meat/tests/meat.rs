@@ -317,6 +317,9 @@ fn statics_table(red: &Reduction, ma: &MuscleModes, mb: &MuscleModes, label: &st
         );
         assert!((fe.mean_opening - exact).abs() < 1e-9 * exact, "FE mean opening must be F/(nk)");
         assert!((md.mean_opening - exact).abs() < 1e-6 * exact, "modal mean opening must be F/(nk)");
+        if n == 130 {
+            assert!(fe.mean_opening < 3e-3 && md.mean_opening < 3e-3, "mean opening with all links intact");
+        }
         out.push((fe.grasp_displacement[1], md.grasp_displacement[1]));
     }
     out
@@ -326,7 +329,6 @@ fn statics_table(red: &Reduction, ma: &MuscleModes, mb: &MuscleModes, label: &st
 fn statics_under_pull_coarse_mesh() {
     let c = coarse();
     let g = statics_table(&c.red, &c.ma, &c.mb, "coarse mesh 6x3x5, 20+20(+3) modes");
-    assert!(100.0 / (130.0 * 400.0) < 3e-3);
     assert!(g[4].0 - g[0].0 >= 0.015, "grasp moves {} mm more with 26 links", 1e3 * (g[4].0 - g[0].0));
 }
 
