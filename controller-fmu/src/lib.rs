@@ -8,3 +8,6 @@ pub mod cutting_robot;
 pub mod pulling_robot;
 pub mod sequencer;
 pub mod controller;
+pub mod fmu;
+
+fmi2::export_fmu!(fmu::ControllerFmu);

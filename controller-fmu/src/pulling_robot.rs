@@ -9,20 +9,27 @@ use crate::cutting_robot::{joint_acceleration, pose_error, RobotModel};
 use lwr::{Matrix3, Vector3, Vector6, Vector7};
 use serde::{Deserialize, Serialize};
 
-/// Impedance parameters; per Cartesian axis [x, y, z, rx, ry, rz] (world), except the y-spring.
+/// Impedance parameters: along y (the pull direction) and, shared, on the other five Cartesian axes
+/// (x, z and the three rotations, world axes).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PullingGains {
-    /// Λ, the inverse desired inertia (kg⁻¹; rad axes: (kg·m²)⁻¹ read loosely, as the paper's λ).
-    pub lambda: [f64; 6],
-    /// K_p (N/m, N·m/rad); the y entry is replaced by the dead-zone spring.
-    pub kp: [f64; 6],
-    /// K_d (N·s/m, N·m·s/rad).
-    pub kd: [f64; 6],
-    /// K_f (dimensionless).
-    pub kf: [f64; 6],
-    /// Half-width of the dead zone of the y-spring (m).
+    /// Λ along y, the inverse desired inertia (kg⁻¹).
+    pub lambda_y: f64,
+    /// K_d along y (N·s/m).
+    pub kd_y: f64,
+    /// K_f along y (dimensionless).
+    pub kf_y: f64,
+    /// Λ on the other axes (kg⁻¹, or (kg·m²)⁻¹ for rotations, read loosely as the paper's λ).
+    pub lambda: f64,
+    /// K_p on the other axes (N/m, N·m/rad).
+    pub kp: f64,
+    /// K_d on the other axes (N·s/m, N·m·s/rad).
+    pub kd: f64,
+    /// K_f on the other axes (0: pure position hold; the design sets a force only along y).
+    pub kf: f64,
+    /// Half-width of the dead zone of the y position spring (m).
     pub dead_zone: f64,
-    /// Stiffness of the y-spring outside the dead zone (N/m).
+    /// Stiffness of the y position spring outside the dead zone (N/m).
     pub dead_zone_stiffness: f64,
     /// Null-space damping k_n (s⁻¹).
     pub kn: f64,
@@ -30,13 +37,15 @@ pub struct PullingGains {
 
 impl Default for PullingGains {
     fn default() -> Self {
-        // DESIGN §3: along y Λ = 0.5, K_d = 180, K_f = 1; other directions Λ = 1, K_p = 2500, K_d = 100,
-        // K_f = 0 (pure position hold: the design sets a force only along y).
+        // DESIGN §3: along y Λ = 0.5, K_d = 180, K_f = 1; other directions Λ = 1, K_p = 2500, K_d = 100.
         Self {
-            lambda: [1.0, 0.5, 1.0, 1.0, 1.0, 1.0],
-            kp: [2500.0, 0.0, 2500.0, 2500.0, 2500.0, 2500.0],
-            kd: [100.0, 180.0, 100.0, 100.0, 100.0, 100.0],
-            kf: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            lambda_y: 0.5,
+            kd_y: 180.0,
+            kf_y: 1.0,
+            lambda: 1.0,
+            kp: 2500.0,
+            kd: 100.0,
+            kf: 0.0,
             dead_zone: 0.04,
             dead_zone_stiffness: 5000.0,
             kn: 10.0,
@@ -85,8 +94,12 @@ pub fn pulling_torque(
     let dxd = -data.tool_velocity;
     let mut wx = -data.jdot_qd;
     for i in 0..6 {
-        let spring = if i == 1 { dead_zone_force(error[1], g.dead_zone, g.dead_zone_stiffness) } else { g.kp[i] * error[i] };
-        wx[i] += g.lambda[i] * (g.kd[i] * dxd[i] + spring + g.kf[i] * (h_d[i] - h[i]));
+        let (lambda, kd, kf, spring) = if i == 1 {
+            (g.lambda_y, g.kd_y, g.kf_y, dead_zone_force(error[1], g.dead_zone, g.dead_zone_stiffness))
+        } else {
+            (g.lambda, g.kd, g.kf, g.kp * error[i])
+        };
+        wx[i] += lambda * (kd * dxd[i] + spring + kf * (h_d[i] - h[i]));
     }
     let w = joint_acceleration(&data.jacobian, &wx, qd, g.kn);
     let tau = data.mass_matrix * w + data.nonlinear_effects + data.jacobian.transpose() * h;

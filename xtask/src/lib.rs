@@ -24,6 +24,7 @@ pub const FMUS: &[FmuCrate] = &[
     FmuCrate { package: "wide-fmu", id: "wide", lib: "wide", resources: None },
     FmuCrate { package: "arm-fmu", id: "arm", lib: "arm", resources: None },
     FmuCrate { package: "pd-fmu", id: "pd", lib: "pd", resources: None },
+    FmuCrate { package: "controller-fmu", id: "controller", lib: "controller", resources: None },
 ];
 
 /// The workspace root (this crate's parent folder).
