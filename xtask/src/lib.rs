@@ -39,10 +39,22 @@ pub fn find(id: &str) -> Result<&'static FmuCrate, String> {
     })
 }
 
-/// Builds the FMU crates' libraries in release mode (one cargo invocation for all).
+/// The environment variable that selects the cargo profile the FMUs are built with: `release` (the
+/// default, what users run) or `dev` (what the test suite uses: `cargo test` builds the same libraries in
+/// that profile anyway, so CI compiles the workspace once instead of twice).
+pub const PROFILE_VAR: &str = "FMU_PROFILE";
+
+fn dev_profile() -> bool {
+    std::env::var(PROFILE_VAR).is_ok_and(|p| p == "dev")
+}
+
+/// Builds the FMU crates' libraries (one cargo invocation for all), in release unless `FMU_PROFILE=dev`.
 pub fn build(fmus: &[&FmuCrate]) -> Result<(), String> {
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
-    cmd.current_dir(workspace_root()).args(["build", "--release", "--lib"]);
+    cmd.current_dir(workspace_root()).args(["build", "--lib"]);
+    if !dev_profile() {
+        cmd.arg("--release");
+    }
     for f in fmus {
         cmd.args(["-p", f.package]);
     }
@@ -57,9 +69,9 @@ fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
 }
 
-/// The release library of an FMU crate.
+/// The built library of an FMU crate.
 pub fn library(f: &FmuCrate) -> PathBuf {
-    target_dir().join("release").join(format!("lib{}.so", f.lib))
+    target_dir().join(if dev_profile() { "debug" } else { "release" }).join(format!("lib{}.so", f.lib))
 }
 
 /// Where the packed FMU goes.
