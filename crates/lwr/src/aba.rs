@@ -17,6 +17,23 @@ fn skew(p: &Vector3) -> Matrix3 {
     p.cross_matrix()
 }
 
+/// `[p×] M`, column by column (18 multiplications instead of 27).
+#[inline]
+fn skew_mul(p: &Vector3, m: &Matrix3) -> Matrix3 {
+    Matrix3::from_columns(&[
+        p.cross(&m.column(0).into_owned()),
+        p.cross(&m.column(1).into_owned()),
+        p.cross(&m.column(2).into_owned()),
+    ])
+}
+
+/// `M [p×]`: row k is `(m_k × p)ᵀ` for the rows m_k of M.
+#[inline]
+fn mul_skew(m: &Matrix3, p: &Vector3) -> Matrix3 {
+    let r = |k: usize| m.row(k).transpose().cross(p).transpose();
+    Matrix3::from_rows(&[r(0), r(1), r(2)])
+}
+
 /// q̈ (rad/s²) at (q, q̇) under joint torques τ (N·m) and an optional wrench F = [f (N); m (N·m)] that
 /// the environment exerts on the tool (world axes, moment about the tool point), so that
 /// `A(q) q̈ + H(q, q̇) = τ + Jᵀ F`. Stores q̈ in `data.qdd`.
@@ -113,9 +130,9 @@ pub(crate) fn compute_from_rotations(
         let rf = rot.apply(&pf);
         let mut rn = rot.apply(&pn);
         if g.has_offset {
-            let px = skew(&g.p);
-            let h_new = rh + px * rm;
-            ri += px * rh.transpose() - h_new * px;
+            // Shift from o_j to o_{j-1}: H ← H + [p×]M, I ← I + [p×]Hᵀ − H_new [p×].
+            let h_new = rh + skew_mul(&g.p, &rm);
+            ri += skew_mul(&g.p, &rh.transpose()) - mul_skew(&h_new, &g.p);
             rh = h_new;
             rn += g.p.cross(&rf);
         }
@@ -140,5 +157,18 @@ pub(crate) fn compute_from_rotations(
         let qdd = (data.u[k] - data.u_w[k].dot(&wd) - data.u_v[k].dot(&a)) * data.d_inv[k];
         data.qdd[k] = qdd;
         wd.z += qdd;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn skew_products_match_the_cross_matrix() {
+        let p = Vector3::new(0.3, -0.7, 1.1);
+        let m = Matrix3::new(1.0, 2.0, -3.0, 0.5, -0.4, 0.9, 2.2, -1.1, 0.6);
+        assert!((skew_mul(&p, &m) - skew(&p) * m).amax() < 1e-15);
+        assert!((mul_skew(&m, &p) - m * skew(&p)).amax() < 1e-15);
     }
 }

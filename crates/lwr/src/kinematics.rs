@@ -49,3 +49,10 @@ pub fn tool_velocity(model: &Model, data: &mut Data, q: &Vector7, qd: &Vector7) 
     data.tool_velocity = data.jacobian * qd;
     data.tool_velocity
 }
+
+/// Tool pose and twist at (q, q̇) in one call: the placement of [`forward`] and the `[v; ω]` of
+/// [`tool_velocity`] (world frame/axes; m, m/s, rad/s).
+pub fn tool_state(model: &Model, data: &mut Data, q: &Vector7, qd: &Vector7) -> (Placement, Vector6) {
+    let twist = tool_velocity(model, data, q, qd);
+    (data.tool, twist)
+}

@@ -142,6 +142,15 @@ fn check_inertial(joint: usize, i: &Inertial) -> Result<(), ModelError> {
     Ok(())
 }
 
+fn check_base(base: &Placement) -> Result<(), ModelError> {
+    let finite = base.rotation.iter().chain(base.translation.iter()).all(|x| x.is_finite());
+    let orth = (base.rotation.transpose() * base.rotation - Matrix3::identity()).abs().max() < 1e-9;
+    if !(finite && orth && base.rotation.determinant() > 0.0) {
+        return Err(ModelError::Argument("base must be finite, its rotation a proper rotation"));
+    }
+    Ok(())
+}
+
 impl Model {
     /// Builds and validates a model. `base` is frame 0 in the world, `tool_offset` the tool point in
     /// frame 7 (m), `gravity` the gravity acceleration in the world frame (m/s²). Rotor inertia and
@@ -171,9 +180,9 @@ impl Model {
                 return Err(ModelError::Limits { joint: k + 1, what: "qd_max and tau_max must be > 0" });
             }
         }
-        let finite_base = base.rotation.iter().chain(base.translation.iter()).all(|x| x.is_finite());
-        if !finite_base || !tool_offset.iter().chain(gravity.iter()).all(|x| x.is_finite()) {
-            return Err(ModelError::Argument("base, tool offset and gravity must be finite"));
+        check_base(&base)?;
+        if !tool_offset.iter().chain(gravity.iter()).all(|x| x.is_finite()) {
+            return Err(ModelError::Argument("tool offset and gravity must be finite"));
         }
         let mut m = Model {
             joints,
@@ -307,11 +316,7 @@ impl Model {
 
     /// Moves frame 0 (world frame). The rotation must be orthonormal.
     pub fn set_base(&mut self, base: Placement) -> Result<(), ModelError> {
-        let orth = (base.rotation.transpose() * base.rotation - Matrix3::identity()).abs().max() < 1e-9;
-        let finite = base.rotation.iter().chain(base.translation.iter()).all(|x| x.is_finite());
-        if !(orth && finite && base.rotation.determinant() > 0.0) {
-            return Err(ModelError::Argument("base rotation must be a finite proper rotation"));
-        }
+        check_base(&base)?;
         self.base = base;
         self.refresh();
         Ok(())

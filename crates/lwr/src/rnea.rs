@@ -70,8 +70,20 @@ pub fn nonlinear_effects(model: &Model, data: &mut Data, q: &Vector7, qd: &Vecto
 /// `data.gravity_torque`.
 pub fn gravity(model: &Model, data: &mut Data, q: &Vector7) -> Vector7 {
     crate::kinematics::update_joint_rotations(model, data, q);
-    data.gravity_torque = compute_from_rotations(model, data, &Vector7::zeros(), None, true, None);
+    data.gravity_torque = gravity_from_rotations(model, data);
     data.gravity_torque
+}
+
+/// RNEA with q̇ = q̈ = 0: the base acceleration −g is only rotated into each frame, the link wrench
+/// about o_j is (m a_j, ms_j × a_j), and the backward pass is the general one.
+pub(crate) fn gravity_from_rotations(model: &Model, data: &mut Data) -> Vector7 {
+    let mut a = -model.gravity_base;
+    for k in 0..NJ {
+        a = data.rot[k].apply_t(&a);
+        data.f[k] = a * model.inertials()[k].mass;
+        data.n[k] = model.first_moment[k].cross(&a);
+    }
+    backward(model, data)
 }
 
 /// C(q, q̇) q̇ (N·m): the Coriolis and centrifugal torques alone (no gravity, no friction).
@@ -120,6 +132,17 @@ pub(crate) fn compute_from_rotations(
         data.f[NJ - 1] -= fe;
         data.n[NJ - 1] -= ne;
     }
+    let mut tau = backward(model, data);
+    tau += model.viscous_friction().component_mul(qd);
+    if let Some(qdd) = qdd {
+        tau += model.rotor_inertia().component_mul(qdd);
+    }
+    tau
+}
+
+/// Backward pass: sums the link wrenches `data.f`, `data.n` from the tip, returns τ_j = n_j · z_j.
+#[inline]
+fn backward(model: &Model, data: &Data) -> Vector7 {
     let mut tau = Vector7::zeros();
     let mut f = Vector3::zeros();
     let mut n = Vector3::zeros();
@@ -136,10 +159,6 @@ pub(crate) fn compute_from_rotations(
         f += data.f[k];
         n += data.n[k];
         tau[k] = n.z;
-    }
-    tau += model.viscous_friction().component_mul(qd);
-    if let Some(qdd) = qdd {
-        tau += model.rotor_inertia().component_mul(qdd);
     }
     tau
 }
