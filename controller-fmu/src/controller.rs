@@ -199,7 +199,7 @@ impl Controller {
 
         // ---- cutting robot ----
         let cutter_ok = self.joints_plausible(&self.cutter, &inp.cutter_q, &inp.cutter_qd);
-        if cutter_ok != !self.state.cutter_bad {
+        if cutter_ok == self.state.cutter_bad {
             self.state.cutter_bad = !cutter_ok;
             if cutter_ok {
                 log.push(Message { warning: false, text: format!("t = {t:.3} s: cutter sensors plausible again") });
@@ -254,7 +254,7 @@ impl Controller {
         let w = inp.puller_wrench;
         let wrench_ok = finite(&w) && w[..3].iter().all(|f| f.abs() <= MAX_FORCE) && w[3..].iter().all(|m| m.abs() <= MAX_MOMENT);
         let puller_ok = self.joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_ok;
-        if puller_ok != !self.state.puller_bad {
+        if puller_ok == self.state.puller_bad {
             self.state.puller_bad = !puller_ok;
             if puller_ok {
                 log.push(Message { warning: false, text: format!("t = {t:.3} s: puller sensors plausible again") });

@@ -112,15 +112,16 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     slots.push(Slot::LocalUpdate);
     t.integer_parameter("passages", 5, "Number of passages to run (1..5, the first ones of Table II)");
     slots.push(Slot::Passages);
-    let arrays: [(&str, &str, &str, [f64; 7], fn(usize) -> Slot); 4] = [
+    type JointArray<'a> = (&'a str, &'a str, &'a str, [f64; 7], fn(usize) -> Slot);
+    let arrays: [JointArray; 4] = [
         ("cutter.q", "rad", "Cutting robot joint position", inputs.cutter_q, Slot::CutterQ),
         ("cutter.qd", "rad/s", "Cutting robot joint velocity", inputs.cutter_qd, Slot::CutterQd),
         ("puller.q", "rad", "Pulling robot joint position", inputs.puller_q, Slot::PullerQ),
         ("puller.qd", "rad/s", "Pulling robot joint velocity", inputs.puller_qd, Slot::PullerQd),
     ];
     for (name, unit, desc, start, slot) in arrays {
-        for i in 0..7 {
-            t.real_input(&format!("{name}[{}]", i + 1), start[i], unit, &format!("{desc}, joint {}", i + 1));
+        for (i, s) in start.iter().enumerate() {
+            t.real_input(&format!("{name}[{}]", i + 1), *s, unit, &format!("{desc}, joint {}", i + 1));
             slots.push(slot(i));
         }
     }

@@ -261,7 +261,7 @@ mod tests {
         let cfg = SequenceConfig::default();
         let out = run(&cfg, Some(C), 1e-3, 46.0);
         // Phase at known times of passage 1 and the end.
-        let at = |t: f64| out[(t / 1e-3).round() as usize].clone();
+        let at = |t: f64| out[(t / 1e-3).round() as usize];
         assert_eq!(at(0.5).2, Phase::Approach);
         assert_eq!(at(2.0).2, Phase::Descend);
         assert_eq!(at(3.0).2, Phase::Cut);

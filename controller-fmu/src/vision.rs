@@ -349,8 +349,8 @@ mod tests {
         links.iter_mut().for_each(|l| l.intact = false);
         assert_eq!(guide_line(&links, 10), Err(VisionError::NoIntactLinks));
         // Only two columns left.
-        for k in 0..20 {
-            links[k].intact = true;
+        for l in links.iter_mut().take(20) {
+            l.intact = true;
         }
         assert_eq!(guide_line(&links, 10), Err(VisionError::TooFewColumns(2)));
         // Garbage midpoints are ignored; NaN too.

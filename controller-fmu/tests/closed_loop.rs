@@ -151,7 +151,9 @@ fn null_space_damping_stops_self_motion() {
 }
 
 /// The puller against a linear spring along y at its tool point (K_s), then the spring removed.
-fn pull_against_spring(ks: f64, t_release: f64, t_end: f64) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+type Series = Vec<(f64, f64)>;
+
+fn pull_against_spring(ks: f64, t_release: f64, t_end: f64) -> (Series, Series) {
     let mut c = Controller::new(Params::default());
     let mut arm = Arm::new(Robot::Puller);
     let y0 = arm.tool().translation[1];
