@@ -128,3 +128,38 @@ pub fn log3(r: &Matrix3) -> Vector3 {
 pub fn exp3(w: &Vector3) -> Matrix3 {
     nalgebra::Rotation3::new(*w).into_inner()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log3_inverts_exp3_near_zero_generic_and_near_pi() {
+        let axis = Vector3::new(0.3, -0.5, 0.81).normalize();
+        for &theta in &[0.0, 1e-9, 1e-5, 0.3, 2.0, 3.1, std::f64::consts::PI - 1e-5, std::f64::consts::PI - 1e-9] {
+            let w = axis * theta;
+            let back = log3(&exp3(&w));
+            assert!((back - w).amax() < 1e-7, "θ = {theta}: {back:?} vs {w:?}");
+        }
+        // Exactly π: the sign of the axis is arbitrary, the rotation is not.
+        let r = exp3(&(axis * std::f64::consts::PI));
+        assert!((exp3(&log3(&r)) - r).amax() < 1e-12);
+        // The paper's R_init (eq. 12) is a rotation by π about y.
+        let r_init = Matrix3::new(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0);
+        let w = log3(&r_init);
+        assert!((w.norm() - std::f64::consts::PI).abs() < 1e-12 && w.x.abs() < 1e-12 && w.z.abs() < 1e-12);
+    }
+
+    #[test]
+    fn placement_compose_inverse_roundtrip() {
+        let a = Placement::new(exp3(&Vector3::new(0.1, 0.2, -0.3)), Vector3::new(1.0, 2.0, 3.0));
+        let b = Placement::new(exp3(&Vector3::new(-0.4, 0.0, 0.9)), Vector3::new(-0.5, 0.1, 0.0));
+        let p = Vector3::new(0.7, -0.2, 0.4);
+        assert!((a.compose(&b).act_point(&p) - a.act_point(&b.act_point(&p))).amax() < 1e-15);
+        let id = a.compose(&a.inverse());
+        assert!((id.rotation - Matrix3::identity()).amax() < 1e-15 && id.translation.amax() < 1e-15);
+        let h = a.to_homogeneous();
+        assert_eq!(h[(0, 3)], 1.0);
+        assert_eq!(h[(3, 3)], 1.0);
+    }
+}
