@@ -9,6 +9,7 @@
 //! `v_p = R_p q̇_B`. Gravity is not applied: the rest state is the loaded equilibrium
 //! (small-displacement linear model), gravity only sets the table normal forces.
 
+use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::{MeatState, MeatWorkspace};
 
@@ -66,51 +67,36 @@ pub fn modal_accelerations<'w>(
     } else {
         0.0
     };
-    // modal stiffness and damping
-    for i in 0..n {
-        ws.acc[i] = -model.stiffness[i] * state.q[i] - model.damping[i] * state.v[i];
-        ws.tmp[i] = state.q[i] + tau * state.v[i];
+    // acc = −ω² q − 2ζω q̇ − K_L (q + τ q̇): because the link damping is τ K_L, one product with
+    // K_L gives both link terms. K_L is symmetric, so its stored columns are its rows and
+    // `scatter` (column updates, eight columns per pass over acc) computes the product; it is
+    // fed −(q + τ q̇) so it adds.
+    for ((x, q), v) in ws.tmp.iter_mut().zip(&state.q).zip(&state.v) {
+        *x = -(q + tau * v);
     }
-    // links: acc −= K_L (q + τ q̇), column by column (contiguous, vectorizes)
-    for j in 0..n {
-        let xj = ws.tmp[j];
-        if xj == 0.0 {
-            continue;
-        }
-        let col = &ws.link_matrix[j * n..(j + 1) * n];
-        for (a, c) in ws.acc.iter_mut().zip(col) {
-            *a -= c * xj;
-        }
+    for (((a, k), d), (q, v)) in ws.acc.iter_mut().zip(&model.stiffness).zip(&model.damping).zip(state.q.iter().zip(&state.v)) {
+        *a = -k * q - d * v;
     }
+    kernels::scatter(&ws.link_matrix[..n * n], &ws.tmp[..n], &mut ws.acc[..n]);
     let vb = &state.v[na..];
     let acc_b = &mut ws.acc[na..];
-    // table friction on B
+    // table friction on B: in-plane point velocities v_p = R_p q̇_B (scatter of the transposed
+    // rows), regularized Coulomb force per point, then back into modal forces by R_pᵀ
     let mu = model.params.friction;
     if mu > 0.0 {
         let vr2 = model.params.friction_velocity.powi(2);
-        for (p, nf) in model.friction_normal.iter().enumerate() {
-            let rx = &model.friction_rows[(2 * p) * nb..(2 * p + 1) * nb];
-            let ry = &model.friction_rows[(2 * p + 1) * nb..(2 * p + 2) * nb];
-            let (mut vx, mut vy) = (0.0, 0.0);
-            for i in 0..nb {
-                vx += rx[i] * vb[i];
-                vy += ry[i] * vb[i];
-            }
-            let s = -mu * nf / (vx * vx + vy * vy + vr2).sqrt();
-            let (fx, fy) = (s * vx, s * vy);
-            for i in 0..nb {
-                acc_b[i] += rx[i] * fx + ry[i] * fy;
-            }
+        let fric = &mut ws.friction[..2 * model.friction_normal.len()];
+        fric.iter_mut().for_each(|f| *f = 0.0);
+        kernels::scatter(&model.friction_cols, vb, fric);
+        for (f, nf) in fric.chunks_exact_mut(2).zip(&model.friction_normal) {
+            let s = -mu * nf / (f[0] * f[0] + f[1] * f[1] + vr2).sqrt();
+            f[0] *= s;
+            f[1] *= s;
         }
+        kernels::scatter(&model.friction_rows, fric, acc_b);
     }
     // grasp wrench, projected in by the transpose of the patch motion map
-    for (r, &w) in grasp_wrench.iter().enumerate() {
-        if w != 0.0 {
-            for (a, g) in acc_b.iter_mut().zip(&model.grasp_rows[r * nb..(r + 1) * nb]) {
-                *a += g * w;
-            }
-        }
-    }
+    kernels::scatter(&model.grasp_rows, grasp_wrench, acc_b);
     for (a, im) in ws.acc.iter_mut().zip(&model.inv_mass) {
         *a *= im;
     }
@@ -166,7 +152,7 @@ pub fn grasp_patch_motion(model: &MeatModel, state: &MeatState) -> GraspMotion {
 }
 
 fn row_dot(rows: &[f64], n: usize, r: usize, x: &[f64]) -> f64 {
-    rows[r * n..(r + 1) * n].iter().zip(x).map(|(a, b)| a * b).sum()
+    kernels::dot(&rows[r * n..(r + 1) * n], x)
 }
 
 /// Displacements of link `k`'s two ends (A end, B end) (m).

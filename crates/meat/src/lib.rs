@@ -46,6 +46,7 @@ pub mod element;
 pub mod error;
 pub mod geometry;
 pub mod grasp;
+mod kernels;
 pub mod links;
 pub mod material;
 pub mod mesh;

@@ -57,6 +57,10 @@ pub struct MeatModel {
     pub grasp_rows: Vec<f64>,
     /// Friction point rows: `friction_rows[(p·2 + c)·n_b + i]`, c = x, y (m).
     pub friction_rows: Vec<f64>,
+    /// The same shapes transposed, `friction_cols[i·2P + p·2 + c]` (P friction points), so the
+    /// point velocities are contiguous column updates. Derived from `friction_rows` at
+    /// construction: edit neither afterwards.
+    pub friction_cols: Vec<f64>,
     /// Normal force at each friction point (N).
     pub friction_normal: Vec<f64>,
     /// The file content (surface nodes and shapes for visualisation).
@@ -155,6 +159,8 @@ impl MeatModel {
             friction_rows.extend_from_slice(data.b.row(node as usize, 0));
             friction_rows.extend_from_slice(data.b.row(node as usize, 1));
         }
+        let n_rows = 2 * data.table_nodes.len();
+        let friction_cols = (0..n_b * n_rows).map(|k| friction_rows[(k % n_rows) * n_b + k / n_rows]).collect();
         Ok(Self {
             n_a,
             n_b,
@@ -171,6 +177,7 @@ impl MeatModel {
             grasp_reference: reference_point(&pos, &data.grasp_weights),
             grasp_rows,
             friction_rows,
+            friction_cols,
             friction_normal: data.table_normal.clone(),
             data,
         })

@@ -34,6 +34,8 @@ pub struct MeatWorkspace {
     /// Modal accelerations of the last call.
     pub acc: Vec<f64>,
     pub(crate) tmp: Vec<f64>,
+    /// Friction point velocities, then forces, `[p·2 + c]`.
+    pub(crate) friction: Vec<f64>,
     pub(crate) state_tmp: Option<MeatState>,
 }
 
@@ -46,6 +48,7 @@ impl MeatWorkspace {
             built_for: None,
             acc: vec![0.0; n],
             tmp: vec![0.0; n],
+            friction: vec![0.0; 2 * model.friction_normal.len()],
             state_tmp: None,
         }
     }

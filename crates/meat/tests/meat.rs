@@ -160,6 +160,77 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     assert!((mean_opening(&model, &s2) - g.displacement[1]).abs() < 1e-9, "rigid shift: opening = patch y");
 }
 
+/// The colleague's first, straightforward evaluation (column updates, serial sums), kept as the
+/// reference for the optimized kernels: they may differ at rounding level only.
+fn reference_accelerations(model: &MeatModel, s: &MeatState, w: &[f64; 6], ws: &mut MeatWorkspace) -> Vec<f64> {
+    meat::dynamics::update_link_matrix(model, &s.intact, ws);
+    let (na, nb) = (model.n_a, model.n_b);
+    let n = na + nb;
+    let tau = model.params.link_damping / model.params.link_stiffness;
+    let mut acc: Vec<f64> = (0..n).map(|i| -model.stiffness[i] * s.q[i] - model.damping[i] * s.v[i]).collect();
+    for j in 0..n {
+        let xj = s.q[j] + tau * s.v[j];
+        for i in 0..n {
+            acc[i] -= ws.link_matrix[j * n + i] * xj;
+        }
+    }
+    let vr2 = model.params.friction_velocity.powi(2);
+    for (p, nf) in model.friction_normal.iter().enumerate() {
+        let rx = &model.friction_rows[(2 * p) * nb..(2 * p + 1) * nb];
+        let ry = &model.friction_rows[(2 * p + 1) * nb..(2 * p + 2) * nb];
+        let vx: f64 = (0..nb).map(|i| rx[i] * s.v[na + i]).sum();
+        let vy: f64 = (0..nb).map(|i| ry[i] * s.v[na + i]).sum();
+        let f = -model.params.friction * nf / (vx * vx + vy * vy + vr2).sqrt();
+        for i in 0..nb {
+            acc[na + i] += rx[i] * f * vx + ry[i] * f * vy;
+        }
+    }
+    for (r, wr) in w.iter().enumerate() {
+        for i in 0..nb {
+            acc[na + i] += model.grasp_rows[r * nb + i] * wr;
+        }
+    }
+    acc.iter().zip(&model.inv_mass).map(|(a, m)| a * m).collect()
+}
+
+fn seeded_state(model: &MeatModel, seed: u64) -> MeatState {
+    let mut s = MeatState::new(model);
+    let mut x = seed;
+    let mut rnd = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x as f64 / u64::MAX as f64) - 0.5
+    };
+    s.q.iter_mut().for_each(|q| *q = 1e-3 * rnd());
+    s.v.iter_mut().for_each(|v| *v = 1e-2 * rnd());
+    s.intact.iter_mut().for_each(|b| *b = rnd() < 0.3);
+    s
+}
+
+#[test]
+fn optimized_accelerations_match_reference_and_are_deterministic() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let w = [3.0, 100.0, -2.0, 0.1, -0.2, 0.05];
+    for seed in [1, 7, 42] {
+        let s = seeded_state(&model, seed);
+        let mut ws = MeatWorkspace::new(&model);
+        let want = reference_accelerations(&model, &s, &w, &mut ws);
+        let got = modal_accelerations(&model, &s, &w, &mut ws).to_vec();
+        let scale = want.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        for (i, (g, r)) in got.iter().zip(&want).enumerate() {
+            assert!((g - r).abs() <= 1e-12 * scale, "seed {seed} mode {i}: {g} vs {r}");
+        }
+        // same bits with a fresh workspace and on a repeated call
+        let mut ws2 = MeatWorkspace::new(&model);
+        let again = modal_accelerations(&model, &s, &w, &mut ws2).to_vec();
+        assert_eq!(got.iter().map(|a| a.to_bits()).collect::<Vec<_>>(), again.iter().map(|a| a.to_bits()).collect::<Vec<_>>());
+        let again = modal_accelerations(&model, &s, &w, &mut ws2).to_vec();
+        assert_eq!(got.iter().map(|a| a.to_bits()).collect::<Vec<_>>(), again.iter().map(|a| a.to_bits()).collect::<Vec<_>>());
+    }
+}
+
 #[test]
 fn released_predeformation_conserves_energy_to_second_order() {
     let c = coarse();

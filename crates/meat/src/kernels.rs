@@ -1,0 +1,118 @@
+//! Dense kernels of the per-step dynamics, written so the compiler vectorizes them with the
+//! baseline target (x86-64 SSE2: two f64 per instruction, no FMA) and without bounds checks.
+//!
+//! Why they look like this:
+//! - Matrix-vector products are written as scatters, `y += Σ_r a_r row_r`, eight rows per pass
+//!   over `y`: the loop over `y` has no reduction, so the loop vectorizer takes it as is, and `y`
+//!   is loaded and stored once per eight rows instead of once per row (the colleague's first
+//!   version, one row per pass, was bound by those loads and stores). A symmetric matrix needs no
+//!   transpose for this; other maps keep a transposed copy.
+//! - Dot products keep four partial sums. Rust never reassociates floating-point sums, so a plain
+//!   `sum()` is one serial add chain (≈ 3 cycles per element). Blocked dot products over several
+//!   rows were tried: LLVM's SLP vectorizer then packs lanes across rows, with shuffles, and was
+//!   slower than the scatter.
+//! - Every sum has one order fixed in the source: results are bit-identical on every machine
+//!   and run (no FMA contraction, no runtime dispatch, no threads).
+//! - All loops run over `chunks_exact` / `zip` of equal-length slices: no index can fail.
+
+/// Lanes per partial sum (two SSE2 registers per row).
+const L: usize = 4;
+
+/// Adds the lanes in a fixed order.
+#[inline(always)]
+fn fold(acc: [f64; L], tail: f64) -> f64 {
+    ((acc[0] + acc[2]) + (acc[1] + acc[3])) + tail
+}
+
+/// `acc[l] += r[l] x[l]` on one chunk.
+#[inline(always)]
+fn lanes(acc: &mut [f64; L], r: &[f64], x: &[f64]) {
+    for l in 0..L {
+        acc[l] += r[l] * x[l];
+    }
+}
+
+/// `x · r` for one row.
+#[inline]
+pub(crate) fn dot(r: &[f64], x: &[f64]) -> f64 {
+    let n = r.len().min(x.len());
+    let (r, x) = (&r[..n], &x[..n]);
+    let mut acc = [0.0; L];
+    for (rc, xc) in r.chunks_exact(L).zip(x.chunks_exact(L)) {
+        lanes(&mut acc, rc, xc);
+    }
+    let m = n - n % L;
+    let tail: f64 = r[m..].iter().zip(&x[m..]).fold(0.0, |s, (a, b)| s + a * b);
+    fold(acc, tail)
+}
+
+/// `y += Σ_r a[r] · rows[r·n..(r+1)·n]` (n = `y.len()`): y plus the transposed matrix-vector
+/// product. Eight rows per pass over `y`, so each element of `y` is loaded and stored once per
+/// eight rows; this is the "axpy" form, which the loop vectorizer handles without any reduction.
+/// Rows past the end of `a` (or a short last row) are ignored.
+pub(crate) fn scatter(rows: &[f64], a: &[f64], y: &mut [f64]) {
+    let n = y.len();
+    if n == 0 {
+        return;
+    }
+    let mut blocks = rows.chunks_exact(8 * n);
+    let mut coefs = a.chunks_exact(8);
+    for (b, c) in (&mut blocks).zip(&mut coefs) {
+        // re-slicing to exactly n lets the compiler drop every bounds check in the loop
+        let r: [&[f64]; 8] = std::array::from_fn(|k| &b[k * n..(k + 1) * n]);
+        let (r0, r1, r2, r3, r4, r5, r6, r7) = (r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7]);
+        let (c0, c1, c2, c3, c4, c5, c6, c7) = (c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
+        for j in 0..n {
+            y[j] += ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3))
+                + ((r4[j] * c4 + r5[j] * c5) + (r6[j] * c6 + r7[j] * c7));
+        }
+    }
+    let rest = blocks.remainder();
+    let a = coefs.remainder();
+    let mut blocks = rest.chunks_exact(4 * n);
+    let mut coefs = a.chunks_exact(4);
+    for (b, c) in (&mut blocks).zip(&mut coefs) {
+        let (r0, r1, r2, r3) = (&b[..n], &b[n..2 * n], &b[2 * n..3 * n], &b[3 * n..4 * n]);
+        let (c0, c1, c2, c3) = (c[0], c[1], c[2], c[3]);
+        for j in 0..n {
+            y[j] += (r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3);
+        }
+    }
+    for (r, &c) in blocks.remainder().chunks_exact(n).zip(coefs.remainder()) {
+        for (yj, e) in y.iter_mut().zip(r) {
+            *yj += e * c;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn naive_matvec(rows: &[f64], x: &[f64]) -> Vec<f64> {
+        rows.chunks_exact(x.len()).map(|r| r.iter().zip(x).map(|(a, b)| a * b).sum()).collect()
+    }
+
+    #[test]
+    fn kernels_match_naive_for_all_remainders() {
+        for n in 1..11 {
+            for m in 1..20 {
+                let rows: Vec<f64> = (0..m * n).map(|k| ((k * 37 % 11) as f64 - 5.0) * 0.25).collect();
+                let x: Vec<f64> = (0..n).map(|k| 1.0 + k as f64 * 0.5).collect();
+                let want = naive_matvec(&rows, &x);
+                for (r, w) in rows.chunks_exact(n).zip(&want) {
+                    let o = dot(r, &x);
+                    assert!((o - w).abs() < 1e-12, "n {n} m {m}: {o} vs {w}");
+                }
+                // scatter is the transpose: y = rowsᵀ a
+                let a: Vec<f64> = (0..m).map(|k| 0.5 - k as f64).collect();
+                let mut y = vec![1.0; n];
+                scatter(&rows, &a, &mut y);
+                for (j, yj) in y.iter().enumerate() {
+                    let w: f64 = 1.0 + (0..m).map(|r| rows[r * n + j] * a[r]).sum::<f64>();
+                    assert!((yj - w).abs() < 1e-12, "n {n} m {m} col {j}: {yj} vs {w}");
+                }
+            }
+        }
+    }
+}
