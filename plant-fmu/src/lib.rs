@@ -1,1 +1,23 @@
-//! The plant FMU: its model arrives in its own issue; nothing is exported until it is real.
+//! The plant of the meat-cutting cell (Long, Khalil & Martinet, ICAR 2013, §II; DESIGN §2, §4) as
+//! an FMI 2.0 Co-Simulation FMU, model identifier `plant`: the MSC Adams side of the paper.
+//!
+//! - [`cell`]: the physics, plain safe Rust: both KUKA LWR4+ (`lwr`, ABA) driven by joint torques
+//!   with viscous joint friction, the grasp spring to muscle B, the modal meat (`meat`) with its
+//!   130 aponeurosis links and table friction, cutting at every internal step, the force sensor and
+//!   the vision primitives; the semi-implicit Euler integrator and its stability margins.
+//! - [`fmu`]: the variable table (DESIGN §4 names) and the [`fmi2::export::FmuModel`] glue.
+//!
+//! # Resources
+//! The FMU reads `resources/meat.modes` through `fmuResourceLocation`: the meat's modal file,
+//! written by the offline reduction `cargo run --release -p meat --bin reduce -- --out meat.modes`
+//! with the default mesh and mode counts (DESIGN §2: 12 × 6 × 10 hexahedra per muscle, 60 modes per
+//! muscle plus B's three grasp correction modes). `cargo run -p xtask -- pack plant` runs it into
+//! `target/resources/plant/` when the file is missing or older than the meat sources, and ships that
+//! folder as the FMU's `resources/`. A missing file or one of another format version makes
+//! `fmi2Instantiate` fail with an fmi2Error message that names the file and says how to regenerate it.
+#![deny(unsafe_code)]
+
+pub mod cell;
+pub mod fmu;
+
+fmi2::export_fmu!(fmu::PlantFmu);

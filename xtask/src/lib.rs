@@ -16,15 +16,18 @@ pub struct FmuCrate {
     pub lib: &'static str,
     /// Folder (relative to the workspace) copied into the FMU's `resources/`, if any.
     pub resources: Option<&'static str>,
+    /// Generates the FMU's resources before packing and returns their folder (instead of `resources`).
+    pub generate_resources: Option<fn() -> Result<PathBuf, String>>,
 }
 
-/// Every FMU this workspace builds. The plant and the controller join when their models are real.
+/// Every FMU this workspace builds.
 pub const FMUS: &[FmuCrate] = &[
-    FmuCrate { package: "oscillator-fmu", id: "oscillator", lib: "oscillator", resources: None },
-    FmuCrate { package: "wide-fmu", id: "wide", lib: "wide", resources: None },
-    FmuCrate { package: "arm-fmu", id: "arm", lib: "arm", resources: None },
-    FmuCrate { package: "pd-fmu", id: "pd", lib: "pd", resources: None },
-    FmuCrate { package: "controller-fmu", id: "controller", lib: "controller", resources: None },
+    FmuCrate { package: "oscillator-fmu", id: "oscillator", lib: "oscillator", resources: None, generate_resources: None },
+    FmuCrate { package: "wide-fmu", id: "wide", lib: "wide", resources: None, generate_resources: None },
+    FmuCrate { package: "arm-fmu", id: "arm", lib: "arm", resources: None, generate_resources: None },
+    FmuCrate { package: "pd-fmu", id: "pd", lib: "pd", resources: None, generate_resources: None },
+    FmuCrate { package: "controller-fmu", id: "controller", lib: "controller", resources: None, generate_resources: None },
+    FmuCrate { package: "plant-fmu", id: "plant", lib: "plant", resources: None, generate_resources: Some(plant_resources) },
 ];
 
 /// The workspace root (this crate's parent folder).
@@ -89,7 +92,10 @@ pub fn pack(f: &FmuCrate) -> Result<PathBuf, String> {
     let lib = library(f);
     let xml = fmi2::pack::model_description_from_library(&lib)?;
     let out = fmu_path(f);
-    let res = f.resources.map(|r| workspace_root().join(r));
+    let res = match f.generate_resources {
+        Some(generate) => Some(generate()?),
+        None => f.resources.map(|r| workspace_root().join(r)),
+    };
     fmi2::pack::write_fmu(&out, f.id, &xml, &lib, res.as_deref()).map_err(|e| e.to_string())?;
     Ok(out)
 }
@@ -100,4 +106,42 @@ pub fn write_description(f: &FmuCrate) -> Result<PathBuf, String> {
     let path = description_path(f);
     std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
+}
+
+/// The newest modification time of the files under `dir` (recursively).
+fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
+    let mut newest = None;
+    for entry in std::fs::read_dir(dir).ok()?.flatten() {
+        let p = entry.path();
+        let t = if p.is_dir() { newest_mtime(&p) } else { entry.metadata().and_then(|m| m.modified()).ok() };
+        newest = newest.max(t);
+    }
+    newest
+}
+
+/// The plant's resources: `<target>/resources/plant/meat.modes`, the meat's modal file with the default
+/// mesh and mode counts, written by `cargo run --release -p meat --bin reduce` when it is missing or older
+/// than the meat crate's sources. The reduction is deterministic, so a regenerated file is identical.
+pub fn plant_resources() -> Result<PathBuf, String> {
+    let dir = target_dir().join("resources").join("plant");
+    let file = dir.join("meat.modes");
+    let meat = workspace_root().join("crates").join("meat");
+    let sources = newest_mtime(&meat.join("src")).max(std::fs::metadata(meat.join("Cargo.toml")).and_then(|m| m.modified()).ok());
+    let current = std::fs::metadata(&file).and_then(|m| m.modified()).ok();
+    if current.is_some() && current >= sources {
+        return Ok(dir);
+    }
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let tmp = dir.join("meat.modes.tmp");
+    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
+        .current_dir(workspace_root())
+        .args(["run", "--release", "-p", "meat", "--bin", "reduce", "--", "--out"])
+        .arg(&tmp)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("the meat reduction failed ({status})"));
+    }
+    std::fs::rename(&tmp, &file).map_err(|e| format!("{}: {e}", file.display()))?;
+    Ok(dir)
 }

@@ -1,0 +1,491 @@
+//! The cell (DESIGN §2), plain Rust without FMI: both LWR4+ arms driven by joint torques with
+//! viscous joint friction, the puller's 6-D grasp spring to muscle B's grasp patch, the modal meat
+//! with its aponeurosis links and table friction, and the knife cutting links at every internal step.
+//!
+//! # Integrator
+//! Semi-implicit (symplectic) Euler on the whole coupled state, one force evaluation per internal
+//! step: every force (joint torques, friction, grasp spring, modal stiffness and damping, links,
+//! table friction) is evaluated at `(q, v)`, then `v += h a`, then `q += h v` with the new `v`.
+//! It is first order, but symplectic for the conservative part (no energy drift of the springs),
+//! and one evaluation costs a quarter of RK4's. Velocity-dependent forces are explicit.
+//!
+//! Stability (h = 0.25 ms, the default): for an undamped mode of frequency ω the scheme is stable
+//! for `h ω < 2`; a damping rate d (1/s) alone needs `h d < 2`. The test `stability_margins`
+//! measures the largest rates of the default cell and asserts h·rate < 1 for each (a factor ≥ 2
+//! margin): the grasp spring against the puller's lightest operational-space direction coupled to
+//! the patch (translation and rotation), the highest kept meat mode with the intact links, the link
+//! damping, the table-friction slope and the light wrist joints' friction. The figures are in the
+//! crate README section of `lib.rs`.
+//!
+//! # Grasp spring
+//! The puller's tool point is tied to the material point `p_att = r_g + d₀ + u + θ × d₀` of B,
+//! with `r_g` the patch reference point, `(u, θ)` the patch's RBE3 displacement and small rotation,
+//! and `d₀ = p_tool(q₀) − r_g` the initial offset (so the spring carries no force at the start).
+//! Force on the tool `f = −k (p_tool − p_att) − c (v_tool − ṗ_att)`; moment
+//! `m = −k_r (φ − θ) − c_r (ω_tool − θ̇)` with `φ = log(R_tool R_tool(q₀)ᵀ)`. The meat receives
+//! `−f` at `p_att` and `−m`, i.e. `[−f; −m + d₀ × (−f)]` about `r_g` (power-consistent with the
+//! linearized `p_att`). The force sensor reads `[−f; −m]`: the wrench the robot exerts on the meat
+//! at the tool point, world axes.
+
+use lwr::math::log3;
+use lwr::{aba, kinematics, Data, Matrix3, Model, Robot, Vector3, Vector6, Vector7};
+use meat::modal_file::ModalData;
+use meat::{CutParams, CutTest, MeatModel, MeatParams, MeatState, MeatWorkspace};
+use serde::{Deserialize, Serialize};
+
+/// Which cut test runs at every internal step (see [`meat::cutting`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum CutMode {
+    /// The knife tip's swept segment over the step (default): no link is skipped at any step size.
+    #[default]
+    Swept,
+    /// The paper's instantaneous test, eqs. (3)-(6) (eq. 6 normalized, typo y_k → y_c corrected).
+    Instantaneous,
+}
+
+/// The cell's parameters (DESIGN §2 defaults). Fixed after initialization.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CellParams {
+    /// Initial joint positions of the cutting robot (rad).
+    pub cutter_q0: [f64; 7],
+    /// Initial joint positions of the pulling robot (rad).
+    pub puller_q0: [f64; 7],
+    /// Viscous friction of every joint of both robots (N·m·s/rad).
+    pub joint_friction: f64,
+    /// Grasp spring translational stiffness (N/m).
+    pub grasp_stiffness: f64,
+    /// Grasp spring rotational stiffness (N·m/rad).
+    pub grasp_rot_stiffness: f64,
+    /// Grasp spring translational damping (N·s/m).
+    pub grasp_damping: f64,
+    /// Grasp spring rotational damping (N·m·s/rad).
+    pub grasp_rot_damping: f64,
+    /// Aponeurosis link stiffness per direction (N/m).
+    pub link_stiffness: f64,
+    /// Aponeurosis link damping per direction (N·s/m).
+    pub link_damping: f64,
+    /// Table friction coefficient μ on B's bottom (regularized Coulomb).
+    pub table_friction: f64,
+    /// Regularization velocity of the table friction (m/s). 0.01 m/s by default, twice the modal
+    /// file's 5 mm/s: the friction slope μN/v_reg at rest is the stiffest rate of the cell for the
+    /// explicit integrator (h·rate = 1.6 at 5 mm/s, 0.8 at 10 mm/s, with h = 0.25 ms).
+    pub friction_velocity: f64,
+    /// Modal damping ratio ζ of the elastic and correction modes.
+    pub modal_damping: f64,
+    /// Cut tolerance d (m).
+    pub cut_tolerance: f64,
+    /// Cut test.
+    pub cut_test: CutMode,
+    /// Internal (fixed) integration step (s).
+    pub internal_step: f64,
+    /// Knife drag: impulse (N·s) on the knife tip per link cut, opposite to its motion.
+    pub knife_drag: f64,
+}
+
+impl Default for CellParams {
+    fn default() -> Self {
+        let q0 = |r: Robot| {
+            let q = r.initial_configuration();
+            [q[0], q[1], q[2], q[3], q[4], q[5], q[6]]
+        };
+        Self {
+            cutter_q0: q0(Robot::Cutter),
+            puller_q0: q0(Robot::Puller),
+            joint_friction: 0.1,
+            grasp_stiffness: 2e4,
+            grasp_rot_stiffness: 50.0,
+            grasp_damping: 20.0,
+            grasp_rot_damping: 0.05,
+            link_stiffness: 400.0,
+            link_damping: 2.0,
+            table_friction: 0.3,
+            friction_velocity: 1e-2,
+            modal_damping: 0.1,
+            cut_tolerance: 2e-3,
+            cut_test: CutMode::Swept,
+            internal_step: 0.25e-3,
+            knife_drag: 0.0,
+        }
+    }
+}
+
+impl CellParams {
+    /// Checks every parameter; the message names the first bad one (by its FMU name).
+    pub fn check(&self) -> Result<(), String> {
+        let nonneg = [
+            ("joint_friction", self.joint_friction),
+            ("grasp_stiffness", self.grasp_stiffness),
+            ("grasp_rot_stiffness", self.grasp_rot_stiffness),
+            ("grasp_damping", self.grasp_damping),
+            ("grasp_rot_damping", self.grasp_rot_damping),
+            ("link_stiffness", self.link_stiffness),
+            ("link_damping", self.link_damping),
+            ("table_friction", self.table_friction),
+            ("modal_damping", self.modal_damping),
+            ("cut_tolerance", self.cut_tolerance),
+            ("knife_drag", self.knife_drag),
+        ];
+        for (name, v) in nonneg {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("{name} = {v} must be finite and >= 0"));
+            }
+        }
+        if !(self.friction_velocity > 0.0 && self.friction_velocity.is_finite()) {
+            return Err(format!("table_friction_velocity = {} must be > 0", self.friction_velocity));
+        }
+        if !(self.internal_step > 0.0 && self.internal_step <= 0.01) {
+            return Err(format!("internal_step = {} s must be in (0, 0.01]", self.internal_step));
+        }
+        for (name, q) in [("cutter.q0", &self.cutter_q0), ("puller.q0", &self.puller_q0)] {
+            if let Some(i) = q.iter().position(|x| !x.is_finite()) {
+                return Err(format!("{name}[{}] must be finite", i + 1));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Joint positions (rad) and velocities (rad/s) of one robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmState {
+    /// Joint positions (rad).
+    pub q: Vector7,
+    /// Joint velocities (rad/s).
+    pub qd: Vector7,
+}
+
+/// Everything that evolves: what an FMU state snapshot must hold to resume bit-identically.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CellState {
+    /// Cutting robot.
+    pub cutter: ArmState,
+    /// Pulling robot.
+    pub puller: ArmState,
+    /// Meat modal state and link flags.
+    pub meat: MeatState,
+    /// Knife tip at the end of the last internal step (m, world): the start of the next swept segment.
+    pub knife_prev: [f64; 3],
+    /// Knife drag impulse still to apply to the tool over the next internal step (N·s, world).
+    pub drag_impulse: [f64; 3],
+    /// Internal steps taken since initialization.
+    pub steps: u64,
+}
+
+impl CellState {
+    /// Copies `other` into `self` without allocating (same sizes).
+    pub fn copy_from(&mut self, other: &CellState) {
+        self.cutter = other.cutter;
+        self.puller = other.puller;
+        self.meat.q.clone_from(&other.meat.q);
+        self.meat.v.clone_from(&other.meat.v);
+        self.meat.intact.clone_from(&other.meat.intact);
+        self.knife_prev = other.knife_prev;
+        self.drag_impulse = other.drag_impulse;
+        self.steps = other.steps;
+    }
+}
+
+/// Grasp spring forces at one state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraspForces {
+    /// Wrench the meat exerts on the puller's tool (N, N·m; world, moment about the tool point):
+    /// the `F` of `lwr`'s `A q̈ + H = τ + Jᵀ F`.
+    pub on_tool: Vector6,
+    /// Wrench on the meat about the patch reference point r_g (N, N·m; world), as
+    /// [`meat::modal_accelerations`] takes it.
+    pub on_meat: [f64; 6],
+}
+
+/// Constant data of the grasp spring derived from the initial state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct GraspRest {
+    /// d₀ = tool point at q₀ − r_g (m, world).
+    offset: Vector3,
+    /// Tool orientation at q₀.
+    rotation: Matrix3,
+}
+
+/// A failed step: the state was restored to the start of the step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepError {
+    /// What went wrong, naming the variable (FMU names).
+    pub message: String,
+}
+
+/// The cell model and its workspaces.
+#[derive(Clone, Debug)]
+pub struct Cell {
+    params: CellParams,
+    cutter: Model,
+    puller: Model,
+    cutter_data: Data,
+    puller_data: Data,
+    meat: MeatModel,
+    ws: MeatWorkspace,
+    cut: CutParams,
+    rest: GraspRest,
+    /// The evolving state.
+    pub state: CellState,
+    backup: CellState,
+    /// Cutting robot joint torques (N·m), held over a step.
+    pub cutter_tau: Vector7,
+    /// Pulling robot joint torques (N·m), held over a step.
+    pub puller_tau: Vector7,
+}
+
+fn v7(a: &[f64; 7]) -> Vector7 {
+    Vector7::from_column_slice(a)
+}
+
+impl Cell {
+    /// Builds the cell from the modal data (as read from the modal file) and parameters, at its
+    /// initial state: arms at rest at q₀, meat at rest, all links intact.
+    pub fn new(data: ModalData, params: CellParams) -> Result<Self, String> {
+        params.check()?;
+        let meat_params = MeatParams {
+            link_stiffness: params.link_stiffness,
+            link_damping: params.link_damping,
+            friction: params.table_friction,
+            friction_velocity: params.friction_velocity,
+            damping_ratio: params.modal_damping,
+        };
+        let meat = MeatModel::with_params(data, meat_params).map_err(|e| format!("modal data: {e}"))?;
+        let fv = Vector7::from_element(params.joint_friction);
+        let mut cutter = Model::lwr4_cutter();
+        let mut puller = Model::lwr4_puller();
+        cutter.set_viscous_friction(fv).map_err(|e| format!("joint_friction: {e}"))?;
+        puller.set_viscous_friction(fv).map_err(|e| format!("joint_friction: {e}"))?;
+        let mut cutter_data = Data::new(&cutter);
+        let mut puller_data = Data::new(&puller);
+        let tool = *kinematics::forward(&puller, &mut puller_data, &v7(&params.puller_q0));
+        let rg = Vector3::from(meat.grasp_reference);
+        let rest = GraspRest { offset: tool.translation - rg, rotation: tool.rotation };
+        let knife = kinematics::forward(&cutter, &mut cutter_data, &v7(&params.cutter_q0)).translation;
+        let state = CellState {
+            cutter: ArmState { q: v7(&params.cutter_q0), qd: Vector7::zeros() },
+            puller: ArmState { q: v7(&params.puller_q0), qd: Vector7::zeros() },
+            meat: MeatState::new(&meat),
+            knife_prev: [knife.x, knife.y, knife.z],
+            drag_impulse: [0.0; 3],
+            steps: 0,
+        };
+        let cut = CutParams {
+            tolerance: params.cut_tolerance,
+            test: match params.cut_test {
+                CutMode::Swept => CutTest::Swept,
+                CutMode::Instantaneous => CutTest::Instantaneous,
+            },
+        };
+        let ws = MeatWorkspace::new(&meat);
+        Ok(Self {
+            params,
+            cutter,
+            puller,
+            cutter_data,
+            puller_data,
+            meat,
+            ws,
+            cut,
+            rest,
+            backup: state.clone(),
+            state,
+            cutter_tau: Vector7::zeros(),
+            puller_tau: Vector7::zeros(),
+        })
+    }
+
+    /// Parameters in force.
+    pub fn params(&self) -> &CellParams {
+        &self.params
+    }
+
+    /// The meat model.
+    pub fn meat(&self) -> &MeatModel {
+        &self.meat
+    }
+
+    /// The cutting robot's model (viscous friction included).
+    pub fn cutter_model(&self) -> &Model {
+        &self.cutter
+    }
+
+    /// The pulling robot's model (viscous friction included).
+    pub fn puller_model(&self) -> &Model {
+        &self.puller
+    }
+
+    /// Grasp spring forces at the current state (updates the puller's kinematics workspace).
+    pub fn grasp_forces(&mut self) -> GraspForces {
+        let s = &self.state;
+        let p = &self.params;
+        let twist = kinematics::tool_velocity(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd);
+        let tool = self.puller_data.tool;
+        let g = meat::grasp_patch_motion(&self.meat, &s.meat);
+        let (u, th) = (Vector3::from(g.displacement), Vector3::from(g.rotation));
+        let (ud, thd) = (Vector3::from(g.velocity), Vector3::from(g.angular_velocity));
+        let d0 = self.rest.offset;
+        let rg = Vector3::from(self.meat.grasp_reference);
+        let att = rg + d0 + u + th.cross(&d0);
+        let att_v = ud + thd.cross(&d0);
+        let v_tool = Vector3::new(twist[0], twist[1], twist[2]);
+        let w_tool = Vector3::new(twist[3], twist[4], twist[5]);
+        let f = -(tool.translation - att) * p.grasp_stiffness - (v_tool - att_v) * p.grasp_damping;
+        let phi = log3(&(tool.rotation * self.rest.rotation.transpose()));
+        let m = -(phi - th) * p.grasp_rot_stiffness - (w_tool - thd) * p.grasp_rot_damping;
+        let fm = -f;
+        let mm = -m + d0.cross(&fm);
+        GraspForces {
+            on_tool: Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z),
+            on_meat: [fm.x, fm.y, fm.z, mm.x, mm.y, mm.z],
+        }
+    }
+
+    /// The force sensor: the wrench the puller exerts on the meat at its tool point
+    /// `[fx, fy, fz, mx, my, mz]` (N, N·m; world axes).
+    pub fn sensor_wrench(&mut self) -> [f64; 6] {
+        let w = self.grasp_forces().on_tool;
+        [-w[0], -w[1], -w[2], -w[3], -w[4], -w[5]]
+    }
+
+    /// One internal step of length `h` (s), semi-implicit Euler (see the module docs).
+    fn substep(&mut self, h: f64) {
+        let g = self.grasp_forces();
+        let s = &mut self.state;
+        let qdd_p = aba::aba(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd, &self.puller_tau, Some(&g.on_tool));
+        let drag = if s.drag_impulse != [0.0; 3] {
+            let f = Vector3::from(s.drag_impulse) / h;
+            s.drag_impulse = [0.0; 3];
+            Some(Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0))
+        } else {
+            None
+        };
+        let qdd_c = aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
+        let acc = meat::modal_accelerations(&self.meat, &s.meat, &g.on_meat, &mut self.ws);
+        for arm in [(&mut s.puller, qdd_p), (&mut s.cutter, qdd_c)] {
+            arm.0.qd += arm.1 * h;
+            arm.0.q += arm.0.qd * h;
+        }
+        for ((q, v), a) in s.meat.q.iter_mut().zip(s.meat.v.iter_mut()).zip(acc) {
+            *v += h * a;
+            *q += h * *v;
+        }
+        // cutting at every internal step, on the knife tip's segment over the step (DESIGN §2)
+        let knife = kinematics::forward(&self.cutter, &mut self.cutter_data, &s.cutter.q).translation;
+        let now = [knife.x, knife.y, knife.z];
+        let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife_prev, now, &self.cut);
+        if n_cut > 0 && self.params.knife_drag > 0.0 {
+            let d = Vector3::from(now) - Vector3::from(s.knife_prev);
+            let n = d.norm();
+            if n > 0.0 {
+                let j = -d * (self.params.knife_drag * n_cut as f64 / n);
+                s.drag_impulse = [j.x, j.y, j.z];
+            }
+        }
+        s.knife_prev = now;
+        s.steps += 1;
+    }
+
+    /// Advances the cell by `h` (s): fixed internal steps of `internal_step`, the last one
+    /// shortened to land on `h`. The number of steps is computed from `h`, never accumulated, so the
+    /// same `h` always gives the same arithmetic. On failure (a non-finite state) the state is
+    /// restored to the start of the step and the error names the first non-finite variable.
+    pub fn advance(&mut self, h: f64) -> Result<(), StepError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError { message: format!("communication step size {h} must be > 0") });
+        }
+        let hi = self.params.internal_step;
+        let n = (h / hi - 1e-9).ceil().max(1.0) as u64;
+        self.backup.copy_from(&self.state);
+        for _ in 1..n {
+            self.substep(hi);
+        }
+        self.substep(h - (n - 1) as f64 * hi);
+        if let Some(name) = self.first_non_finite() {
+            self.state.copy_from(&self.backup);
+            return Err(StepError {
+                message: format!("{name} became non-finite during the step; the state was restored to the step's start"),
+            });
+        }
+        Ok(())
+    }
+
+    /// The first non-finite state variable, by its FMU (or descriptive) name.
+    pub fn first_non_finite(&self) -> Option<String> {
+        let s = &self.state;
+        for (name, v) in [
+            ("cutter.q", &s.cutter.q),
+            ("cutter.qd", &s.cutter.qd),
+            ("puller.q", &s.puller.q),
+            ("puller.qd", &s.puller.qd),
+        ] {
+            if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+                return Some(format!("{name}[{}]", i + 1));
+            }
+        }
+        if let Some(i) = s.meat.q.iter().position(|x| !x.is_finite()) {
+            return Some(format!("meat modal coordinate {} (meat.energy)", i + 1));
+        }
+        if let Some(i) = s.meat.v.iter().position(|x| !x.is_finite()) {
+            return Some(format!("meat modal velocity {} (meat.energy)", i + 1));
+        }
+        None
+    }
+
+    /// Knife tip, the cutter's tool point (m, world).
+    pub fn knife(&mut self) -> [f64; 3] {
+        let p = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q).translation;
+        [p.x, p.y, p.z]
+    }
+
+    /// Puller's tool point (m, world).
+    pub fn puller_tool(&mut self) -> [f64; 3] {
+        let p = kinematics::forward(&self.puller, &mut self.puller_data, &self.state.puller.q).translation;
+        [p.x, p.y, p.z]
+    }
+
+    /// Link midpoints (m, world), DESIGN order: the vision primitive of §II-D.
+    pub fn link_midpoints(&self) -> Vec<[f64; 3]> {
+        meat::link_midpoints(&self.meat, &self.state.meat)
+    }
+
+    /// Intact links.
+    pub fn links_intact(&self) -> usize {
+        self.state.meat.links_intact()
+    }
+
+    /// Mean layer opening (m).
+    pub fn opening(&self) -> f64 {
+        meat::mean_opening(&self.meat, &self.state.meat)
+    }
+
+    /// Meat mechanical energy (J): modal kinetic + strain + link springs.
+    pub fn meat_energy(&mut self) -> f64 {
+        meat::energy(&self.meat, &self.state.meat, &mut self.ws)
+    }
+
+    /// Force of every link on its B end (N, world; zero for cut links).
+    pub fn link_forces(&self) -> Vec<[f64; 3]> {
+        meat::link_forces(&self.meat, &self.state.meat)
+    }
+
+    /// Table friction force on each friction point of B (N, world x, y) at the current velocities.
+    pub fn friction_forces(&self) -> Vec<[f64; 2]> {
+        let m = &self.meat;
+        let (na, nb) = (m.n_a, m.n_b);
+        let vb = &self.state.meat.v[na..];
+        let mu = m.params.friction;
+        let vr2 = m.params.friction_velocity.powi(2);
+        m.friction_normal
+            .iter()
+            .enumerate()
+            .map(|(p, nf)| {
+                let rx = &m.friction_rows[(2 * p) * nb..(2 * p + 1) * nb];
+                let ry = &m.friction_rows[(2 * p + 1) * nb..(2 * p + 2) * nb];
+                let vx: f64 = rx.iter().zip(vb).map(|(a, b)| a * b).sum();
+                let vy: f64 = ry.iter().zip(vb).map(|(a, b)| a * b).sum();
+                let s = -mu * nf / (vx * vx + vy * vy + vr2).sqrt();
+                [s * vx, s * vy]
+            })
+            .collect()
+    }
+}

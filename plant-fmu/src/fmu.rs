@@ -1,0 +1,424 @@
+//! FMI glue only: the variable table (DESIGN §4 names, 1-based arrays) mapped onto the
+//! [`crate::cell`] model, and the [`FmuModel`] implementation.
+//!
+//! Outputs are computed lazily from the state at the communication point: a step or a state
+//! restore marks them stale; the first getter recomputes the cheap group (knife, sensor wrench,
+//! counters), the first link-coordinate getter the vision group (130 midpoints), and `meat.energy`
+//! and `opening` are computed when read.
+
+use crate::cell::{Cell, CellParams, CellState, CutMode};
+use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
+use fmi2::model_description::{DefaultExperiment, ScalarVariable};
+use meat::modal_file::ModalData;
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
+pub const MODAL_FILE: &str = "meat.modes";
+/// Number of aponeurosis links the variable table exposes (DESIGN §2 grid, 13 × 10).
+pub const LINKS: usize = 130;
+
+/// A Real parameter: name, unit, description and where it lives in [`CellParams`].
+struct RealParam {
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&CellParams) -> f64,
+    set: fn(&mut CellParams, f64),
+}
+
+macro_rules! real_params {
+    ($( $name:literal, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
+        &[$( RealParam {
+            name: $name,
+            unit: $unit,
+            description: $desc,
+            get: |$p: &CellParams| $field,
+            set: |$p: &mut CellParams, v: f64| $field = v,
+        }, )*]
+    };
+}
+
+const REAL_PARAMS: &[RealParam] = real_params![
+    "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
+    "link_stiffness", "N/m", "Stiffness k of each aponeurosis link, same in x, y and z", |p| p.link_stiffness;
+    "link_damping", "N.s/m", "Damping c of each aponeurosis link, same in x, y and z", |p| p.link_damping;
+    "grasp_stiffness", "N/m", "Translational stiffness of the 6-D grasp spring between the puller's tool point and B's grasp patch", |p| p.grasp_stiffness;
+    "grasp_rot_stiffness", "N.m/rad", "Rotational stiffness of the grasp spring", |p| p.grasp_rot_stiffness;
+    "grasp_damping", "N.s/m", "Translational damping of the grasp spring", |p| p.grasp_damping;
+    "grasp_rot_damping", "N.m.s/rad", "Rotational damping of the grasp spring", |p| p.grasp_rot_damping;
+    "table_friction", "1", "Coulomb friction coefficient between muscle B and the table (regularized)", |p| p.table_friction;
+    "table_friction_velocity", "m/s", "Regularization velocity of the table friction, f = -mu N v/sqrt(|v|^2 + v_reg^2)", |p| p.friction_velocity;
+    "modal_damping", "1", "Modal damping ratio zeta of the meat's elastic and correction modes", |p| p.modal_damping;
+    "cut_tolerance", "m", "Cut tolerance d: distance in the xy plane between the knife tip and a link that cuts it", |p| p.cut_tolerance;
+    "internal_step", "s", "Fixed internal integration step (semi-implicit Euler); the last sub-step of a communication step is shortened", |p| p.internal_step;
+    "knife_drag", "N.s", "Impulse on the knife tip per link cut, opposite to its motion (0: the knife is not slowed)", |p| p.knife_drag;
+];
+
+/// What a value reference points at.
+#[derive(Clone, Copy, Debug)]
+enum Slot {
+    CutterQ0(usize),
+    PullerQ0(usize),
+    Param(usize),
+    CutTest,
+    CutterTau(usize),
+    PullerTau(usize),
+    CutterQ(usize),
+    CutterQd(usize),
+    PullerQ(usize),
+    PullerQd(usize),
+    Wrench(usize),
+    LinkCoord(usize, usize),
+    LinkIntact(usize),
+    Knife(usize),
+    LinksIntact,
+    Opening,
+    Energy,
+}
+
+fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
+    static TABLE: OnceLock<(Vec<ScalarVariable>, Vec<Slot>)> = OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
+fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
+    let mut t = VariableTable::new();
+    let mut slots = vec![];
+    let d = CellParams::default();
+    for (robot, q0, slot) in [
+        ("cutter", d.cutter_q0, Slot::CutterQ0 as fn(usize) -> Slot),
+        ("puller", d.puller_q0, Slot::PullerQ0 as fn(usize) -> Slot),
+    ] {
+        for (i, q) in q0.iter().enumerate() {
+            t.real_parameter(&format!("{robot}.q0[{}]", i + 1), *q, "rad", &format!("Initial position of joint {} of the {robot} robot (at rest)", i + 1));
+            slots.push(slot(i));
+        }
+    }
+    for (i, p) in REAL_PARAMS.iter().enumerate() {
+        let vr = t.real_parameter(p.name, (p.get)(&d), p.unit, p.description);
+        match p.name {
+            "internal_step" => {
+                t.with_range(vr, Some(1e-6), Some(0.01));
+            }
+            "table_friction_velocity" => {
+                t.with_range(vr, Some(1e-9), None);
+            }
+            _ => {
+                t.with_range(vr, Some(0.0), None);
+            }
+        }
+        slots.push(Slot::Param(i));
+    }
+    t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+    slots.push(Slot::CutTest);
+    for (robot, slot) in [("cutter", Slot::CutterTau as fn(usize) -> Slot), ("puller", Slot::PullerTau as fn(usize) -> Slot)] {
+        for i in 0..7 {
+            t.real_input(&format!("{robot}.tau[{}]", i + 1), 0.0, "N.m", &format!("Joint torque of joint {} of the {robot} robot", i + 1));
+            slots.push(slot(i));
+        }
+    }
+    let arrays: [(&str, &str, &str, fn(usize) -> Slot); 4] = [
+        ("cutter.q", "rad", "Cutting robot joint position", Slot::CutterQ),
+        ("cutter.qd", "rad/s", "Cutting robot joint velocity", Slot::CutterQd),
+        ("puller.q", "rad", "Pulling robot joint position", Slot::PullerQ),
+        ("puller.qd", "rad/s", "Pulling robot joint velocity", Slot::PullerQd),
+    ];
+    for (name, unit, desc, slot) in arrays {
+        for i in 0..7 {
+            t.real_output(&format!("{name}[{}]", i + 1), unit, &format!("{desc}, joint {}", i + 1));
+            slots.push(slot(i));
+        }
+    }
+    for (i, w) in ["fx", "fy", "fz", "mx", "my", "mz"].iter().enumerate() {
+        let unit = if i < 3 { "N" } else { "N.m" };
+        t.real_output(&format!("puller.wrench[{}]", i + 1), unit, &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"));
+        slots.push(Slot::Wrench(i));
+    }
+    for k in 0..LINKS {
+        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+            t.real_output(&format!("link[{}].{axis}", k + 1), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
+            slots.push(Slot::LinkCoord(k, c));
+        }
+        t.boolean_output(&format!("link[{}].intact", k + 1), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
+        slots.push(Slot::LinkIntact(k));
+    }
+    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+        t.real_output(&format!("knife.{axis}"), "m", &format!("Knife tip (the cutter's tool point), world {axis}"));
+        slots.push(Slot::Knife(i));
+    }
+    t.integer_output("links_intact", "Number of intact aponeurosis links");
+    slots.push(Slot::LinksIntact);
+    t.real_output("opening", "m", "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer");
+    slots.push(Slot::Opening);
+    t.real_output("meat.energy", "J", "Meat mechanical energy: modal kinetic + strain + link springs");
+    slots.push(Slot::Energy);
+    debug_assert_eq!(t.len(), slots.len());
+    (t.build(), slots)
+}
+
+/// Outputs computed from the state at the communication point.
+#[derive(Clone, Debug, Default)]
+struct Outputs {
+    fresh: bool,
+    knife: [f64; 3],
+    wrench: [f64; 6],
+    vision_fresh: bool,
+    midpoints: Vec<[f64; 3]>,
+}
+
+/// The FMU instance.
+pub struct PlantFmu {
+    data: ModalData,
+    params: CellParams,
+    cell: Cell,
+    /// A parameter changed since the cell was built (rebuilt before the next read, and at initialization).
+    needs_rebuild: bool,
+    outputs: Outputs,
+}
+
+/// The FMU state snapshot: parameters, inputs and everything that evolves.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Snapshot {
+    params: CellParams,
+    cutter_tau: [f64; 7],
+    puller_tau: [f64; 7],
+    cutter: [[f64; 7]; 2],
+    puller: [[f64; 7]; 2],
+    meat_q: Vec<f64>,
+    meat_v: Vec<f64>,
+    intact: Vec<bool>,
+    knife_prev: [f64; 3],
+    drag_impulse: [f64; 3],
+    steps: u64,
+}
+
+fn arr(v: &lwr::Vector7) -> [f64; 7] {
+    [v[0], v[1], v[2], v[3], v[4], v[5], v[6]]
+}
+
+/// Reads and checks the modal file in the resources directory.
+pub fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
+    let dir = ctx.require_resources()?;
+    let path = dir.join(MODAL_FILE);
+    let data = ModalData::read(&path).map_err(|e| {
+        format!("{}: {e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)", path.display())
+    })?;
+    if data.links.len() != LINKS {
+        return Err(format!("{}: {} links, but this FMU's variables expose {LINKS}", path.display(), data.links.len()));
+    }
+    Ok(data)
+}
+
+impl PlantFmu {
+    fn slot(vr: u32) -> Result<Slot, String> {
+        table().1.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
+    }
+
+    fn refresh(&mut self) {
+        if !self.outputs.fresh {
+            self.outputs.knife = self.cell.knife();
+            self.outputs.wrench = self.cell.sensor_wrench();
+            self.outputs.fresh = true;
+        }
+    }
+
+    fn midpoint(&mut self, k: usize, c: usize) -> f64 {
+        if !self.outputs.vision_fresh {
+            self.outputs.midpoints = self.cell.link_midpoints();
+            self.outputs.vision_fresh = true;
+        }
+        self.outputs.midpoints.get(k).map(|p| p[c]).unwrap_or(f64::NAN)
+    }
+
+    fn stale(&mut self) {
+        self.outputs.fresh = false;
+        self.outputs.vision_fresh = false;
+    }
+
+    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters).
+    fn rebuild(&mut self) -> Result<(), String> {
+        let (tc, tp) = (self.cell.cutter_tau, self.cell.puller_tau);
+        self.cell = Cell::new(self.data.clone(), self.params.clone())?;
+        self.cell.cutter_tau = tc;
+        self.cell.puller_tau = tp;
+        self.needs_rebuild = false;
+        self.stale();
+        Ok(())
+    }
+
+    fn ensure_built(&mut self) -> Result<(), String> {
+        if self.needs_rebuild {
+            self.rebuild()?;
+        }
+        Ok(())
+    }
+}
+
+impl FmuModel for PlantFmu {
+    type State = Snapshot;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_identifier: "plant",
+            model_name: "plant",
+            description: "Plant of the meat-cutting cell (Long, Khalil & Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives",
+            author: "meat-cutting-cell developers",
+            version: env!("CARGO_PKG_VERSION"),
+            needs_resources: true,
+            default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(1.0), tolerance: None, step_size: Some(1e-3) }),
+        }
+    }
+
+    fn variables() -> Vec<ScalarVariable> {
+        table().0.clone()
+    }
+
+    fn instantiate(ctx: &Context) -> Result<Self, String> {
+        let data = load_modal_data(ctx)?;
+        let params = CellParams::default();
+        let cell = Cell::new(data.clone(), params.clone())?;
+        Ok(Self { data, params, cell, needs_rebuild: false, outputs: Outputs::default() })
+    }
+
+    fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
+        // Parameters are final: the cell starts at rest at q₀ with every link intact.
+        self.rebuild().map_err(ModelError::error)
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &Log) -> Result<(), ModelError> {
+        self.stale();
+        self.cell.advance(h).map_err(|e| ModelError::error(e.message))
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        self.ensure_built()?;
+        let s: &CellState = &self.cell.state;
+        Ok(match Self::slot(vr)? {
+            Slot::CutterQ0(i) => self.params.cutter_q0[i],
+            Slot::PullerQ0(i) => self.params.puller_q0[i],
+            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.params),
+            Slot::CutterTau(i) => self.cell.cutter_tau[i],
+            Slot::PullerTau(i) => self.cell.puller_tau[i],
+            Slot::CutterQ(i) => s.cutter.q[i],
+            Slot::CutterQd(i) => s.cutter.qd[i],
+            Slot::PullerQ(i) => s.puller.q[i],
+            Slot::PullerQd(i) => s.puller.qd[i],
+            Slot::Wrench(i) => {
+                self.refresh();
+                self.outputs.wrench[i]
+            }
+            Slot::Knife(i) => {
+                self.refresh();
+                self.outputs.knife[i]
+            }
+            Slot::LinkCoord(k, c) => self.midpoint(k, c),
+            Slot::Opening => self.cell.opening(),
+            Slot::Energy => self.cell.meat_energy(),
+            _ => return Err(format!("{vr} is not a Real")),
+        })
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        let slot = Self::slot(vr)?;
+        if !value.is_finite() {
+            let name = table().0.get(vr as usize).map(|v| v.name.as_str()).unwrap_or("?");
+            return Err(format!("{name} must be finite, got {value}"));
+        }
+        match slot {
+            Slot::CutterQ0(i) => self.params.cutter_q0[i] = value,
+            Slot::PullerQ0(i) => self.params.puller_q0[i] = value,
+            Slot::Param(i) => (REAL_PARAMS[i].set)(&mut self.params, value),
+            Slot::CutterTau(i) => {
+                self.cell.cutter_tau[i] = value;
+                return Ok(());
+            }
+            Slot::PullerTau(i) => {
+                self.cell.puller_tau[i] = value;
+                return Ok(());
+            }
+            _ => return Err(format!("{vr} is not a settable Real")),
+        }
+        // A parameter changed (before initialization): the initial outputs will follow it.
+        self.needs_rebuild = true;
+        Ok(())
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+        self.ensure_built()?;
+        match Self::slot(vr)? {
+            Slot::CutTest => Ok(match self.params.cut_test {
+                CutMode::Swept => 0,
+                CutMode::Instantaneous => 1,
+            }),
+            Slot::LinksIntact => Ok(self.cell.links_intact() as i32),
+            _ => Err(format!("{vr} is not an Integer")),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+        match Self::slot(vr)? {
+            Slot::CutTest => {
+                self.params.cut_test = match value {
+                    0 => CutMode::Swept,
+                    1 => CutMode::Instantaneous,
+                    v => return Err(format!("cut_test = {v}: 0 (swept) or 1 (instantaneous)")),
+                };
+                self.needs_rebuild = true;
+                Ok(())
+            }
+            _ => Err(format!("{vr} is not a settable Integer")),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+        self.ensure_built()?;
+        match Self::slot(vr)? {
+            Slot::LinkIntact(k) => Ok(self.cell.state.meat.intact.get(k).copied().unwrap_or(false)),
+            _ => Err(format!("{vr} is not a Boolean")),
+        }
+    }
+
+    fn save_state(&self) -> Snapshot {
+        let s = &self.cell.state;
+        Snapshot {
+            params: self.params.clone(),
+            cutter_tau: arr(&self.cell.cutter_tau),
+            puller_tau: arr(&self.cell.puller_tau),
+            cutter: [arr(&s.cutter.q), arr(&s.cutter.qd)],
+            puller: [arr(&s.puller.q), arr(&s.puller.qd)],
+            meat_q: s.meat.q.clone(),
+            meat_v: s.meat.v.clone(),
+            intact: s.meat.intact.clone(),
+            knife_prev: s.knife_prev,
+            drag_impulse: s.drag_impulse,
+            steps: s.steps,
+        }
+    }
+
+    fn restore_state(&mut self, snap: &Snapshot) {
+        if snap.params != self.params || self.needs_rebuild {
+            self.params = snap.params.clone();
+            // The parameters were valid when the snapshot was taken (a failure keeps the old cell).
+            let _ = self.rebuild();
+        }
+        let v7 = lwr::Vector7::from_column_slice;
+        let s = &mut self.cell.state;
+        s.cutter.q = v7(&snap.cutter[0]);
+        s.cutter.qd = v7(&snap.cutter[1]);
+        s.puller.q = v7(&snap.puller[0]);
+        s.puller.qd = v7(&snap.puller[1]);
+        // Sizes are those of this model's modal file (the snapshot's GUID is checked by the exporter).
+        if snap.meat_q.len() == s.meat.q.len() && snap.meat_v.len() == s.meat.v.len() && snap.intact.len() == s.meat.intact.len() {
+            s.meat.q.clone_from(&snap.meat_q);
+            s.meat.v.clone_from(&snap.meat_v);
+            s.meat.intact.clone_from(&snap.intact);
+        }
+        s.knife_prev = snap.knife_prev;
+        s.drag_impulse = snap.drag_impulse;
+        s.steps = snap.steps;
+        self.cell.cutter_tau = v7(&snap.cutter_tau);
+        self.cell.puller_tau = v7(&snap.puller_tau);
+        self.stale();
+    }
+}

@@ -1,0 +1,116 @@
+//! Shared test helpers: the default modal file (generated through xtask like the packed FMU) and
+//! small controllers that produce joint torques from the `lwr` model.
+#![allow(dead_code)]
+
+use lwr::{Data, Model, Vector6, Vector7};
+use meat::modal_file::ModalData;
+use plant::cell::{Cell, CellParams};
+use std::sync::{Mutex, OnceLock};
+
+/// The default modal data (DESIGN sizes), generated once through `xtask::plant_resources`.
+pub fn modal_data() -> ModalData {
+    static DATA: OnceLock<ModalData> = OnceLock::new();
+    static LOCK: Mutex<()> = Mutex::new(());
+    DATA.get_or_init(|| {
+        let _g = LOCK.lock().unwrap_or_else(|p| p.into_inner());
+        let dir = xtask::plant_resources().expect("the meat modal file can be generated");
+        ModalData::read(&dir.join(plant::fmu::MODAL_FILE)).expect("the modal file reads")
+    })
+    .clone()
+}
+
+pub fn cell(params: CellParams) -> Cell {
+    Cell::new(modal_data(), params).expect("valid parameters")
+}
+
+/// The packed plant FMU, rebuilt and repacked once per test binary (one test at a time).
+pub fn plant_fmu() -> std::path::PathBuf {
+    static PATH: OnceLock<std::path::PathBuf> = OnceLock::new();
+    static LOCK: Mutex<()> = Mutex::new(());
+    let _g = LOCK.lock().unwrap_or_else(|p| p.into_inner());
+    PATH.get_or_init(|| {
+        let f = xtask::find("plant").expect("registered");
+        xtask::build(&[f]).expect("the plant builds");
+        xtask::pack(f).expect("the plant packs")
+    })
+    .clone()
+}
+
+/// Gravity compensation torques of a robot at q (N·m).
+pub fn gravity(model: &Model, q: &Vector7) -> Vector7 {
+    let mut d = Data::new(model);
+    lwr::rnea::gravity(model, &mut d, q)
+}
+
+/// τ = g(q) + Jᵀ h − A(q) k_d q̇: exerts the wrench h on the environment, joint damping (rate
+/// k_d, 1/s, scaled by the inertia so the 1 ms zero-order hold stays stable at the light wrist) to settle.
+pub fn force_hold(model: &Model, q: &Vector7, qd: &Vector7, h: &Vector6, kd: f64) -> Vector7 {
+    let mut d = Data::new(model);
+    let g = lwr::rnea::gravity(model, &mut d, q);
+    let a = *lwr::crba::mass_matrix(model, &mut d, q);
+    let j = *lwr::jacobian::tool_jacobian(model, &mut d, q);
+    g + j.transpose() * h - a * qd * kd
+}
+
+/// Joint-space computed torque τ = A (q̈_d + K_p e + K_d ė) + H, ω = 50 rad/s, ζ = 1.
+pub fn computed_torque(model: &Model, q: &Vector7, qd: &Vector7, q_des: &Vector7, qd_des: &Vector7) -> Vector7 {
+    let mut d = Data::new(model);
+    let a = *lwr::crba::mass_matrix(model, &mut d, q);
+    let h = lwr::rnea::nonlinear_effects(model, &mut d, q, qd);
+    let (kp, kd) = (2500.0, 100.0);
+    a * ((q_des - q) * kp + (qd_des - qd) * kd) + h
+}
+
+/// DESIGN §2's cutting surface y_s(x, z) (m).
+pub fn y_surface(x: f64, z: f64) -> f64 {
+    0.22 + 0.8 * (x - 0.5).powi(2) + 0.15 * (z - 0.32)
+}
+
+/// A scripted knife path: joint-space waypoints from inverse kinematics (knife down, R_init),
+/// linearly interpolated; the test drives the cutter to it with [`computed_torque`].
+pub struct KnifeScript {
+    /// (time (s), joint positions (rad)).
+    pub waypoints: Vec<(f64, Vector7)>,
+}
+
+impl KnifeScript {
+    /// Home → above the start (x = 0.36) → down to `depth` → along the guide curve of the top
+    /// intact region (y_s(x, depth + 0.01)) every 2 cm to x = 0.64 → up to 0.40. Ends at 3.0 s.
+    pub fn cut_at(model: &Model, q_home: &Vector7, depth: f64) -> Self {
+        let mut d = Data::new(model);
+        let r_init = lwr::kinematics::forward(model, &mut d, q_home).rotation;
+        let y = |x: f64| y_surface(x, depth + 0.01);
+        let mut targets = vec![(0.5, [0.36, y(0.36), 0.40]), (1.0, [0.36, y(0.36), depth])];
+        for i in 1..=14 {
+            let x = 0.36 + 0.02 * i as f64;
+            targets.push((1.0 + 0.1 * i as f64, [x, y(x), depth]));
+        }
+        targets.push((2.9, [0.64, y(0.64), 0.40]));
+        let mut waypoints = vec![(0.0, *q_home)];
+        let mut q = *q_home;
+        for (t, p) in targets {
+            let target = lwr::Placement::new(r_init, lwr::Vector3::from(p));
+            let sol = lwr::ik::solve(model, &mut d, &target, &q, &lwr::ik::IkOptions::default()).expect("IK converges");
+            q = sol.q;
+            waypoints.push((t, q));
+        }
+        Self { waypoints }
+    }
+
+    /// Desired (q, q̇) at t.
+    pub fn desired(&self, t: f64) -> (Vector7, Vector7) {
+        for w in self.waypoints.windows(2) {
+            let ((t0, q0), (t1, q1)) = (w[0], w[1]);
+            if t < t1 {
+                let s = ((t - t0) / (t1 - t0)).clamp(0.0, 1.0);
+                return (q0 + (q1 - q0) * s, (q1 - q0) / (t1 - t0));
+            }
+        }
+        (self.waypoints.last().map(|w| w.1).unwrap_or_default(), Vector7::zeros())
+    }
+}
+
+/// Links the knife at `depth` must cut: the layers above it (k = column · 10 + layer).
+pub fn layers_above(depth: f64) -> Vec<bool> {
+    (0..130).map(|k| 0.365 - 0.01 * (k % 10) as f64 > depth).collect()
+}
