@@ -5,7 +5,8 @@
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use meat::cutting::{cut, CutParams};
-use meat::dynamics::modal_accelerations;
+use meat::dynamics::{integrate_verlet, modal_accelerations};
+use meat::geometry::BlockGeometry;
 use meat::mesh::Resolution;
 use meat::model::MeatModel;
 use meat::pipeline::{ReduceParams, Reduction};
@@ -54,7 +55,22 @@ fn bench(c: &mut Criterion) {
                     BatchSize::SmallInput,
                 )
             });
+            // a realistic state: B pulled by 100 N for 0.5 s (grasp ≈ 12 mm, B's rigid modes
+            // large), knife on the guide line between the two top layers
             let mut ws = MeatWorkspace::new(&model);
+            let mut pulled = MeatState::new(&model);
+            for _ in 0..2000 {
+                integrate_verlet(&model, &mut pulled, &[0.0, 100.0, 0.0, 0.0, 0.0, 0.0], 2.5e-4, &mut ws);
+            }
+            let ys = |x: f64, z: f64| BlockGeometry::default().surface.y(x, z);
+            let (k0, k1) = ([0.46, ys(0.46, 0.357), 0.357], [0.4601, ys(0.4601, 0.357), 0.357]);
+            c.bench_function("cut_check/60+63modes/130links/pulled", |b| {
+                b.iter_batched(
+                    || pulled.clone(),
+                    |mut st| cut(&model, &mut st, k0, k1, &CutParams::default()),
+                    BatchSize::SmallInput,
+                )
+            });
             let mut s2 = s.clone();
             c.bench_function("link_matrix_rebuild/60+63modes/130links", |b| {
                 b.iter(|| {

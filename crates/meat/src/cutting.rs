@@ -15,7 +15,8 @@
 //! not comparable to a distance) with a typo y_k → y_c; we divide it by the link's xy length and
 //! compare its absolute value with `d`.
 
-use crate::dynamics::link_end_positions;
+use crate::dynamics::link_end_coordinate;
+use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::MeatState;
 
@@ -87,8 +88,13 @@ pub fn swept_cuts(k0: [f64; 3], k1: [f64; 3], a: [f64; 3], b: [f64; 3], d: f64) 
     }
     // deepest end of {s : dist(s) ≤ d}, on the side where z decreases
     let (mut inside, mut outside) = if k1[2] < k0[2] { (s_star, 1.0) } else { (s_star, 0.0) };
+    // z is monotone along the path: if even its deepest end is above the link, so is every
+    // point of the interval (saves the bisection whenever the knife does not descend enough)
+    if z(outside) > z_link {
+        return false;
+    }
     if dist(outside) <= d {
-        return z(outside) <= z_link;
+        return true;
     }
     for _ in 0..60 {
         let mid = 0.5 * (inside + outside);
@@ -116,14 +122,9 @@ fn closest_parameter(p0: P2, p1: P2, a: P2, b: P2, dist: &dyn Fn(f64) -> f64) ->
         }
     }
     // otherwise the minimum is at a segment end or at a foot of perpendicular from a link end
-    let mut cands = vec![0.0, 1.0];
     let l2 = dot(r, r);
-    if l2 > 0.0 {
-        for e in [a, b] {
-            cands.push((dot(sub(e, p0), r) / l2).clamp(0.0, 1.0));
-        }
-    }
-    cands.into_iter().fold((f64::INFINITY, 0.0), |(bd, bs), s| {
+    let foot = |e: P2| if l2 > 0.0 { (dot(sub(e, p0), r) / l2).clamp(0.0, 1.0) } else { 0.0 };
+    [0.0, 1.0, foot(a), foot(b)].into_iter().fold((f64::INFINITY, 0.0), |(bd, bs), s| {
         let v = dist(s);
         if v < bd {
             (v, s)
@@ -152,36 +153,188 @@ pub fn instantaneous_cuts(k: [f64; 3], a: [f64; 3], b: [f64; 3], d: f64) -> bool
     (cross / len).abs() < d
 }
 
+/// Precomputed broad phase of [`cut`] (built with the model).
+///
+/// Each link end's displacement component c is bounded by Cauchy–Schwarz per mode group,
+/// `|u_c| ≤ ‖R_c,rigid‖ |q_rigid| + min(‖R_c,el‖ |q_el|, ‖R_c,el / ω‖ ‖ω q_el‖)` (A has no rigid
+/// modes). The energy norm `‖ω q‖` (² = twice the modal strain energy) against the static
+/// flexibility `‖R/ω‖` is tight for the quasi-static, low-mode response of the pull; the plain
+/// norm is the better one for white modal noise (the seeded bench state); both are valid, so the
+/// smaller is taken. B's rigid in-plane modes are split off because B slides and yaws by
+/// centimetres while they have no z component, so the depth bound stays tight. The links are
+/// also sorted by rest x, so one binary search finds those whose column can reach the knife's
+/// swept x-range: a step costs O(log n + candidates), and the exact (modal) end positions are
+/// computed for the few candidates only. Conservative bounds: the cut set is exactly that of
+/// testing every link (a test checks it).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct BroadPhase {
+    /// Links sorted by the lower rest x of their two ends (ties by index).
+    order: Vec<usize>,
+    /// That lower rest x, in `order` (m).
+    x_lo: Vec<f64>,
+    /// Largest rest x-extent of a link (m).
+    x_extent: f64,
+    /// Lower rest z of each link's two ends, in `order` (m).
+    z_lo: Vec<f64>,
+    /// Per link and component c (x, y, z), row norms: `[c]` A plain, `[3 + c]` A over ω,
+    /// `[6 + c]` B rigid, `[9 + c]` B elastic plain, `[12 + c]` B elastic over ω.
+    norms: Vec<[f64; 15]>,
+    /// Largest x norm over the links of each of the five groups.
+    x_norm_max: [f64; 5],
+    /// Largest z norm over the links of each of the five groups.
+    z_norm_max: [f64; 5],
+    /// ω of A's modes (rad/s).
+    omega_a: Vec<f64>,
+    /// Per mode of B: ω for elastic modes, 0 for rigid ones.
+    omega_b_el: Vec<f64>,
+    /// Per mode of B: 1 for elastic modes, 0 for rigid ones.
+    mask_b_el: Vec<f64>,
+    /// Indices into q_B of B's rigid modes (and of any mode without a positive ω).
+    rigid_b: Vec<usize>,
+}
+
+/// `Σ (w_i x_i)²` with four partial sums (vectorizes; fixed order).
+fn weighted_sq(w: &[f64], x: &[f64]) -> f64 {
+    let n = w.len().min(x.len());
+    let (w, x) = (&w[..n], &x[..n]);
+    let mut acc = [0.0; 4];
+    for (wc, xc) in w.chunks_exact(4).zip(x.chunks_exact(4)) {
+        for l in 0..4 {
+            let t = wc[l] * xc[l];
+            acc[l] += t * t;
+        }
+    }
+    let m = n - n % 4;
+    let tail = w[m..].iter().zip(&x[m..]).fold(0.0, |s, (a, b)| s + (a * b) * (a * b));
+    ((acc[0] + acc[2]) + (acc[1] + acc[3])) + tail
+}
+
+impl BroadPhase {
+    /// From the model's link rows and rest positions, `rigid[i]` (mode i of B is rigid) and the
+    /// stacked `omega` (rad/s).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        n_a: usize,
+        n_b: usize,
+        rows_a: &[f64],
+        rows_b: &[f64],
+        rest_a: &[[f64; 3]],
+        rest_b: &[[f64; 3]],
+        rigid: &[bool],
+        omega: &[f64],
+    ) -> Self {
+        let w = |i: usize| omega.get(i).copied().unwrap_or(0.0);
+        // a mode of B without a positive ω cannot be energy-weighted: bound it with the rigid
+        // ones. A is clamped, all elastic; a non-positive ω there gives an infinite energy
+        // bound, so the plain one is used (min), never a skipped link.
+        let is_rigid = |i: usize| rigid.get(i).copied().unwrap_or(false) || !(w(n_a + i) > 0.0);
+        let rigid_b: Vec<usize> = (0..n_b).filter(|&i| is_rigid(i)).collect();
+        let omega_a: Vec<f64> = (0..n_a).map(w).collect();
+        let omega_b_el: Vec<f64> = (0..n_b).map(|i| if is_rigid(i) { 0.0 } else { w(n_a + i) }).collect();
+        let mask_b_el: Vec<f64> = (0..n_b).map(|i| if is_rigid(i) { 0.0 } else { 1.0 }).collect();
+        let n_links = rest_a.len().min(rest_b.len());
+        let sq = |x: f64| x * x;
+        let mut norms = Vec::with_capacity(n_links);
+        for l in 0..n_links {
+            let mut nl = [0.0; 15];
+            for c in 0..3 {
+                let ra = rows_a.get((3 * l + c) * n_a..(3 * l + c + 1) * n_a).unwrap_or(&[]);
+                let rb = rows_b.get((3 * l + c) * n_b..(3 * l + c + 1) * n_b).unwrap_or(&[]);
+                nl[c] = ra.iter().map(|v| v * v).sum::<f64>().sqrt();
+                nl[3 + c] = ra.iter().enumerate().map(|(i, v)| sq(v / w(i))).sum::<f64>().sqrt();
+                for (i, v) in rb.iter().enumerate() {
+                    if is_rigid(i) {
+                        nl[6 + c] += v * v;
+                    } else {
+                        nl[9 + c] += v * v;
+                        nl[12 + c] += sq(v / w(n_a + i));
+                    }
+                }
+                for k in [6, 9, 12] {
+                    nl[k + c] = nl[k + c].sqrt();
+                }
+            }
+            norms.push(nl);
+        }
+        let lo = |l: usize| rest_a[l][0].min(rest_b[l][0]);
+        let mut order: Vec<usize> = (0..n_links).collect();
+        order.sort_by(|&i, &j| lo(i).total_cmp(&lo(j)).then(i.cmp(&j)));
+        let x_lo = order.iter().map(|&l| lo(l)).collect();
+        let x_extent = (0..n_links).map(|l| (rest_a[l][0] - rest_b[l][0]).abs()).fold(0.0, f64::max);
+        let z_lo = order.iter().map(|&l| rest_a[l][2].min(rest_b[l][2])).collect();
+        let x_norm_max = [0, 3, 6, 9, 12].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
+        let z_norm_max = [2, 5, 8, 11, 14].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
+        Self { order, x_lo, x_extent, z_lo, norms, x_norm_max, z_norm_max, omega_a, omega_b_el, mask_b_el, rigid_b }
+    }
+}
+
+/// Relative safety margin on the displacement bounds (they are computed in floating point).
+const BOUND_MARGIN: f64 = 1.0 + 1e-9;
+
 /// Cuts every intact link the knife tip cuts over the step from `knife_prev` to `knife_now`
-/// (m, world); returns how many were cut now. Deterministic: links are visited in order.
+/// (m, world); returns how many were cut now. Deterministic: each link's test depends only on the
+/// state and the knife path, never on the others' outcome, so the cut set does not depend on the
+/// visiting order (the broad phase visits the links by rest x).
 pub fn cut(model: &MeatModel, state: &mut MeatState, knife_prev: [f64; 3], knife_now: [f64; 3], params: &CutParams) -> usize {
     let d = params.tolerance;
     let na = model.n_a;
-    let qa = state.q[..na].iter().map(|x| x * x).sum::<f64>().sqrt();
-    let qb = state.q[na..].iter().map(|x| x * x).sum::<f64>().sqrt();
+    let bp = &model.broad;
+    // group magnitudes: A plain and energy norm, B rigid, B elastic plain and energy norm
+    let (qa, qb) = state.q.split_at(na.min(state.q.len()));
+    let a_p = kernels::dot(qa, qa).sqrt();
+    let a_e = weighted_sq(&bp.omega_a, qa).sqrt();
+    let b_r = bp.rigid_b.iter().map(|&i| qb.get(i).map_or(0.0, |v| v * v)).sum::<f64>().sqrt();
+    let b_p = weighted_sq(&bp.mask_b_el, qb).sqrt();
+    let b_e = weighted_sq(&bp.omega_b_el, qb).sqrt();
     let (k0, k1) = match params.test {
         CutTest::Swept => (knife_prev, knife_now),
         CutTest::Instantaneous => (knife_now, knife_now),
     };
     let kmin = [k0[0].min(k1[0]) - d, k0[1].min(k1[1]) - d, k0[2].min(k1[2])];
     let kmax = [k0[0].max(k1[0]) + d, k0[1].max(k1[1]) + d];
+    // largest x and z displacement bounds over all links (A end or B end)
+    let group_bounds = |m: &[f64; 5]| {
+        let a = (m[0] * a_p).min(m[1] * a_e);
+        let b = m[2] * b_r + (m[3] * b_p).min(m[4] * b_e);
+        BOUND_MARGIN * a.max(b)
+    };
+    let (bx, bz) = (group_bounds(&bp.x_norm_max), group_bounds(&bp.z_norm_max));
+    // links whose rest x-interval, grown by bx, meets the knife's swept x-range ± d
+    let first = bp.x_lo.partition_point(|&x| x < kmin[0] - bx - bp.x_extent);
+    let last = bp.x_lo.partition_point(|&x| x <= kmax[0] + bx).max(first);
     let mut n_cut = 0;
-    for l in 0..model.n_links() {
+    let window = bp.order.get(first..last).unwrap_or(&[]).iter().zip(bp.z_lo.get(first..last).unwrap_or(&[]));
+    for (&l, &z_lo) in window {
+        // eq. (3) cannot hold even with the largest z bound (one contiguous compare per link)
+        if kmin[2] > z_lo + bz {
+            continue;
+        }
         if !state.intact.get(l).copied().unwrap_or(false) {
             continue;
         }
-        // broad phase on rest positions grown by a bound of the end displacements
+        // per-link, per-component bounds on rest positions
+        let nl = &bp.norms[l];
+        let ba = [0, 1, 2].map(|c| BOUND_MARGIN * (nl[c] * a_p).min(nl[3 + c] * a_e));
+        let bb = [0, 1, 2].map(|c| BOUND_MARGIN * (nl[6 + c] * b_r + (nl[9 + c] * b_p).min(nl[12 + c] * b_e)));
         let (ra, rb) = (model.link_rest_a[l], model.link_rest_b[l]);
-        let (ba, bb) = (model.link_norm_a[l] * qa, model.link_norm_b[l] * qb);
-        if kmin[2] > (ra[2] + ba).min(rb[2] + bb) {
+        if kmin[2] > (ra[2] + ba[2]).min(rb[2] + bb[2]) {
             continue;
         }
-        let lo = [(ra[0] - ba).min(rb[0] - bb), (ra[1] - ba).min(rb[1] - bb)];
-        let hi = [(ra[0] + ba).max(rb[0] + bb), (ra[1] + ba).max(rb[1] + bb)];
+        let lo = [(ra[0] - ba[0]).min(rb[0] - bb[0]), (ra[1] - ba[1]).min(rb[1] - bb[1])];
+        let hi = [(ra[0] + ba[0]).max(rb[0] + bb[0]), (ra[1] + ba[1]).max(rb[1] + bb[1])];
         if kmax[0] < lo[0] || kmin[0] > hi[0] || kmax[1] < lo[1] || kmin[1] > hi[1] {
             continue;
         }
-        let (a, b) = link_end_positions(model, state, l);
+        // exact depth first (two of the six modal rows): both tests start with eq. (3),
+        // `min(z_k) > min(z_A, z_B)` → no cut, on the same bits as the full positions
+        let (za, zb) = link_end_coordinate(model, state, l, 2);
+        if kmin[2] > za.min(zb) {
+            continue;
+        }
+        // the rest of the positions (same arithmetic as `link_end_positions`)
+        let (xa, xb) = link_end_coordinate(model, state, l, 0);
+        let (ya, yb) = link_end_coordinate(model, state, l, 1);
+        let (a, b) = ([xa, ya, za], [xb, yb, zb]);
         let hit = match params.test {
             CutTest::Swept => swept_cuts(k0, k1, a, b, d),
             CutTest::Instantaneous => instantaneous_cuts(k1, a, b, d),

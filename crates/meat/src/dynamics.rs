@@ -167,6 +167,15 @@ pub fn link_end_displacements(model: &MeatModel, q: &[f64], k: usize) -> ([f64; 
     (ua, ub)
 }
 
+/// Coordinate `c` (0 x, 1 y, 2 z) of link `k`'s two ends (A end, B end) (m, world); the same
+/// arithmetic as [`link_end_positions`], so the same bits, for one component.
+pub(crate) fn link_end_coordinate(model: &MeatModel, state: &MeatState, k: usize, c: usize) -> (f64, f64) {
+    let (na, nb) = (model.n_a, model.n_b);
+    let ua = row_dot(&model.link_rows_a, na, 3 * k + c, &state.q[..na]);
+    let ub = row_dot(&model.link_rows_b, nb, 3 * k + c, &state.q[na..]);
+    (model.link_rest_a[k][c] + ua, model.link_rest_b[k][c] + ub)
+}
+
 /// Current positions of link `k`'s two ends (A end, B end) (m, world).
 pub fn link_end_positions(model: &MeatModel, state: &MeatState, k: usize) -> ([f64; 3], [f64; 3]) {
     let (ua, ub) = link_end_displacements(model, &state.q, k);

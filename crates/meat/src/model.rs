@@ -65,6 +65,8 @@ pub struct MeatModel {
     pub friction_normal: Vec<f64>,
     /// The file content (surface nodes and shapes for visualisation).
     pub data: ModalData,
+    /// Broad phase of [`crate::cutting::cut`], derived from the link rows and rest positions.
+    pub(crate) broad: crate::cutting::BroadPhase,
 }
 
 fn end_rows(m: &MuscleData, end: &[(u32, f64)]) -> Vec<f64> {
@@ -161,7 +163,12 @@ impl MeatModel {
         }
         let n_rows = 2 * data.table_nodes.len();
         let friction_cols = (0..n_b * n_rows).map(|k| friction_rows[(k % n_rows) * n_b + k / n_rows]).collect();
+        let rigid: Vec<bool> = data.b.kind.iter().map(|k| *k == crate::reduction::ModeKind::Rigid).collect();
+        let omega: Vec<f64> = data.a.omega.iter().chain(&data.b.omega).copied().collect();
+        let broad =
+            crate::cutting::BroadPhase::new(n_a, n_b, &link_rows_a, &link_rows_b, &link_rest_a, &link_rest_b, &rigid, &omega);
         Ok(Self {
+            broad,
             n_a,
             n_b,
             params,

@@ -361,6 +361,53 @@ fn cut_set_is_independent_of_sampling() {
     assert_eq!(run(5e-3, CutTest::Swept), coarse5);
 }
 
+/// The broad phase of `cut` only skips links the exact test would not cut: same cut set as
+/// testing every intact link, on seeded states (small random, and B pulled and slid by
+/// centimetres) and knife steps across the whole block.
+#[test]
+fn cut_broad_phase_matches_brute_force() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let g = meat::geometry::BlockGeometry::default();
+    let mut states = vec![seeded_state(&model, 3), seeded_state(&model, 5)];
+    let mut pulled = MeatState::new(&model);
+    let mut ws = MeatWorkspace::new(&model);
+    for _ in 0..400 {
+        integrate_verlet(&model, &mut pulled, &[0.0, 100.0, 0.0, 0.0, 0.0, 0.0], 2.5e-4, &mut ws);
+    }
+    states.push(pulled.clone());
+    pulled.q[model.n_a] += 0.02; // slide B along its first rigid mode
+    pulled.q[model.n_a + 2] -= 0.01;
+    states.push(pulled);
+    let mut total = 0;
+    for (si, s0) in states.iter().enumerate() {
+        for step in 0..60 {
+            let x = 0.36 + 0.28 * step as f64 / 59.0;
+            let z = 0.37 - 0.1 * ((step * 7) % 11) as f64 / 10.0;
+            let k0 = [x, g.surface.y(x, z), z];
+            let k1 = [x + 0.004, g.surface.y(x + 0.004, z - 0.003) + 0.001, z - 0.003];
+            for test in [CutTest::Swept, CutTest::Instantaneous] {
+                let p = CutParams { tolerance: D, test };
+                let mut s = s0.clone();
+                cut(&model, &mut s, k0, k1, &p);
+                let want: Vec<bool> = (0..model.n_links())
+                    .map(|l| {
+                        let (a, b) = meat::dynamics::link_end_positions(&model, s0, l);
+                        let hit = match test {
+                            CutTest::Swept => swept_cuts(k0, k1, a, b, D),
+                            CutTest::Instantaneous => instantaneous_cuts(k1, a, b, D),
+                        };
+                        s0.intact[l] && !hit
+                    })
+                    .collect();
+                assert_eq!(s.intact, want, "state {si} step {step} {test:?}");
+                total += s0.links_intact() - s.links_intact();
+            }
+        }
+    }
+    assert!(total > 50, "the paths must cut something: {total}");
+}
+
 fn statics_table(red: &Reduction, ma: &MuscleModes, mb: &MuscleModes, label: &str) -> Vec<(f64, f64)> {
     let k = red.params.stored.link_stiffness;
     let f = [0.0, 100.0, 0.0];
