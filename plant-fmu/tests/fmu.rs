@@ -1,0 +1,205 @@
+//! The packed plant FMU (target/fmu/plant.fmu) through the workspace's importer: it computes exactly
+//! what the cell model computes, cuts the links a scripted knife passes, saves and restores its
+//! state bit-identically, refuses bad input naming the variable and recovers after fmi2Reset, and
+//! refuses a missing or foreign modal file.
+
+mod common;
+
+use common::{cell, computed_torque, gravity, layers_above, KnifeScript};
+use fmi2::export::{Context, FmuModel};
+use fmi2::import::{Fmu, Instance, LogRecord};
+use lwr::Vector7;
+use plant::cell::CellParams;
+use std::sync::{Arc, Mutex};
+
+struct Plant {
+    inst: Instance,
+    log: Arc<Mutex<Vec<String>>>,
+    vr: std::collections::HashMap<String, u32>,
+}
+
+impl Plant {
+    fn new() -> Self {
+        let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
+        let log = Arc::new(Mutex::new(vec![]));
+        let sink = log.clone();
+        let inst = fmu
+            .instantiate("plant", false, true, move |r: LogRecord| sink.lock().expect("log").push(r.message))
+            .expect("instantiates");
+        let vr = fmu.model_description().variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
+        let mut p = Self { inst, log, vr };
+        p.init();
+        p
+    }
+
+    fn init(&mut self) {
+        self.inst.setup_experiment(None, 0.0, None).expect("setup");
+        self.inst.enter_initialization_mode().expect("init");
+        self.inst.exit_initialization_mode().expect("exit init");
+    }
+
+    fn vrs(&self, name: &str, n: usize) -> Vec<u32> {
+        (1..=n).map(|i| self.vr[&format!("{name}[{i}]")]).collect()
+    }
+
+    fn reals(&mut self, vrs: &[u32]) -> Vec<f64> {
+        let mut out = vec![0.0; vrs.len()];
+        self.inst.get_real(vrs, &mut out).expect("get");
+        out
+    }
+
+    fn arm(&mut self, name: &str) -> Vector7 {
+        let v = self.vrs(name, 7);
+        Vector7::from_vec(self.reals(&v))
+    }
+
+    fn set_tau(&mut self, robot: &str, tau: &Vector7) {
+        let v = self.vrs(&format!("{robot}.tau"), 7);
+        self.inst.set_real(&v, tau.as_slice()).expect("set tau");
+    }
+
+    fn links_intact(&mut self) -> i32 {
+        let mut n = [0];
+        self.inst.get_integer(&[self.vr["links_intact"]], &mut n).expect("get");
+        n[0]
+    }
+
+    /// Every Real output, in value-reference order.
+    fn all_outputs(&mut self) -> Vec<f64> {
+        let mut names: Vec<(&String, &u32)> = self.vr.iter().filter(|(n, _)| !n.contains("intact") && !n.contains("q0") && !n.contains("tau")).collect();
+        names.sort_by_key(|(_, v)| **v);
+        let vrs: Vec<u32> = names.iter().map(|(_, v)| **v).filter(|v| *v > 30).collect();
+        self.reals(&vrs)
+    }
+}
+
+#[test]
+fn the_fmu_computes_what_the_cell_model_computes() {
+    let mut p = Plant::new();
+    let mut c = cell(CellParams::default());
+    for i in 0..100 {
+        p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
+        c.advance(1e-3).expect("finite");
+    }
+    for (name, q) in [("cutter.q", c.state.cutter.q), ("puller.q", c.state.puller.q), ("puller.qd", c.state.puller.qd)] {
+        let f = p.arm(name);
+        assert!((f - q).amax() <= 1e-12, "{name}: FMU {f} vs model {q}");
+    }
+    let w = c.sensor_wrench();
+    let fw = p.reals(&p.vrs("puller.wrench", 6));
+    for i in 0..6 {
+        assert!((fw[i] - w[i]).abs() <= 1e-9 * (1.0 + w[i].abs()), "wrench[{i}]: {} vs {}", fw[i], w[i]);
+    }
+    let e = p.reals(&[p.vr["meat.energy"]])[0];
+    assert!(e.is_finite() && e > 0.0, "the sagging puller loads the meat: {e}");
+}
+
+#[test]
+fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
+    let mut p = Plant::new();
+    let c = cell(CellParams::default());
+    let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
+    let q_home = p.arm("cutter.q");
+    let script = KnifeScript::cut_at(&mc, &q_home, 0.35);
+    let mut intact_over_time = vec![];
+    for i in 0..3000 {
+        let t = i as f64 * 1e-3;
+        let (q, qd, pq) = (p.arm("cutter.q"), p.arm("cutter.qd"), p.arm("puller.q"));
+        let (q_des, qd_des) = script.desired(t);
+        p.set_tau("cutter", &computed_torque(&mc, &q, &qd, &q_des, &qd_des));
+        p.set_tau("puller", &gravity(&mp, &pq));
+        p.inst.do_step(t, 1e-3, true).expect("step");
+        intact_over_time.push(p.links_intact());
+    }
+    let expected = layers_above(0.35);
+    let vrs: Vec<u32> = (1..=130).map(|k| p.vr[&format!("link[{k}].intact")]).collect();
+    let mut intact = vec![false; 130];
+    p.inst.get_boolean(&vrs, &mut intact).expect("get");
+    for k in 0..130 {
+        assert_eq!(intact[k], !expected[k], "link {} (column {}, layer {})", k + 1, k / 10 + 1, k % 10 + 1);
+    }
+    assert_eq!(p.links_intact(), 104);
+    // links_intact drops monotonically, column by column, while the knife passes
+    assert!(intact_over_time.windows(2).all(|w| w[1] <= w[0]));
+    assert_eq!(intact_over_time[999], 130, "nothing is cut before the knife reaches the block");
+    let knife = p.reals(&[p.vr["knife.x"], p.vr["knife.y"], p.vr["knife.z"]]);
+    assert!((knife[2] - 0.40).abs() < 2e-3, "the knife rose back: {knife:?}");
+}
+
+#[test]
+fn an_fmu_state_saved_mid_run_continues_bit_identically() {
+    let mut p = Plant::new();
+    let c = cell(CellParams::default());
+    let mp = c.puller_model().clone();
+    let drive = |p: &mut Plant, from: usize, to: usize| {
+        for i in from..to {
+            let q = p.arm("puller.q");
+            p.set_tau("puller", &(gravity(&mp, &q) + Vector7::from_element(0.3)));
+            p.set_tau("cutter", &Vector7::from_element(-0.2));
+            p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
+        }
+    };
+    drive(&mut p, 0, 50);
+    let state = p.inst.get_fmu_state().expect("get state");
+    let bytes = p.inst.serialize_fmu_state(&state).expect("serialize");
+    drive(&mut p, 50, 100);
+    let reference: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
+    // restore in place
+    p.inst.set_fmu_state(&state).expect("set state");
+    drive(&mut p, 50, 100);
+    assert_eq!(reference, p.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    // restore from the serialized bytes into a fresh instance
+    let mut q = Plant::new();
+    let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
+    q.inst.set_fmu_state(&s2).expect("set state");
+    drive(&mut q, 50, 100);
+    assert_eq!(reference, q.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+}
+
+#[test]
+fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
+    let mut p = Plant::new();
+    let vr = p.vr["cutter.tau[3]"];
+    assert!(p.inst.set_real(&[vr], &[f64::INFINITY]).is_err());
+    assert!(p.log.lock().expect("log").iter().any(|m| m.contains("cutter.tau[3]")), "{:?}", p.log.lock().expect("log"));
+    assert!(p.inst.set_real(&[vr], &[f64::NAN]).is_err());
+    // a finite but absurd torque overflows the state: the step fails with the variable's name
+    p.inst.set_real(&[vr], &[0.0]).expect("finite");
+    p.inst.do_step(0.0, 1e-3, true).expect("step");
+    let before = p.arm("cutter.q");
+    let big = p.vr["puller.tau[2]"];
+    p.inst.set_real(&[big], &[1e300]).expect("finite");
+    assert!(p.inst.do_step(1e-3, 1e-3, true).is_err());
+    assert!(p.log.lock().expect("log").iter().any(|m| m.contains("puller.q")), "{:?}", p.log.lock().expect("log"));
+    // never garbage: the outputs are the state at the start of the failed step (if still readable)
+    let mut after = [0.0; 7];
+    if p.inst.get_real(&p.vrs("cutter.q", 7), &mut after).is_ok() {
+        assert_eq!(Vector7::from(after), before);
+    }
+    p.inst.reset().expect("reset");
+    p.init();
+    for i in 0..10 {
+        p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("usable after reset");
+    }
+    assert!(p.arm("cutter.q").iter().all(|x| x.is_finite()));
+}
+
+fn ctx(dir: &std::path::Path) -> Context {
+    Context { instance_name: "t".into(), resource_dir: Some(dir.to_owned()), visible: false }
+}
+
+#[test]
+fn a_missing_or_foreign_modal_file_is_a_clear_error() {
+    let dir = std::env::temp_dir().join(format!("plant-res-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp");
+    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir)).err().expect("missing file");
+    assert!(e.contains("meat.modes") && e.contains("xtask"), "{e}");
+    let mut bytes = b"MEATMODL".to_vec();
+    bytes.extend_from_slice(&99u32.to_le_bytes());
+    std::fs::write(dir.join("meat.modes"), &bytes).expect("write");
+    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir)).err().expect("wrong version");
+    assert!(e.contains("version 99"), "{e}");
+    let no_dir = Context { instance_name: "t".into(), resource_dir: None, visible: false };
+    assert!(plant::fmu::PlantFmu::instantiate(&no_dir).is_err());
+    let _ = std::fs::remove_dir_all(&dir);
+}
