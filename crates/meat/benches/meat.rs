@@ -49,9 +49,10 @@ fn bench(c: &mut Criterion) {
         if na == 60 {
             let s = seeded_state(&model, 11);
             c.bench_function("cut_check/60+63modes/130links", |b| {
-                b.iter_batched(
+                // `_ref`: the state is cloned and dropped outside the timing, as in the plant
+                b.iter_batched_ref(
                     || s.clone(),
-                    |mut st| cut(&model, &mut st, [0.45, 0.22, 0.351], [0.4501, 0.2201, 0.351], &CutParams::default()),
+                    |st| cut(&model, st, [0.45, 0.22, 0.351], [0.4501, 0.2201, 0.351], &CutParams::default()),
                     BatchSize::SmallInput,
                 )
             });
@@ -65,11 +66,7 @@ fn bench(c: &mut Criterion) {
             let ys = |x: f64, z: f64| BlockGeometry::default().surface.y(x, z);
             let (k0, k1) = ([0.46, ys(0.46, 0.357), 0.357], [0.4601, ys(0.4601, 0.357), 0.357]);
             c.bench_function("cut_check/60+63modes/130links/pulled", |b| {
-                b.iter_batched(
-                    || pulled.clone(),
-                    |mut st| cut(&model, &mut st, k0, k1, &CutParams::default()),
-                    BatchSize::SmallInput,
-                )
+                b.iter_batched_ref(|| pulled.clone(), |st| cut(&model, st, k0, k1, &CutParams::default()), BatchSize::SmallInput)
             });
             let mut s2 = s.clone();
             c.bench_function("link_matrix_rebuild/60+63modes/130links", |b| {

@@ -16,7 +16,6 @@
 //! compare its absolute value with `d`.
 
 use crate::dynamics::link_end_coordinate;
-use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::MeatState;
 
@@ -185,6 +184,8 @@ pub(crate) struct BroadPhase {
     z_norm_max: [f64; 5],
     /// ω of A's modes (rad/s).
     omega_a: Vec<f64>,
+    /// Ones, one per mode of A.
+    ones_a: Vec<f64>,
     /// Per mode of B: ω for elastic modes, 0 for rigid ones.
     omega_b_el: Vec<f64>,
     /// Per mode of B: 1 for elastic modes, 0 for rigid ones.
@@ -193,20 +194,26 @@ pub(crate) struct BroadPhase {
     rigid_b: Vec<usize>,
 }
 
-/// `Σ (w_i x_i)²` with four partial sums (vectorizes; fixed order).
-fn weighted_sq(w: &[f64], x: &[f64]) -> f64 {
-    let n = w.len().min(x.len());
-    let (w, x) = (&w[..n], &x[..n]);
-    let mut acc = [0.0; 4];
-    for (wc, xc) in w.chunks_exact(4).zip(x.chunks_exact(4)) {
+/// `(Σ (m_i x_i)², Σ (w_i x_i)²)` in one pass, four partial sums each (vectorizes; fixed order).
+fn weighted_sq2(m: &[f64], w: &[f64], x: &[f64]) -> (f64, f64) {
+    let n = m.len().min(w.len()).min(x.len());
+    let (m, w, x) = (&m[..n], &w[..n], &x[..n]);
+    let mut p = [0.0; 4];
+    let mut e = [0.0; 4];
+    for ((mc, wc), xc) in m.chunks_exact(4).zip(w.chunks_exact(4)).zip(x.chunks_exact(4)) {
         for l in 0..4 {
-            let t = wc[l] * xc[l];
-            acc[l] += t * t;
+            let (t, u) = (mc[l] * xc[l], wc[l] * xc[l]);
+            p[l] += t * t;
+            e[l] += u * u;
         }
     }
-    let m = n - n % 4;
-    let tail = w[m..].iter().zip(&x[m..]).fold(0.0, |s, (a, b)| s + (a * b) * (a * b));
-    ((acc[0] + acc[2]) + (acc[1] + acc[3])) + tail
+    let (mut tp, mut te) = (0.0, 0.0);
+    for j in n - n % 4..n {
+        let (t, u) = (m[j] * x[j], w[j] * x[j]);
+        tp += t * t;
+        te += u * u;
+    }
+    (((p[0] + p[2]) + (p[1] + p[3])) + tp, ((e[0] + e[2]) + (e[1] + e[3])) + te)
 }
 
 impl BroadPhase {
@@ -230,6 +237,7 @@ impl BroadPhase {
         let is_rigid = |i: usize| rigid.get(i).copied().unwrap_or(false) || !(w(n_a + i) > 0.0);
         let rigid_b: Vec<usize> = (0..n_b).filter(|&i| is_rigid(i)).collect();
         let omega_a: Vec<f64> = (0..n_a).map(w).collect();
+        let ones_a = vec![1.0; n_a];
         let omega_b_el: Vec<f64> = (0..n_b).map(|i| if is_rigid(i) { 0.0 } else { w(n_a + i) }).collect();
         let mask_b_el: Vec<f64> = (0..n_b).map(|i| if is_rigid(i) { 0.0 } else { 1.0 }).collect();
         let n_links = rest_a.len().min(rest_b.len());
@@ -264,7 +272,7 @@ impl BroadPhase {
         let z_lo = order.iter().map(|&l| rest_a[l][2].min(rest_b[l][2])).collect();
         let x_norm_max = [0, 3, 6, 9, 12].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
         let z_norm_max = [2, 5, 8, 11, 14].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
-        Self { order, x_lo, x_extent, z_lo, norms, x_norm_max, z_norm_max, omega_a, omega_b_el, mask_b_el, rigid_b }
+        Self { order, x_lo, x_extent, z_lo, norms, x_norm_max, z_norm_max, omega_a, ones_a, omega_b_el, mask_b_el, rigid_b }
     }
 }
 
@@ -281,11 +289,10 @@ pub fn cut(model: &MeatModel, state: &mut MeatState, knife_prev: [f64; 3], knife
     let bp = &model.broad;
     // group magnitudes: A plain and energy norm, B rigid, B elastic plain and energy norm
     let (qa, qb) = state.q.split_at(na.min(state.q.len()));
-    let a_p = kernels::dot(qa, qa).sqrt();
-    let a_e = weighted_sq(&bp.omega_a, qa).sqrt();
+    let (a_p, a_e) = weighted_sq2(&bp.ones_a, &bp.omega_a, qa);
+    let (b_p, b_e) = weighted_sq2(&bp.mask_b_el, &bp.omega_b_el, qb);
+    let (a_p, a_e, b_p, b_e) = (a_p.sqrt(), a_e.sqrt(), b_p.sqrt(), b_e.sqrt());
     let b_r = bp.rigid_b.iter().map(|&i| qb.get(i).map_or(0.0, |v| v * v)).sum::<f64>().sqrt();
-    let b_p = weighted_sq(&bp.mask_b_el, qb).sqrt();
-    let b_e = weighted_sq(&bp.omega_b_el, qb).sqrt();
     let (k0, k1) = match params.test {
         CutTest::Swept => (knife_prev, knife_now),
         CutTest::Instantaneous => (knife_now, knife_now),

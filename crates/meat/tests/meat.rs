@@ -86,9 +86,9 @@ fn modes_are_mass_normalized_and_diagonalize_k() {
         for i in 0..n {
             let mi = fe.m.mul_vec(&cols[i]);
             let ki = fe.k.mul_vec(&cols[i]);
-            for j in 0..n {
-                let mij: f64 = mi.iter().zip(&cols[j]).map(|(a, b)| a * b).sum();
-                let kij: f64 = ki.iter().zip(&cols[j]).map(|(a, b)| a * b).sum();
+            for (j, cj) in cols.iter().enumerate() {
+                let mij: f64 = mi.iter().zip(cj).map(|(a, b)| a * b).sum();
+                let kij: f64 = ki.iter().zip(cj).map(|(a, b)| a * b).sum();
                 let want_m = if i == j { 1.0 } else { 0.0 };
                 let want_k = if i == j { m.omega[i].powi(2) } else { 0.0 };
                 assert!((mij - want_m).abs() < 1e-8, "M[{i},{j}] = {mij}");
@@ -138,12 +138,15 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     let acc = modal_accelerations(&m0, &s, &[0.0; 6], &mut ws).to_vec();
     let mut q_link = vec![0.0; model.n_modes()];
     for (l, fl) in f.iter().enumerate() {
-        for cmp in 0..3 {
-            for i in 0..model.n_a {
-                q_link[i] -= model.link_rows_a[(3 * l + cmp) * model.n_a + i] * fl[cmp];
+        for (cmp, &fc) in fl.iter().enumerate() {
+            let k = 3 * l + cmp;
+            let (ra, rb) = (k * model.n_a..(k + 1) * model.n_a, k * model.n_b..(k + 1) * model.n_b);
+            let (qa, qb) = q_link.split_at_mut(model.n_a);
+            for (qi, r) in qa.iter_mut().zip(&model.link_rows_a[ra]) {
+                *qi -= r * fc;
             }
-            for i in 0..model.n_b {
-                q_link[model.n_a + i] += model.link_rows_b[(3 * l + cmp) * model.n_b + i] * fl[cmp];
+            for (qi, r) in qb.iter_mut().zip(&model.link_rows_b[rb]) {
+                *qi += r * fc;
             }
         }
     }
@@ -170,8 +173,8 @@ fn reference_accelerations(model: &MeatModel, s: &MeatState, w: &[f64; 6], ws: &
     let mut acc: Vec<f64> = (0..n).map(|i| -model.stiffness[i] * s.q[i] - model.damping[i] * s.v[i]).collect();
     for j in 0..n {
         let xj = s.q[j] + tau * s.v[j];
-        for i in 0..n {
-            acc[i] -= ws.link_matrix[j * n + i] * xj;
+        for (a, kij) in acc.iter_mut().zip(&ws.link_matrix[j * n..(j + 1) * n]) {
+            *a -= kij * xj;
         }
     }
     let vr2 = model.params.friction_velocity.powi(2);
