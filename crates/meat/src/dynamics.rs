@@ -15,6 +15,11 @@ use crate::state::{MeatState, MeatWorkspace};
 
 /// Rebuilds `K_L` if the intact flags changed. Always rebuilt from scratch in link order, so the
 /// matrix is a deterministic function of the flags (FMU state restore gives identical bits).
+///
+/// `K_L = k GᵀG` with `G = [−R_A, R_B]` stacked over the intact links' three directions. It is
+/// built from the transpose `Gᵀ` (one contiguous row per mode), entry by entry as
+/// `K_ij = k (Gᵀ_i · Gᵀ_j)` for j ≥ i and mirrored: half the work of summing rank-one updates,
+/// vectorized dot products, and exactly symmetric.
 pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {
     if ws.built_for.as_deref() == Some(intact) {
         return;
@@ -22,30 +27,33 @@ pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorks
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
     let k = model.params.link_stiffness;
-    ws.link_matrix.iter_mut().for_each(|x| *x = 0.0);
-    let mut g = vec![0.0; n];
-    for (l, &ok) in intact.iter().enumerate().take(model.n_links()) {
-        if !ok {
-            continue;
-        }
+    let links: Vec<usize> = (0..model.n_links()).filter(|&l| intact.get(l).copied().unwrap_or(false)).collect();
+    let m = 3 * links.len();
+    // Gᵀ, n × m row-major: column r = 3·(intact link) + direction
+    let gt = &mut ws.link_rows_t;
+    gt.clear();
+    gt.resize(n * m, 0.0);
+    for (li, &l) in links.iter().enumerate() {
         for c in 0..3 {
+            let r = 3 * li + c;
             let ra = &model.link_rows_a[(l * 3 + c) * na..(l * 3 + c + 1) * na];
             let rb = &model.link_rows_b[(l * 3 + c) * nb..(l * 3 + c + 1) * nb];
-            // Δ = u_B − u_A = G q with G = [−R_A, R_B]
-            for (gi, r) in g[..na].iter_mut().zip(ra) {
-                *gi = -r;
+            // Δ = u_B − u_A = G q
+            for (i, v) in ra.iter().enumerate() {
+                gt[i * m + r] = -v;
             }
-            g[na..].copy_from_slice(rb);
-            for j in 0..n {
-                let gj = k * g[j];
-                if gj == 0.0 {
-                    continue;
-                }
-                let col = &mut ws.link_matrix[j * n..(j + 1) * n];
-                for (cij, gi) in col.iter_mut().zip(&g) {
-                    *cij += gi * gj;
-                }
+            for (i, v) in rb.iter().enumerate() {
+                gt[(na + i) * m + r] = *v;
             }
+        }
+    }
+    let kl = &mut ws.link_matrix;
+    for i in 0..n {
+        let gi = &gt[i * m..(i + 1) * m];
+        for j in i..n {
+            let kij = if m == 0 { 0.0 } else { k * kernels::dot(gi, &gt[j * m..(j + 1) * m]) };
+            kl[j * n + i] = kij;
+            kl[i * n + j] = kij;
         }
     }
     ws.built_for = Some(intact.to_vec());
@@ -68,9 +76,8 @@ pub fn modal_accelerations<'w>(
         0.0
     };
     // acc = −ω² q − 2ζω q̇ − K_L (q + τ q̇): because the link damping is τ K_L, one product with
-    // K_L gives both link terms. K_L is symmetric, so its stored columns are its rows and
-    // `scatter` (column updates, eight columns per pass over acc) computes the product; it is
-    // fed −(q + τ q̇) so it adds.
+    // K_L gives both link terms. K_L is stored by columns, so `scatter` (column updates, eight
+    // columns per pass over acc) computes the product; it is fed −(q + τ q̇) so it adds.
     for ((x, q), v) in ws.tmp.iter_mut().zip(&state.q).zip(&state.v) {
         *x = -(q + tau * v);
     }

@@ -5,8 +5,8 @@
 //! - Matrix-vector products are written as scatters, `y += Σ_r a_r row_r`, eight rows per pass
 //!   over `y`: the loop over `y` has no reduction, so the loop vectorizer takes it as is, and `y`
 //!   is loaded and stored once per eight rows instead of once per row (the colleague's first
-//!   version, one row per pass, was bound by those loads and stores). A symmetric matrix needs no
-//!   transpose for this; other maps keep a transposed copy.
+//!   version, one row per pass, was bound by those loads and stores). A column-major matrix
+//!   (K_L) is used as is; row-major maps used both ways (friction) keep a transposed copy.
 //! - Dot products keep four partial sums. Rust never reassociates floating-point sums, so a plain
 //!   `sum()` is one serial add chain (≈ 3 cycles per element). Blocked dot products over several
 //!   rows were tried: LLVM's SLP vectorizer then packs lanes across rows, with shuffles, and was

@@ -27,13 +27,16 @@ impl MeatState {
 /// Scratch memory and caches; never part of the physical state.
 #[derive(Clone, Debug)]
 pub struct MeatWorkspace {
-    /// Modal link stiffness `K_L = k Σ_intact G_kᵀ G_k`, column-major n × n (N/m in modal units).
+    /// Modal link stiffness `K_L = k Σ_intact G_kᵀ G_k`, column-major n × n (N/m in modal units); exactly
+    /// symmetric.
     pub link_matrix: Vec<f64>,
     /// Intact flags `link_matrix` was built for (`None`: not built yet).
     pub(crate) built_for: Option<Vec<bool>>,
     /// Modal accelerations of the last call.
     pub acc: Vec<f64>,
     pub(crate) tmp: Vec<f64>,
+    /// `Gᵀ` of the intact links, scratch of `update_link_matrix`.
+    pub(crate) link_rows_t: Vec<f64>,
     /// Friction point velocities, then forces, `[p·2 + c]`.
     pub(crate) friction: Vec<f64>,
     pub(crate) state_tmp: Option<MeatState>,
@@ -48,6 +51,7 @@ impl MeatWorkspace {
             built_for: None,
             acc: vec![0.0; n],
             tmp: vec![0.0; n],
+            link_rows_t: Vec::new(),
             friction: vec![0.0; 2 * model.friction_normal.len()],
             state_tmp: None,
         }

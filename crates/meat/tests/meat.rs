@@ -454,6 +454,27 @@ fn statics_under_pull_coarse_mesh() {
 }
 
 /// Default mesh (12 × 6 × 10), DESIGN's mode counts and the effect of the mode count.
+///
+/// Output (release, 100 N pull along y, links of the top layers cut two by two), default
+/// 60 + 60 modes with the three grasp corrections:
+///
+/// | intact | mean opening (mm) = F/(nk) | max \|Δ\| FE / modal (mm) | grasp y FE / modal (mm) | peak strain FE / modal | p90 strain FE |
+/// |-----|-------|---------------|---------------|---------------|-------|
+/// | 130 | 1.923 | 3.94 / 4.28   | 12.07 / 11.54 | 0.123 / 0.131 | 0.042 |
+/// | 104 | 2.404 | 5.57 / 5.71   | 13.67 / 13.06 | 0.118 / 0.122 | 0.045 |
+/// | 78  | 3.205 | 6.51 / 6.60   | 16.48 / 15.66 | 0.113 / 0.115 | 0.049 |
+/// | 52  | 4.808 | 8.00 / 8.07   | 20.81 / 19.63 | 0.110 / 0.112 | 0.053 |
+/// | 26  | 9.615 | 12.83 / 12.54 | 29.77 / 27.43 | 0.109 / 0.112 | 0.063 |
+///
+/// DESIGN §2's prototype: grasp 12 → 14 → 17 → 21 → 30 mm, mean opening ≈ 1.9 mm intact, peak
+/// strain ≈ 0.15 (90 % below 7 %). The full FE matches it (12.07 → 29.77 mm; peak 0.123, p90
+/// 0.042–0.063); the mean opening is exactly F/(nk) in both models. The modal model is 4–8 % short
+/// in grasp displacement and within 1–9 % in max elongation. Effect of the mode count on the grasp
+/// y with 130 / 26 links intact (FE 12.07 / 29.77 mm): 30 + 30 modes without corrections
+/// 9.76 / 25.24 (19 % / 15 % short), 60 + 60 without 10.94 / 26.84 (9 % / 10 %), 60 + 60 with
+/// corrections 11.54 / 27.43 (4 % / 8 %), 120 + 120 with 11.73 / 28.43 (3 % / 5 %). Without the
+/// corrections the modal peak strain is 25–45 % low (0.068–0.093 against 0.123): the grasp
+/// patch's local strain needs them.
 #[test]
 #[ignore = "default mesh: about a minute in release"]
 fn statics_under_pull_default_mesh() {
