@@ -1,7 +1,30 @@
 //! Per-step cost of the meat: modal accelerations (links + modal update + friction + grasp),
-//! for several link and mode counts, on seeded states. The default-size model is built from a
-//! fast synthetic reduction of the coarse mesh with the default 60 + 63 mode counts where the mesh
-//! allows; cost depends on the mode and link counts, not on the mesh.
+//! for several link and mode counts, on seeded states; the cut check (seeded state, and B pulled
+//! by 100 N for 0.5 s); the rebuild of the link matrix after a cut. The models come from a fast
+//! synthetic reduction of a coarser mesh (12 × 3 × 10, so 21 friction points instead of the
+//! default mesh's 28) with the default 60 + 63 mode counts where the mesh allows; cost depends on
+//! the mode, link and friction point counts, not on the mesh.
+//!
+//! Run: `cargo bench -p meat --bench meat -- --warm-up-time 0.5 --measurement-time 2`.
+//!
+//! # Scaling (µs per `modal_accelerations`)
+//! AMD EPYC (Zen 1, 2.0 GHz, 2 shared vCPUs, load ≈ 3.5), x86-64 baseline build (SSE2, no FMA),
+//! after the kernel rewrite; ± 10 % run to run under that load.
+//!
+//! | modes A + B (n) | 130 links | 65 links | 26 links | links only, no friction |
+//! |-----------------|-----------|----------|----------|------------------------|
+//! | 30 + 33 (63)    | 1.70      | 1.71     | 1.75     | 0.99                   |
+//! | 60 + 63 (123)   | 4.65      | 4.4–5.5  | 4.36     | 3.43                   |
+//! | 120 + 123 (243) | 21.4–25.8 | 21.4     | 21.7     | 17.6                   |
+//!
+//! The link count does not matter: K_L is a dense n × n matrix whatever the number of intact
+//! links (its rank drops, not its size). The cost is `n²` multiply-adds for the link product plus
+//! `4 P n_B` for the friction (P points, velocities out and forces back) and `6 n_B` for the grasp:
+//! 20.4 k multiply-adds at the default size here (22.2 k with the default mesh's 28 points), run
+//! at ≈ 4.4 per ns, about two per cycle. 243 modes run slower per multiply-add: the 470 kB
+//! matrix no longer fits the 512 kB L2 with everything else. Before the rewrite (same machine,
+//! minutes apart, load ≈ 4–5): 4.1 / 11.4 / 33.3 µs for 63 / 123 / 243 modes, cut check 5.1 µs
+//! (now 1.0, 0.7–1.0 on the pulled state), K_L rebuild 3.0 ms (now 1.3).
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use meat::cutting::{cut, CutParams};
@@ -42,6 +65,20 @@ fn bench(c: &mut Criterion) {
             c.bench_function(&format!("accelerations/{}+{}modes/{}links", model.n_a, model.n_b, n_intact), |b| {
                 b.iter(|| {
                     let a = modal_accelerations(&model, black_box(&s), black_box(&w), &mut ws);
+                    black_box(a[0])
+                })
+            });
+        }
+        {
+            // the link product alone (friction off): splits the cost for the scaling table
+            let mut m0 = model.clone();
+            m0.params.friction = 0.0;
+            let mut ws = MeatWorkspace::new(&m0);
+            let s = seeded_state(&m0, 7);
+            let w = [0.0, 100.0, 0.0, 0.1, 0.0, 0.0];
+            c.bench_function(&format!("accelerations/{}+{}modes/130links/no-friction", m0.n_a, m0.n_b), |b| {
+                b.iter(|| {
+                    let a = modal_accelerations(&m0, black_box(&s), black_box(&w), &mut ws);
                     black_box(a[0])
                 })
             });
