@@ -10,12 +10,14 @@
 //! and one evaluation costs a quarter of RK4's. Velocity-dependent forces are explicit.
 //!
 //! Stability (h = 0.25 ms, the default): for an undamped mode of frequency ω the scheme is stable
-//! for `h ω < 2`; a damping rate d (1/s) alone needs `h d < 2`. The test `stability_margins`
-//! measures the largest rates of the default cell and asserts h·rate < 1 for each (a factor ≥ 2
-//! margin): the grasp spring against the puller's lightest operational-space direction coupled to
-//! the patch (translation and rotation), the highest kept meat mode with the intact links, the link
-//! damping, the table-friction slope and the light wrist joints' friction. The figures are in the
-//! crate README section of `lib.rs`.
+//! for `h ω < 2`; a damping rate d (1/s) alone needs `h d < 2`. The test
+//! `stability_margins_of_the_default_cell` measures the largest rates of the default cell and asserts
+//! h·rate < 1 for each (measured: grasp translation ω = 537 1/s → h·ω = 0.13; grasp rotation 682 →
+//! 0.17; highest meat mode with all links 904 → 0.23; grasp damping 754 → 0.19; modal + link damping
+//! 1732 → 0.43; table friction slope μN/v_reg at rest 3197 → 0.80; joint friction at the lightest
+//! joint 241 → 0.06). The binding one is the table friction: with the modal file's 5 mm/s
+//! regularization it is 6395 1/s (h·rate = 1.6, stable but with a margin of only 1.25), hence the
+//! plant's default `table_friction_velocity` of 10 mm/s (margin 2.5).
 //!
 //! # Grasp spring
 //! The puller's tool point is tied to the material point `p_att = r_g + d₀ + u + θ × d₀` of B,

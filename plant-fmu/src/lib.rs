@@ -15,6 +15,15 @@
 //! `target/resources/plant/` when the file is missing or older than the meat sources, and ships that
 //! folder as the FMU's `resources/`. A missing file or one of another format version makes
 //! `fmi2Instantiate` fail with an fmi2Error message that names the file and says how to regenerate it.
+//!
+//! # Cost (criterion, `cargo bench -p plant-fmu`, DESIGN sizes: 130 links, 60 + 63 modes, 28 friction points)
+//! One 1 ms communication step (4 internal steps) costs about 37 µs, a real-time factor of about 27
+//! for the plant alone; reading all 130 link midpoints adds about 15 µs per communication step.
+//! Per internal step (≈ 9 µs): robots ≈ 3.4 µs (grasp kinematics and spring 0.9, of which the patch
+//! motion 0.5; two ABAs 2.3; knife FK 0.2), meat modal accelerations ≈ 5.0 µs (the n × n link
+//! matrix product, n = 123, and the friction points), cutting ≈ 0.4 µs. The link matrix itself is
+//! rebuilt only when a link is cut. This is about 4.5× over the 8 µs budget of DESIGN's 100× target;
+//! see the issue report for what the meat and lwr crates could offer.
 #![deny(unsafe_code)]
 
 pub mod cell;
