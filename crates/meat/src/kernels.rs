@@ -11,6 +11,9 @@
 //!   `sum()` is one serial add chain (≈ 3 cycles per element). Blocked dot products over several
 //!   rows were tried: LLVM's SLP vectorizer then packs lanes across rows, with shuffles, and was
 //!   slower than the scatter.
+//! - A packed symmetric product (half of K_L read; per four rows one pass doing the row dot
+//!   products and the column updates) was tried and was 1.9 times slower here than the full
+//!   column scatter: the dot lanes vectorize poorly and the triangle's short rows add overhead.
 //! - Every sum has one order fixed in the source: results are bit-identical on every machine
 //!   and run (no FMA contraction, no runtime dispatch, no threads).
 //! - All loops run over `chunks_exact` / `zip` of equal-length slices: no index can fail.
