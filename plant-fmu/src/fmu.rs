@@ -77,6 +77,9 @@ enum Slot {
     Energy,
 }
 
+/// Maps an array index to its slot.
+type SlotOf = fn(usize) -> Slot;
+
 fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
     static TABLE: OnceLock<(Vec<ScalarVariable>, Vec<Slot>)> = OnceLock::new();
     TABLE.get_or_init(build_table)
@@ -87,8 +90,8 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     let mut slots = vec![];
     let d = CellParams::default();
     for (robot, q0, slot) in [
-        ("cutter", d.cutter_q0, Slot::CutterQ0 as fn(usize) -> Slot),
-        ("puller", d.puller_q0, Slot::PullerQ0 as fn(usize) -> Slot),
+        ("cutter", d.cutter_q0, Slot::CutterQ0 as SlotOf),
+        ("puller", d.puller_q0, Slot::PullerQ0 as SlotOf),
     ] {
         for (i, q) in q0.iter().enumerate() {
             t.real_parameter(&format!("{robot}.q0[{}]", i + 1), *q, "rad", &format!("Initial position of joint {} of the {robot} robot (at rest)", i + 1));
@@ -112,13 +115,13 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     }
     t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
     slots.push(Slot::CutTest);
-    for (robot, slot) in [("cutter", Slot::CutterTau as fn(usize) -> Slot), ("puller", Slot::PullerTau as fn(usize) -> Slot)] {
+    for (robot, slot) in [("cutter", Slot::CutterTau as SlotOf), ("puller", Slot::PullerTau as SlotOf)] {
         for i in 0..7 {
             t.real_input(&format!("{robot}.tau[{}]", i + 1), 0.0, "N.m", &format!("Joint torque of joint {} of the {robot} robot", i + 1));
             slots.push(slot(i));
         }
     }
-    let arrays: [(&str, &str, &str, fn(usize) -> Slot); 4] = [
+    let arrays: [(&str, &str, &str, SlotOf); 4] = [
         ("cutter.q", "rad", "Cutting robot joint position", Slot::CutterQ),
         ("cutter.qd", "rad/s", "Cutting robot joint velocity", Slot::CutterQd),
         ("puller.q", "rad", "Pulling robot joint position", Slot::PullerQ),
