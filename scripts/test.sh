@@ -9,8 +9,12 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
 
-echo "== build and pack the FMUs (dev profile: the libraries cargo test builds anyway)"
-FMU_PROFILE=dev cargo run --quiet -p xtask -- pack
+# FMUs (and the plant's modal file) are built in the dev profile: cargo test builds the same libraries
+# anyway, so the workspace is compiled once. Tests that pack a missing FMU inherit this too.
+export FMU_PROFILE=dev
+
+echo "== build and pack the FMUs"
+cargo run --quiet -p xtask -- pack
 
 echo "== cargo test"
 # The importer tests skip when a test FMU is missing (for a bare `cargo test`); here it was just packed, so a missing one is a failure.

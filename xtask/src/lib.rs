@@ -120,7 +120,7 @@ fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
 }
 
 /// The plant's resources: `<target>/resources/plant/meat.modes`, the meat's modal file with the default
-/// mesh and mode counts, written by `cargo run --release -p meat --bin reduce` when it is missing or older
+/// mesh and mode counts, written by `cargo run [--release] -p meat --bin reduce` when it is missing or older
 /// than the meat crate's sources. The reduction is deterministic, so a regenerated file is identical.
 pub fn plant_resources() -> Result<PathBuf, String> {
     let dir = target_dir().join("resources").join("plant");
@@ -133,9 +133,15 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     }
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let tmp = dir.join("meat.modes.tmp");
-    let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()))
-        .current_dir(workspace_root())
-        .args(["run", "--release", "-p", "meat", "--bin", "reduce", "--", "--out"])
+    // Same profile as the FMUs: under FMU_PROFILE=dev (the tests) this reuses the dev build of meat and faer
+    // (dependencies at opt-level 3) instead of compiling them once more in release.
+    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
+    cmd.current_dir(workspace_root()).arg("run");
+    if !dev_profile() {
+        cmd.arg("--release");
+    }
+    let status = cmd
+        .args(["-p", "meat", "--bin", "reduce", "--", "--out"])
         .arg(&tmp)
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
