@@ -43,13 +43,8 @@ pub fn ensure_packed(ids: &[&str]) -> Result<Vec<PathBuf>> {
 pub fn run_default() -> Result<()> {
     if xtask::find("plant").is_ok() && xtask::find("controller").is_ok() {
         let fmus = ensure_packed(&["plant", "controller"])?;
-        for exp in ["exp1", "exp2"] {
-            let system = SystemArgs { plant: fmus.first().cloned(), controller: fmus.get(1).cloned(), ..Default::default() };
-            let mut args = RunArgs::new(system, PathBuf::from("results").join(exp));
-            args.experiment = Some(exp.to_owned());
-            args.quiet = false;
-            run(&args)?;
-        }
+        eprintln!("master: the paper's experiments 1 and 2 (five passages, 1 ms step) into results/exp1 and results/exp2");
+        crate::scenario::run_paper(&fmus[0], &fmus[1], &PathBuf::from("results"), false)?;
         return Ok(());
     }
     eprintln!(

@@ -8,6 +8,7 @@
 //! - [`stepping`]: the signal bus, initialization and the fixed-step loop (`t = t0 + n·h`).
 //! - [`results`]: the CSV writer, the summary, the FMU log.
 //! - [`plot`]: SVG figures of the recorded variables.
+//! - [`scenario`]: the paper's experiments 1 and 2, their metrics (DESIGN §6) and figures (Figs. 7–9).
 //! - [`cli`]: the command line (`run`, `info`, `validate`, `bench`, and the no-argument demo).
 #![deny(unsafe_code)]
 
@@ -20,6 +21,7 @@ pub mod info;
 pub mod plot;
 pub mod progress;
 pub mod results;
+pub mod scenario;
 pub mod ssp;
 pub mod stepping;
 pub mod system;

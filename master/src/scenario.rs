@@ -1,0 +1,185 @@
+//! The paper's scenario (DESIGN §3, §5, §6; paper §IV): experiments 1 and 2, five passages at a 1 ms
+//! communication step, the metrics of DESIGN §6 in `summary.json` under `"scenario"`, and the figures of
+//! the paper's Figs. 7–9.
+//!
+//! A run goes through [`crate::cli::run`] (the ordinary `master run`) with `--record` patterns that keep
+//! `results.csv` small (about 25 MB for the full 46 s at a 10 ms record interval: knife, target, guide,
+//! passage/phase, the puller's wrench and joints, links intact, opening, and every link midpoint's x, y
+//! and intact flag); the metrics and figures are then computed from that file ([`metrics`], [`figures`]),
+//! so the master's stepping loop is untouched and allocates nothing per step.
+//!
+//! The stop time is the controller's sequence duration, read from the start values of its `duration.*`
+//! and `passages` parameters in its model description, plus [`STOP_MARGIN`].
+
+pub mod figures;
+pub mod metrics;
+
+use crate::cli::{run, RunArgs, SystemArgs};
+use crate::error::{Error, Result};
+use fmi2::model_description::{ModelDescription, VariableKind};
+use std::path::{Path, PathBuf};
+
+/// Seconds simulated after the controller's last phase ends (B slides into the puller's dead zone).
+pub const STOP_MARGIN: f64 = 1.0;
+
+/// What is recorded (patterns of `--record`).
+pub const RECORD: &[&str] = &[
+    "plant.knife.*",
+    "plant.puller.wrench[*",
+    "plant.puller.q[*",
+    "plant.links_intact",
+    "plant.opening",
+    "plant.meat.energy",
+    "plant.link[*].x",
+    "plant.link[*].y",
+    "plant.link[*].intact",
+    "controller.target.*",
+    "controller.guide.*",
+    "controller.passage",
+    "controller.phase",
+];
+
+/// One experiment of the paper.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub plant: PathBuf,
+    pub controller: PathBuf,
+    /// `exp1` (guide line fitted at each passage's start) or `exp2` (local updates).
+    pub experiment: String,
+    pub out: PathBuf,
+    /// The controller's `passages` (1..5); `None` keeps its default.
+    pub passages: Option<u32>,
+    /// Communication step (s).
+    pub step: f64,
+    /// Record every N-th communication point.
+    pub record_every: u64,
+    /// Extra `--set NAME=VALUE`.
+    pub set: Vec<String>,
+    pub quiet: bool,
+}
+
+impl Scenario {
+    pub fn new(plant: PathBuf, controller: PathBuf, experiment: &str, out: PathBuf) -> Scenario {
+        Scenario { plant, controller, experiment: experiment.to_owned(), out, passages: None, step: 1e-3, record_every: 10, set: Vec::new(), quiet: true }
+    }
+}
+
+/// The timing of the controller's sequence, from its model description.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sequence {
+    pub t_move: f64,
+    pub t_descend: f64,
+    pub t_cut: f64,
+    pub t_rise: f64,
+    pub t_return: f64,
+    pub passages: u32,
+}
+
+impl Sequence {
+    pub fn passage_duration(&self) -> f64 {
+        self.t_move + self.t_descend + self.t_cut + self.t_rise + self.t_return
+    }
+
+    pub fn duration(&self) -> f64 {
+        self.passages as f64 * self.passage_duration()
+    }
+
+    /// Reads the start values of `duration.{move,descend,cut,rise,return}` and `passages`.
+    pub fn from_model_description(md: &ModelDescription) -> Result<Sequence> {
+        let real = |name: &str| -> Result<f64> {
+            match md.variable(name).map(|v| &v.kind) {
+                Some(VariableKind::Real { start: Some(s), .. }) => Ok(*s),
+                _ => Err(Error::config(format!("controller {}: no Real parameter `{name}` with a start value", md.model_name))),
+            }
+        };
+        let passages = match md.variable("passages").map(|v| &v.kind) {
+            Some(VariableKind::Integer { start: Some(s), .. }) if *s > 0 => *s as u32,
+            _ => return Err(Error::config(format!("controller {}: no Integer parameter `passages` with a start value", md.model_name))),
+        };
+        Ok(Sequence {
+            t_move: real("duration.move")?,
+            t_descend: real("duration.descend")?,
+            t_cut: real("duration.cut")?,
+            t_rise: real("duration.rise")?,
+            t_return: real("duration.return")?,
+            passages,
+        })
+    }
+
+    pub fn read(controller: &Path) -> Result<Sequence> {
+        let fmu = fmi2::import::Fmu::load(controller).map_err(|e| Error::config(format!("{}: {e}", controller.display())))?;
+        Sequence::from_model_description(fmu.model_description())
+    }
+}
+
+/// A finished experiment: its `"scenario"` metrics and where they are.
+#[derive(Debug)]
+pub struct Outcome {
+    pub out: PathBuf,
+    pub metrics: metrics::Metrics,
+    pub json: serde_json::Value,
+}
+
+/// Runs one experiment, then computes its metrics and figures, and adds `"scenario"` to its summary.
+pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
+    let mut seq = Sequence::read(&s.controller)?;
+    if let Some(p) = s.passages {
+        seq.passages = p;
+    }
+    let stop = seq.duration() + STOP_MARGIN;
+    let system = SystemArgs {
+        plant: Some(s.plant.clone()),
+        controller: Some(s.controller.clone()),
+        set: s.passages.iter().map(|p| format!("controller.passages={p}")).chain(s.set.iter().cloned()).collect(),
+        ..Default::default()
+    };
+    let mut args = RunArgs::new(system, s.out.clone());
+    args.experiment = Some(s.experiment.clone());
+    args.stop = Some(stop);
+    args.step = Some(s.step);
+    args.record = RECORD.iter().map(|p| (*p).to_owned()).collect();
+    args.record_every = s.record_every;
+    args.flush_every = 100;
+    args.max_plots = 8;
+    args.quiet = s.quiet;
+    let report = run(&args)?;
+    let data = metrics::Data::read(&s.out.join("results.csv"))?;
+    let m = metrics::compute(&data, &seq, report.wall, report.final_time);
+    let files = figures::experiment(&s.out, &s.experiment, &data, &m)?;
+    let mut json = m.to_json();
+    if let serde_json::Value::Object(o) = &mut json {
+        o.insert("experiment".into(), s.experiment.clone().into());
+        o.insert("stop".into(), stop.into());
+        o.insert("sequence".into(), serde_json::json!({"move": seq.t_move, "descend": seq.t_descend, "cut": seq.t_cut,
+            "rise": seq.t_rise, "return": seq.t_return, "passages": seq.passages}));
+        o.insert("figures".into(), files.iter().map(|p| serde_json::Value::from(p.display().to_string())).collect());
+        o.insert("csv_bytes".into(), std::fs::metadata(s.out.join("results.csv")).map(|m| m.len()).unwrap_or(0).into());
+    }
+    let path = s.out.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
+    let mut summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::config(format!("{}: {e}", path.display())))?;
+    if let serde_json::Value::Object(o) = &mut summary {
+        o.insert("scenario".into(), json.clone());
+    }
+    crate::results::write_json(&path, &summary)?;
+    Ok(Outcome { out: s.out.clone(), metrics: m, json })
+}
+
+/// Both experiments into `root/exp1`, `root/exp2`, and the comparison figure `root/comparison.svg`.
+pub fn run_paper(plant: &Path, controller: &Path, root: &Path, quiet: bool) -> Result<Vec<Outcome>> {
+    let mut outcomes = Vec::new();
+    for exp in ["exp1", "exp2"] {
+        let mut s = Scenario::new(plant.to_owned(), controller.to_owned(), exp, root.join(exp));
+        s.quiet = quiet;
+        let o = run_experiment(&s)?;
+        eprintln!("master: {exp}: {}", o.metrics.one_line());
+        outcomes.push(o);
+    }
+    let files = figures::comparison(root, &outcomes)?;
+    let table = metrics::markdown_table(&outcomes.iter().map(|o| (o.json["experiment"].as_str().unwrap_or("?").to_owned(), &o.metrics)).collect::<Vec<_>>());
+    let path = root.join("metrics.md");
+    std::fs::write(&path, &table).map_err(|e| Error::io(&path, e))?;
+    eprintln!("master: comparison: {} and {}", files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "), path.display());
+    eprintln!("{table}");
+    Ok(outcomes)
+}
