@@ -7,33 +7,13 @@
 //! has a logger (`fmi2DoStep`).
 
 use crate::controller::{Controller, Inputs, Message, Outputs, Params, LINKS};
+use fmi2::export::variables::RealParam;
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{Causality, DefaultExperiment, ScalarVariable, Variability, VariableKind};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
-/// A Real parameter: name, unit, description and where it lives in [`Params`].
-struct RealParam {
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&Params) -> f64,
-    set: fn(&mut Params, f64),
-}
-
-macro_rules! real_params {
-    ($( $name:literal, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
-        &[$( RealParam {
-            name: $name,
-            unit: $unit,
-            description: $desc,
-            get: |$p: &Params| $field,
-            set: |$p: &mut Params, v: f64| $field = v,
-        }, )*]
-    };
-}
-
-const REAL_PARAMS: &[RealParam] = real_params![
+const REAL_PARAMS: &[RealParam<Params>] = fmi2::real_params![Params;
     "cutter.kp", "1/s2", "Cutting robot: proportional gain K_p of eq. (15), every Cartesian axis", |p| p.cutting.kp;
     "cutter.kd", "1/s", "Cutting robot: derivative gain K_d of eq. (15)", |p| p.cutting.kd;
     "cutter.kn", "1/s", "Cutting robot: null-space damping k_n, Z = -k_n qd (eq. 16)", |p| p.cutting.kn;

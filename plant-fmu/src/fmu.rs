@@ -7,6 +7,7 @@
 //! and `opening` are computed when read.
 
 use crate::cell::{Cell, CellParams, CellState, CutMode};
+use fmi2::export::variables::RealParam;
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
@@ -18,28 +19,7 @@ pub const MODAL_FILE: &str = "meat.modes";
 /// Number of aponeurosis links the variable table exposes (DESIGN §2 grid, 13 × 10).
 pub const LINKS: usize = 130;
 
-/// A Real parameter: name, unit, description and where it lives in [`CellParams`].
-struct RealParam {
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&CellParams) -> f64,
-    set: fn(&mut CellParams, f64),
-}
-
-macro_rules! real_params {
-    ($( $name:literal, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
-        &[$( RealParam {
-            name: $name,
-            unit: $unit,
-            description: $desc,
-            get: |$p: &CellParams| $field,
-            set: |$p: &mut CellParams, v: f64| $field = v,
-        }, )*]
-    };
-}
-
-const REAL_PARAMS: &[RealParam] = real_params![
+const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
     "link_stiffness", "N/m", "Stiffness k of each aponeurosis link, same in x, y and z", |p| p.link_stiffness;
     "link_damping", "N.s/m", "Damping c of each aponeurosis link, same in x, y and z", |p| p.link_damping;

@@ -157,3 +157,28 @@ pub fn check(vars: &[ScalarVariable]) -> Result<(), String> {
     }
     Ok(())
 }
+
+/// One Real parameter of a model's parameter struct `P`: its FMI name, unit and description, and how to
+/// read and write it. A model keeps a `const` table of these (built with [`real_params!`](crate::real_params))
+/// so that its variable table, getters and setters all come from one list.
+pub struct RealParam<P> {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub get: fn(&P) -> f64,
+    pub set: fn(&mut P, f64),
+}
+
+/// Builds a `&'static [RealParam<P>]` from lines `"name", "unit", "description", |p| p.field;`.
+#[macro_export]
+macro_rules! real_params {
+    ($params:ty; $( $name:literal, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
+        &[$( $crate::export::variables::RealParam::<$params> {
+            name: $name,
+            unit: $unit,
+            description: $desc,
+            get: |$p: &$params| $field,
+            set: |$p: &mut $params, v: f64| $field = v,
+        }, )*]
+    };
+}
