@@ -140,7 +140,7 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.record = RECORD.iter().map(|p| (*p).to_owned()).collect();
     args.record_every = s.record_every;
     args.flush_every = 100;
-    args.max_plots = 8;
+    args.no_plots = true;
     args.quiet = s.quiet;
     let report = run(&args)?;
     let data = metrics::Data::read(&s.out.join("results.csv"))?;

@@ -41,18 +41,23 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
     // The pull holds 100 N ± 5 % during the cut.
     let p = &m.passages[0];
     assert!(p.cut_samples > 300, "a 4 s cut recorded every 10 ms, got {} samples", p.cut_samples);
-    assert!(p.force_max_dev <= 5.0, "pull during the cut: mean {} N, max deviation {} N", p.force_mean, p.force_max_dev);
+    assert!(p.force.max_dev <= 5.0, "pull during the cut: mean {} N, max deviation {} N", p.force.mean(), p.force.max_dev);
 
     // The knife tracks the aponeurosis surface.
-    assert!(p.measured_samples > 200, "{} samples inside the link grid", p.measured_samples);
-    assert!(p.max_surface < 4e-3, "max knife–surface distance {} mm", p.max_surface * 1e3);
-    assert!(m.within_layer);
+    assert!(p.to_surface.n > 200 && p.to_guide.n > 200, "{} / {} samples inside the link grid", p.to_surface.n, p.to_guide.n);
+    assert!(p.to_surface.max < 4e-3, "max knife–surface distance {} mm", p.to_surface.max * 1e3);
+    assert!(p.to_guide.max < 4e-3, "max knife–guide line distance {} mm", p.to_guide.max * 1e3);
+    assert!(m.within_layer && m.within_open_layer);
 
     // summary.json carries the scenario metrics.
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).expect("summary")).expect("JSON");
     let sc = &summary["scenario"];
     assert_eq!(sc["links_intact_after_passage"][0], 104.0);
-    for key in ["distance_to_surface_rms_mm", "distance_to_surface_max_mm", "distance_to_controller_guide_rms_mm", "pull_force_mean_n", "pull_force_max_deviation_n", "max_excursion_mm", "within_layer"] {
+    for key in ["distance_to_guide_line", "distance_to_surface_at_knife_depth", "distance_to_controller_guide"] {
+        assert!(sc["cut"][key]["rms_mm"].is_number() && sc["cut"][key]["max_mm"].is_number(), "scenario.cut.{key} missing: {sc}");
+    }
+    assert!(sc["cut"]["pull_force"]["mean_n"].is_number() && sc["cut"]["pull_force"]["max_deviation_n"].is_number());
+    for key in ["max_excursion_mm", "within_layer", "open_layer_margin_mm", "within_open_layer"] {
         assert!(!sc["cut"][key].is_null(), "scenario.cut.{key} missing: {sc}");
     }
     for key in ["final_opening_mm", "wall_time_s", "real_time_factor", "passages", "figures"] {

@@ -72,6 +72,8 @@ const PLANNED: RGBColor = RGBColor(120, 120, 120);
 const INITIAL: RGBColor = RGBColor(30, 90, 200);
 const CURRENT: RGBColor = RGBColor(20, 150, 60);
 const CONTROLLER: RGBColor = RGBColor(230, 140, 0);
+const SURFACE0: RGBColor = RGBColor(140, 170, 230);
+const SURFACE: RGBColor = RGBColor(140, 210, 150);
 
 /// Rows of passage `p`'s cut.
 pub fn cut_rows(d: &Data, p: u32) -> Vec<usize> {
@@ -103,20 +105,29 @@ pub fn passage_lines(d: &Data, p: u32) -> Vec<Line> {
         })
         .collect();
     let planned = rows.iter().map(|&i| (mm(d.target[0][i]), mm(d.target[1][i]))).collect();
-    let current = rows.iter().filter_map(|&i| metrics::surface_distance(d, i).map(|(ys, _, _)| (mm(d.knife[0][i]), mm(ys)))).collect();
+    let surface = rows.iter().filter_map(|&i| metrics::surface_distance(d, i).map(|(ys, _, _)| (mm(d.knife[0][i]), mm(ys)))).collect();
+    let current = rows.iter().filter_map(|&i| metrics::top_guide_distance(d, i).map(|(yg, _)| (mm(d.knife[0][i]), mm(yg)))).collect();
+    let initial_top: Vec<(f64, f64)> = (0..=120)
+        .filter_map(|k| {
+            let x = 0.37 + 0.26 * k as f64 / 120.0;
+            metrics::top_intact_guide(xs, ys, d.links_intact(i0), x).map(|(y, _)| (mm(x), mm(y)))
+        })
+        .collect();
     let knife = rows.iter().map(|&i| (mm(d.knife[0][i]), mm(d.knife[1][i]))).collect();
     vec![
-        line("initial guide (links, cut start)", INITIAL, 2, initial),
-        line("controller's fit at cut start", CONTROLLER, 1, fitted),
+        line("initial guide line (top intact links, cut start)", INITIAL, 2, initial_top),
+        line("surface at knife depth, cut start", SURFACE0, 1, initial),
+        line("controller's camera fit at cut start", CONTROLLER, 1, fitted),
         line("planned path (target)", PLANNED, 1, planned),
-        line("current guide (links, under knife)", CURRENT, 2, current),
+        line("current guide line (top intact links under knife)", CURRENT, 2, current),
+        line("surface at knife depth under knife", SURFACE, 1, surface),
         line("knife tip", KNIFE, 2, knife),
     ]
 }
 
-/// Distance to the surface (mm) against x (mm) for passage `p`.
+/// Distance to the current guide line (mm) against x (mm) for passage `p`.
 pub fn distance_vs_x(d: &Data, p: u32) -> Vec<(f64, f64)> {
-    cut_rows(d, p).into_iter().filter_map(|i| metrics::surface_distance(d, i).map(|(_, _, dist)| (mm(d.knife[0][i]), mm(dist)))).collect()
+    cut_rows(d, p).into_iter().filter_map(|i| metrics::top_guide_distance(d, i).map(|(_, dist)| (mm(d.knife[0][i]), mm(dist)))).collect()
 }
 
 const PASSAGE_COLORS: [RGBColor; 5] = [RGBColor(200, 30, 30), RGBColor(230, 140, 0), RGBColor(20, 150, 60), RGBColor(30, 90, 200), RGBColor(130, 40, 160)];
@@ -144,7 +155,7 @@ fn draw_experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> std::result:
             let lines: Vec<Line> = (1..=m.passages.len().min(5) as u32)
                 .map(|p| line(&format!("passage {p}"), PASSAGE_COLORS[(p - 1) as usize], 2, distance_vs_x(d, p)))
                 .collect();
-            chart(area, "knife–surface distance during the cuts", "x (mm)", "distance (mm)", &lines)?;
+            chart(area, "knife to current guide line during the cuts", "x (mm)", "distance (mm)", &lines)?;
         }
         root.present()?;
     }
@@ -224,11 +235,11 @@ fn bars(area: &Area, title: &str, y_desc: &str, groups: &[(String, Vec<f64>)]) -
 fn draw_comparison(path: &Path, outcomes: &[Outcome]) -> std::result::Result<(), Dyn> {
     let root = SVGBackend::new(path, (1400, 450)).into_drawing_area();
     root.fill(&WHITE)?;
-    let root = root.titled("Experiment 1 vs 2: knife tip to the current guide line (aponeurosis surface under the knife)", ("sans-serif", 20))?;
+    let root = root.titled("Experiment 1 vs 2: knife tip to the current guide line (top intact links under the knife)", ("sans-serif", 20))?;
     let panels = root.split_evenly((1, 3));
     let name = |o: &Outcome| o.json["experiment"].as_str().unwrap_or("?").to_owned();
-    let rms: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.rms_surface)).collect())).collect();
-    let max: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.max_surface)).collect())).collect();
+    let rms: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.rms())).collect())).collect();
+    let max: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.max)).collect())).collect();
     let links: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| p.links_intact_after).collect())).collect();
     bars(&panels[0], "RMS distance per passage", "mm", &rms)?;
     bars(&panels[1], "max distance per passage", "mm", &max)?;

@@ -46,6 +46,7 @@ pub struct Data {
     /// Link midpoints, `LINKS` per row (k = column·10 + layer).
     pub link_x: Vec<f64>,
     pub link_y: Vec<f64>,
+    pub link_intact: Vec<bool>,
 }
 
 impl Data {
@@ -59,6 +60,10 @@ impl Data {
 
     pub fn links_y(&self, row: usize) -> &[f64] {
         &self.link_y[row * LINKS..(row + 1) * LINKS]
+    }
+
+    pub fn links_intact(&self, row: usize) -> &[bool] {
+        &self.link_intact[row * LINKS..(row + 1) * LINKS]
     }
 
     /// Reads the columns from a `results.csv` written with [`super::RECORD`].
@@ -77,11 +82,12 @@ impl Data {
         let c_pa = col("controller.passage")?;
         let c_ph = col("controller.phase")?;
         let c_fy = col("plant.puller.wrench[2]")?;
-        let c_li = col("plant.links_intact")?;
+        let c_nl = col("plant.links_intact")?;
         let c_op = col("plant.opening")?;
         let c_q: Vec<usize> = (1..=7).map(|i| col(&format!("plant.puller.q[{i}]"))).collect::<Result<_>>()?;
         let c_lx: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].x"))).collect::<Result<_>>()?;
         let c_ly: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].y"))).collect::<Result<_>>()?;
+        let c_li: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].intact"))).collect::<Result<_>>()?;
         let mut d = Data::default();
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
@@ -105,7 +111,7 @@ impl Data {
             d.passage.push(fields[c_pa]);
             d.phase.push(fields[c_ph]);
             d.fy.push(fields[c_fy]);
-            d.links_intact.push(fields[c_li]);
+            d.links_intact.push(fields[c_nl]);
             d.opening.push(fields[c_op]);
             let mut q = [0.0; 7];
             for (qi, &c) in q.iter_mut().zip(&c_q) {
@@ -114,6 +120,7 @@ impl Data {
             d.puller_q.push(q);
             d.link_x.extend(c_lx.iter().map(|&c| fields[c]));
             d.link_y.extend(c_ly.iter().map(|&c| fields[c]));
+            d.link_intact.extend(c_li.iter().map(|&c| fields[c] != 0.0));
         }
         Ok(d)
     }
@@ -161,6 +168,33 @@ pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
     Some(((1.0 - w) * ya + w * yb, (1.0 - w) * sa + w * sb))
 }
 
+/// The current guide line as DESIGN §3 defines it, from the plant alone: per column the midpoint of the
+/// top intact link, piecewise linear in x; (y, ∂y/∂x) at `x`, `None` outside the columns that still have an
+/// intact link.
+pub fn top_intact_guide(xs: &[f64], ys: &[f64], intact: &[bool], x: f64) -> Option<(f64, f64)> {
+    let top = |c: usize| (0..LAYERS).map(|l| c * LAYERS + l).find(|&i| intact[i]);
+    let mut prev: Option<usize> = None;
+    for c in 0..COLUMNS {
+        let Some(i1) = top(c) else { continue };
+        if let Some(i0) = prev {
+            let (x0, x1) = (xs[i0], xs[i1]);
+            if x >= x0 && x <= x1 && x1 > x0 {
+                let s = (ys[i1] - ys[i0]) / (x1 - x0);
+                return Some((ys[i0] + s * (x - x0), s));
+            }
+        }
+        prev = Some(i1);
+    }
+    None
+}
+
+/// The knife's distance to the top-intact guide line at row `i` (guide y, perpendicular distance).
+pub fn top_guide_distance(d: &Data, i: usize) -> Option<(f64, f64)> {
+    let (x, y) = (d.knife[0][i], d.knife[1][i]);
+    let (yg, s) = top_intact_guide(d.links_x(i), d.links_y(i), d.links_intact(i), x)?;
+    Some((yg, perpendicular(y, yg, s)))
+}
+
 /// Perpendicular xy distance from (x, y) to a curve through (x, yc) of slope s.
 pub fn perpendicular(y: f64, yc: f64, slope: f64) -> f64 {
     (y - yc).abs() / (1.0 + slope * slope).sqrt()
@@ -180,7 +214,68 @@ pub fn guide_distance(d: &Data, i: usize) -> f64 {
     perpendicular(y, a2 * x * x + a1 * x + a0, 2.0 * a2 * x + a1)
 }
 
-/// One passage's figures.
+/// RMS and max of a distance over samples.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Dist {
+    pub n: usize,
+    pub sum_sq: f64,
+    pub max: f64,
+}
+
+impl Dist {
+    pub fn add(&mut self, v: f64) {
+        self.n += 1;
+        self.sum_sq += v * v;
+        self.max = self.max.max(v);
+    }
+
+    pub fn merge(&mut self, o: &Dist) {
+        self.n += o.n;
+        self.sum_sq += o.sum_sq;
+        self.max = self.max.max(o.max);
+    }
+
+    pub fn rms(&self) -> f64 {
+        if self.n == 0 { f64::NAN } else { (self.sum_sq / self.n as f64).sqrt() }
+    }
+
+    fn json(&self) -> serde_json::Value {
+        serde_json::json!({"rms_mm": num(self.rms() * 1e3), "max_mm": num(if self.n == 0 { f64::NAN } else { self.max * 1e3 }), "samples": self.n})
+    }
+}
+
+/// Mean and largest |f − 100 N| of the pull.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Force {
+    pub n: usize,
+    pub sum: f64,
+    pub max_dev: f64,
+}
+
+impl Force {
+    pub fn add(&mut self, f: f64) {
+        self.n += 1;
+        self.sum += f;
+        self.max_dev = self.max_dev.max((f - PULL).abs());
+    }
+
+    pub fn merge(&mut self, o: &Force) {
+        self.n += o.n;
+        self.sum += o.sum;
+        self.max_dev = self.max_dev.max(o.max_dev);
+    }
+
+    pub fn mean(&self) -> f64 {
+        if self.n == 0 { f64::NAN } else { self.sum / self.n as f64 }
+    }
+
+    fn json(&self) -> serde_json::Value {
+        serde_json::json!({"mean_n": num(self.mean()), "max_deviation_n": num(if self.n == 0 { f64::NAN } else { self.max_dev }),
+            "max_deviation_pct": num(if self.n == 0 { f64::NAN } else { self.max_dev / PULL * 100.0 }), "samples": self.n})
+    }
+}
+
+/// One passage's figures (during its cut phase).
 #[derive(Debug, Clone, Default)]
 pub struct Passage {
     pub passage: u32,
@@ -188,14 +283,15 @@ pub struct Passage {
     pub cut_start: f64,
     pub cut_end: f64,
     pub cut_samples: usize,
-    /// Samples with the knife within the link grid's x range.
-    pub measured_samples: usize,
-    pub rms_surface: f64,
-    pub max_surface: f64,
-    pub rms_guide: f64,
-    pub max_guide: f64,
-    pub force_mean: f64,
-    pub force_max_dev: f64,
+    /// To the current guide line: the top intact links' midpoints under the knife (DESIGN §3's guide line).
+    pub to_guide: Dist,
+    /// To the aponeurosis surface at the knife's depth (all link midpoints, interpolated in z).
+    pub to_surface: Dist,
+    /// To the controller's own latest guide curve `guide.a*`.
+    pub to_controller: Dist,
+    pub force: Force,
+    /// Largest (surface distance − (g/2 + opening/2 + d)): > 0 means the knife left the (opened) layer.
+    pub open_layer_margin: f64,
 }
 
 /// An experiment's metrics.
@@ -208,21 +304,20 @@ pub struct Metrics {
     pub final_time: f64,
     pub wall_time: f64,
     pub real_time_factor: f64,
-    pub rms_surface: f64,
-    pub max_surface: f64,
-    pub rms_guide: f64,
-    pub max_guide: f64,
-    pub force_mean: f64,
-    pub force_max_dev: f64,
-    /// Largest perpendicular knife–surface distance during the cuts, against g/2 + d.
+    pub to_guide: Dist,
+    pub to_surface: Dist,
+    pub to_controller: Dist,
+    pub force: Force,
+    /// The pull over the cuts of every passage but the last (during the last B comes free and the pull
+    /// cannot be held against nothing).
+    pub force_before_last: Force,
+    /// Largest knife–surface distance during the cuts, against g/2 + d.
     pub max_excursion: f64,
     pub within_layer: bool,
+    pub open_layer_margin: f64,
+    pub within_open_layer: bool,
     pub puller_y_initial: f64,
     pub puller_y_final: f64,
-}
-
-fn rms(sum_sq: f64, n: usize) -> f64 {
-    if n == 0 { f64::NAN } else { (sum_sq / n as f64).sqrt() }
 }
 
 /// Computes the metrics from the recorded data.
@@ -235,13 +330,12 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
         final_time,
         wall_time: wall,
         real_time_factor: final_time / wall.max(1e-9),
+        open_layer_margin: f64::NEG_INFINITY,
         ..Default::default()
     };
-    let (mut all_s, mut all_g, mut all_n, mut all_f, mut all_fn) = (0.0, 0.0, 0usize, 0.0, 0usize);
     for p in 1..=seq.passages {
         let pf = p as f64;
-        let mut q = Passage { passage: p, cut_start: f64::NAN, cut_end: f64::NAN, ..Default::default() };
-        let (mut ss, mut sg, mut sf) = (0.0, 0.0, 0.0);
+        let mut q = Passage { passage: p, cut_start: f64::NAN, cut_end: f64::NAN, open_layer_margin: f64::NEG_INFINITY, ..Default::default() };
         for i in 0..n {
             if d.passage[i] == pf {
                 q.links_intact_after = d.links_intact[i];
@@ -254,36 +348,29 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
             }
             q.cut_end = d.t[i];
             q.cut_samples += 1;
-            let dev = d.fy[i] - PULL;
-            sf += d.fy[i];
-            q.force_max_dev = q.force_max_dev.max(dev.abs());
+            q.force.add(d.fy[i]);
             if let Some((_, _, dist)) = surface_distance(d, i) {
-                let g = guide_distance(d, i);
-                q.measured_samples += 1;
-                ss += dist * dist;
-                sg += g * g;
-                q.max_surface = q.max_surface.max(dist);
-                q.max_guide = q.max_guide.max(g);
+                q.to_surface.add(dist);
+                q.to_controller.add(guide_distance(d, i));
+                q.open_layer_margin = q.open_layer_margin.max(dist - (LAYER_HALF_WIDTH + 0.5 * d.opening[i].max(0.0)));
+            }
+            if let Some((_, dist)) = top_guide_distance(d, i) {
+                q.to_guide.add(dist);
             }
         }
-        q.rms_surface = rms(ss, q.measured_samples);
-        q.rms_guide = rms(sg, q.measured_samples);
-        q.force_mean = if q.cut_samples > 0 { sf / q.cut_samples as f64 } else { f64::NAN };
-        all_s += ss;
-        all_g += sg;
-        all_n += q.measured_samples;
-        all_f += sf;
-        all_fn += q.cut_samples;
-        m.max_surface = m.max_surface.max(q.max_surface);
-        m.max_guide = m.max_guide.max(q.max_guide);
-        m.force_max_dev = m.force_max_dev.max(q.force_max_dev);
+        m.to_guide.merge(&q.to_guide);
+        m.to_surface.merge(&q.to_surface);
+        m.to_controller.merge(&q.to_controller);
+        m.force.merge(&q.force);
+        if p < seq.passages {
+            m.force_before_last.merge(&q.force);
+        }
+        m.open_layer_margin = m.open_layer_margin.max(q.open_layer_margin);
         m.passages.push(q);
     }
-    m.rms_surface = rms(all_s, all_n);
-    m.rms_guide = rms(all_g, all_n);
-    m.force_mean = if all_fn > 0 { all_f / all_fn as f64 } else { f64::NAN };
-    m.max_excursion = m.max_surface;
-    m.within_layer = m.max_excursion <= LAYER_HALF_WIDTH;
+    m.max_excursion = m.to_surface.max;
+    m.within_layer = m.to_surface.n > 0 && m.max_excursion <= LAYER_HALF_WIDTH;
+    m.within_open_layer = m.to_surface.n > 0 && m.open_layer_margin <= 0.0;
     let py = d.puller_y();
     m.puller_y_initial = py.first().copied().unwrap_or(f64::NAN);
     m.puller_y_final = py.last().copied().unwrap_or(f64::NAN);
@@ -307,16 +394,16 @@ impl Metrics {
             "wall_time_s": num(self.wall_time),
             "real_time_factor": num(self.real_time_factor),
             "cut": {
-                "distance_to_surface_rms_mm": mm(self.rms_surface),
-                "distance_to_surface_max_mm": mm(self.max_surface),
-                "distance_to_controller_guide_rms_mm": mm(self.rms_guide),
-                "distance_to_controller_guide_max_mm": mm(self.max_guide),
-                "pull_force_mean_n": num(self.force_mean),
-                "pull_force_max_deviation_n": num(self.force_max_dev),
-                "pull_force_max_deviation_pct": num(self.force_max_dev / PULL * 100.0),
+                "distance_to_guide_line": self.to_guide.json(),
+                "distance_to_surface_at_knife_depth": self.to_surface.json(),
+                "distance_to_controller_guide": self.to_controller.json(),
+                "pull_force": self.force.json(),
+                "pull_force_passages_before_last": self.force_before_last.json(),
                 "max_excursion_mm": mm(self.max_excursion),
                 "layer_half_width_mm": mm(LAYER_HALF_WIDTH),
                 "within_layer": self.within_layer,
+                "open_layer_margin_mm": mm(self.open_layer_margin),
+                "within_open_layer": self.within_open_layer,
             },
             "passages": self.passages.iter().map(|p| serde_json::json!({
                 "passage": p.passage,
@@ -324,27 +411,36 @@ impl Metrics {
                 "cut_start_s": num(p.cut_start),
                 "cut_end_s": num(p.cut_end),
                 "cut_samples": p.cut_samples,
-                "measured_samples": p.measured_samples,
-                "distance_to_surface_rms_mm": mm(p.rms_surface),
-                "distance_to_surface_max_mm": mm(p.max_surface),
-                "distance_to_controller_guide_rms_mm": mm(p.rms_guide),
-                "distance_to_controller_guide_max_mm": mm(p.max_guide),
-                "pull_force_mean_n": num(p.force_mean),
-                "pull_force_max_deviation_n": num(p.force_max_dev),
+                "distance_to_guide_line": p.to_guide.json(),
+                "distance_to_surface_at_knife_depth": p.to_surface.json(),
+                "distance_to_controller_guide": p.to_controller.json(),
+                "pull_force": p.force.json(),
+                "open_layer_margin_mm": mm(p.open_layer_margin),
             })).collect::<Vec<_>>(),
-            "definitions": "distances: perpendicular xy distance from the knife tip to the aponeurosis surface interpolated on all link midpoints at the knife's x and z (surface), or to the controller's latest guide curve guide.a* (controller_guide), during phase 3 (cut) samples with the knife inside the links' x range; force: plant.puller.wrench[2] during the cuts; excursion: the largest surface distance, against g/2 + d",
+            "definitions": {
+                "distance_to_guide_line": "perpendicular xy distance from the knife tip to the current guide line defined from the plant alone (DESIGN §3): per column the midpoint of the top intact link, piecewise linear in x, at the knife's x",
+                "distance_to_surface_at_knife_depth": "perpendicular xy distance to the aponeurosis surface y(x, z) interpolated on all 130 link midpoints at the knife's x and z",
+                "distance_to_controller_guide": "perpendicular xy distance to the controller's latest camera fit y = a2 x² + a1 x + a0 (guide.a*)",
+                "samples": "phase 3 (cut) rows of results.csv with the knife inside the links' x range",
+                "pull_force": "plant.puller.wrench[2] during the cuts",
+                "max_excursion_mm": "largest distance_to_surface_at_knife_depth, against g/2 + d = layer_half_width_mm (closed layer)",
+                "open_layer_margin_mm": "largest distance_to_surface_at_knife_depth − (g/2 + opening/2 + d): the layer widens by the opening as it is cut; ≤ 0 means within it",
+            },
         })
     }
 
     pub fn one_line(&self) -> String {
         format!(
-            "links {} -> {:?}; distance to surface rms {:.2} mm, max {:.2} mm; pull {:.2} N (max dev {:.2} N); opening {:.1} mm; {:.1} s wall, RTF {:.2}",
+            "links {} -> {:?}; to guide line rms {:.2} mm, max {:.2} mm; to surface at depth rms {:.2}, max {:.2} mm; pull {:.2} N (max dev {:.2} N; before the last passage {:.2} N); opening {:.1} mm; {:.1} s wall, RTF {:.2}",
             self.links_intact_initial,
             self.passages.iter().map(|p| p.links_intact_after).collect::<Vec<_>>(),
-            self.rms_surface * 1e3,
-            self.max_surface * 1e3,
-            self.force_mean,
-            self.force_max_dev,
+            self.to_guide.rms() * 1e3,
+            self.to_guide.max * 1e3,
+            self.to_surface.rms() * 1e3,
+            self.to_surface.max * 1e3,
+            self.force.mean(),
+            self.force.max_dev,
+            self.force_before_last.max_dev,
             self.final_opening * 1e3,
             self.wall_time,
             self.real_time_factor
@@ -364,6 +460,7 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
         s.push_str("---|");
     }
     s.push('\n');
+    let per = |m: &Metrics, f: &dyn Fn(&Passage) -> f64| m.passages.iter().map(|p| format!("{:.2}", f(p))).collect::<Vec<_>>().join(" / ");
     let mut row = |label: &str, f: &dyn Fn(&Metrics) -> String| {
         s.push_str(&format!("| {label} |"));
         for (_, m) in exps {
@@ -371,14 +468,18 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
         }
         s.push('\n');
     };
-    row("links intact after passages 1–5", &|m| m.passages.iter().map(|p| format!("{}", p.links_intact_after)).collect::<Vec<_>>().join(" → "));
-    row("knife–surface distance, RMS per passage (mm)", &|m| m.passages.iter().map(|p| format!("{:.2}", p.rms_surface * 1e3)).collect::<Vec<_>>().join(" / "));
-    row("knife–surface distance, max per passage (mm)", &|m| m.passages.iter().map(|p| format!("{:.2}", p.max_surface * 1e3)).collect::<Vec<_>>().join(" / "));
-    row("knife–surface distance, RMS / max over all cuts (mm)", &|m| format!("{:.2} / {:.2}", m.rms_surface * 1e3, m.max_surface * 1e3));
-    row("knife–controller guide curve, RMS / max (mm)", &|m| format!("{:.2} / {:.2}", m.rms_guide * 1e3, m.max_guide * 1e3));
-    row("within aponeurosis ± d (max excursion ≤ 4 mm)", &|m| format!("{} ({:.2} mm)", if m.within_layer { "yes" } else { "no" }, m.max_excursion * 1e3));
-    row("pull force during cuts: mean (N)", &|m| format!("{:.2}", m.force_mean));
-    row("pull force during cuts: max |f − 100| (N)", &|m| format!("{:.2} ({:.1} %)", m.force_max_dev, m.force_max_dev));
+    row("links intact after each passage", &|m| m.passages.iter().map(|p| format!("{}", p.links_intact_after)).collect::<Vec<_>>().join(" → "));
+    row("knife–guide line (top intact links) RMS per passage (mm)", &|m| per(m, &|p| p.to_guide.rms() * 1e3));
+    row("knife–guide line max per passage (mm)", &|m| per(m, &|p| p.to_guide.max * 1e3));
+    row("knife–guide line RMS / max, all cuts (mm)", &|m| format!("{:.2} / {:.2}", m.to_guide.rms() * 1e3, m.to_guide.max * 1e3));
+    row("knife–surface at knife depth RMS per passage (mm)", &|m| per(m, &|p| p.to_surface.rms() * 1e3));
+    row("knife–surface at knife depth max per passage (mm)", &|m| per(m, &|p| p.to_surface.max * 1e3));
+    row("knife–controller's guide curve RMS / max (mm)", &|m| format!("{:.2} / {:.2}", m.to_controller.rms() * 1e3, m.to_controller.max * 1e3));
+    row("within layer ± d, closed (max ≤ 4 mm)", &|m| format!("{} (max {:.2} mm)", if m.within_layer { "yes" } else { "no" }, m.max_excursion * 1e3));
+    row("within the opened layer (g/2 + opening/2 + d)", &|m| format!("{} (margin {:+.2} mm)", if m.within_open_layer { "yes" } else { "no" }, m.open_layer_margin * 1e3));
+    row("pull during cuts: mean per passage (N)", &|m| per(m, &|p| p.force.mean()));
+    row("pull during cuts: max abs(f − 100 N) per passage (N)", &|m| per(m, &|p| p.force.max_dev));
+    row("pull, cuts before the last: mean, max dev (N)", &|m| format!("{:.2}, {:.2} ({:.1} %)", m.force_before_last.mean(), m.force_before_last.max_dev, m.force_before_last.max_dev / PULL * 100.0));
     row("final opening (mm)", &|m| format!("{:.1}", m.final_opening * 1e3));
     row("puller tool y: start → end (m)", &|m| format!("{:.4} → {:.4}", m.puller_y_initial, m.puller_y_final));
     row("simulated / wall time (s), real-time factor", &|m| format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor));
