@@ -169,15 +169,21 @@ pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
 }
 
 /// The current guide line as DESIGN §3 defines it, from the plant alone: per column the midpoint of the
-/// top intact link, piecewise linear in x; (y, ∂y/∂x) at `x`, `None` outside the columns that still have an
-/// intact link.
+/// top intact link, piecewise linear in x; (y, ∂y/∂x) at `x`. Before the first column with an intact link
+/// (in the last passage nothing intact remains behind the knife, which is at most one column spacing
+/// behind the first intact column) the first segment is continued for up to [`GUIDE_EXTRAPOLATION`];
+/// `None` elsewhere outside the intact columns.
 pub fn top_intact_guide(xs: &[f64], ys: &[f64], intact: &[bool], x: f64) -> Option<(f64, f64)> {
     let top = |c: usize| (0..LAYERS).map(|l| c * LAYERS + l).find(|&i| intact[i]);
     let mut prev: Option<usize> = None;
+    let mut first: Option<(usize, usize)> = None;
     for c in 0..COLUMNS {
         let Some(i1) = top(c) else { continue };
         if let Some(i0) = prev {
             let (x0, x1) = (xs[i0], xs[i1]);
+            if x1 > x0 && first.is_none() {
+                first = Some((i0, i1));
+            }
             if x >= x0 && x <= x1 && x1 > x0 {
                 let s = (ys[i1] - ys[i0]) / (x1 - x0);
                 return Some((ys[i0] + s * (x - x0), s));
@@ -185,8 +191,16 @@ pub fn top_intact_guide(xs: &[f64], ys: &[f64], intact: &[bool], x: f64) -> Opti
         }
         prev = Some(i1);
     }
+    let (i0, i1) = first?;
+    if x < xs[i0] && x >= xs[i0] - GUIDE_EXTRAPOLATION {
+        let s = (ys[i1] - ys[i0]) / (xs[i1] - xs[i0]);
+        return Some((ys[i0] + s * (x - xs[i0]), s));
+    }
     None
 }
+
+/// How far before the first intact column the guide line is continued (m): a column spacing and a bit.
+pub const GUIDE_EXTRAPOLATION: f64 = 0.025;
 
 /// The knife's distance to the top-intact guide line at row `i` (guide y, perpendicular distance).
 pub fn top_guide_distance(d: &Data, i: usize) -> Option<(f64, f64)> {
@@ -513,6 +527,31 @@ mod tests {
         }
         assert!(surface(&xs, &ys, 0.37, 0.33).is_none());
         assert!(surface(&xs, &ys, 0.63, 0.33).is_none());
+    }
+
+    #[test]
+    fn top_intact_guide_follows_the_top_intact_layer_and_continues_before_the_first_column() {
+        let (xs, ys) = grid(|x, z| x + z);
+        let mut intact = vec![true; LINKS];
+        // Column 0..5 cut down to layer 2 (their top intact is layer 2), the rest intact from layer 0.
+        for c in 0..6 {
+            for l in 0..2 {
+                intact[c * LAYERS + l] = false;
+            }
+        }
+        let (y, _) = top_intact_guide(&xs, &ys, &intact, 0.42).unwrap();
+        assert!((y - (0.42 + layer_z(2))).abs() < 1e-12);
+        let (y, _) = top_intact_guide(&xs, &ys, &intact, 0.55).unwrap();
+        assert!((y - (0.55 + layer_z(0))).abs() < 1e-12);
+        // Everything cut in columns 0..5: continued up to 25 mm before column 6 (x = 0.50).
+        for c in 0..6 {
+            for l in 0..LAYERS {
+                intact[c * LAYERS + l] = false;
+            }
+        }
+        let (y, s) = top_intact_guide(&xs, &ys, &intact, 0.49).unwrap();
+        assert!((y - (0.49 + layer_z(0))).abs() < 1e-12 && (s - 1.0).abs() < 1e-9);
+        assert!(top_intact_guide(&xs, &ys, &intact, 0.47).is_none());
     }
 
     #[test]
