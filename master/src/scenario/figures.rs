@@ -62,7 +62,12 @@ pub fn chart(area: &Area, title: &str, x_desc: &str, y_desc: &str, lines: &[Line
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
     }
     if lines.iter().any(|l| !l.label.is_empty()) {
-        c.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).label_font(("sans-serif", 12)).draw()?;
+        c.configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.7))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 11))
+            .draw()?;
     }
     Ok(())
 }
@@ -233,17 +238,19 @@ fn bars(area: &Area, title: &str, y_desc: &str, groups: &[(String, Vec<f64>)]) -
 }
 
 fn draw_comparison(path: &Path, outcomes: &[Outcome]) -> std::result::Result<(), Dyn> {
-    let root = SVGBackend::new(path, (1400, 450)).into_drawing_area();
+    let root = SVGBackend::new(path, (1600, 450)).into_drawing_area();
     root.fill(&WHITE)?;
-    let root = root.titled("Experiment 1 vs 2: knife tip to the current guide line (top intact links under the knife)", ("sans-serif", 20))?;
-    let panels = root.split_evenly((1, 3));
+    let root = root.titled("Experiment 1 vs 2 per passage: knife tip to the current guide line and to the surface at its depth; links left", ("sans-serif", 20))?;
+    let panels = root.split_evenly((1, 4));
     let name = |o: &Outcome| o.json["experiment"].as_str().unwrap_or("?").to_owned();
     let rms: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.rms())).collect())).collect();
     let max: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.max)).collect())).collect();
     let links: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| p.links_intact_after).collect())).collect();
-    bars(&panels[0], "RMS distance per passage", "mm", &rms)?;
-    bars(&panels[1], "max distance per passage", "mm", &max)?;
-    bars(&panels[2], "links intact after the passage", "links", &links)?;
+    let depth: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_surface.rms())).collect())).collect();
+    bars(&panels[0], "to guide line (top intact links): RMS", "mm", &rms)?;
+    bars(&panels[1], "to guide line: max", "mm", &max)?;
+    bars(&panels[2], "to surface at knife depth: RMS", "mm", &depth)?;
+    bars(&panels[3], "links intact after the passage", "links", &links)?;
     root.present()?;
     Ok(())
 }
