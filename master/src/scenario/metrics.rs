@@ -294,6 +294,8 @@ impl Force {
 pub struct Passage {
     pub passage: u32,
     pub links_intact_after: f64,
+    /// The puller's tool y (m) at the passage's last row.
+    pub puller_y_after: f64,
     pub cut_start: f64,
     pub cut_end: f64,
     pub cut_samples: usize,
@@ -337,6 +339,7 @@ pub struct Metrics {
 /// Computes the metrics from the recorded data.
 pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> Metrics {
     let n = d.rows();
+    let py = d.puller_y();
     let mut m = Metrics {
         links_intact_initial: d.links_intact.first().copied().unwrap_or(f64::NAN),
         links_intact_final: d.links_intact.last().copied().unwrap_or(f64::NAN),
@@ -353,6 +356,7 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
         for i in 0..n {
             if d.passage[i] == pf {
                 q.links_intact_after = d.links_intact[i];
+                q.puller_y_after = py[i];
             }
             if d.passage[i] != pf || d.phase[i] != PHASE_CUT {
                 continue;
@@ -385,7 +389,6 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
     m.max_excursion = m.to_surface.max;
     m.within_layer = m.to_surface.n > 0 && m.max_excursion <= LAYER_HALF_WIDTH;
     m.within_open_layer = m.to_surface.n > 0 && m.open_layer_margin <= 0.0;
-    let py = d.puller_y();
     m.puller_y_initial = py.first().copied().unwrap_or(f64::NAN);
     m.puller_y_final = py.last().copied().unwrap_or(f64::NAN);
     m
@@ -422,6 +425,7 @@ impl Metrics {
             "passages": self.passages.iter().map(|p| serde_json::json!({
                 "passage": p.passage,
                 "links_intact_after": num(p.links_intact_after),
+                "puller_y_after_m": num(p.puller_y_after),
                 "cut_start_s": num(p.cut_start),
                 "cut_end_s": num(p.cut_end),
                 "cut_samples": p.cut_samples,
@@ -495,7 +499,9 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
     row("pull during cuts: max abs(f − 100 N) per passage (N)", &|m| per(m, &|p| p.force.max_dev));
     row("pull, cuts before the last: mean, max dev (N)", &|m| format!("{:.2}, {:.2} ({:.1} %)", m.force_before_last.mean(), m.force_before_last.max_dev, m.force_before_last.max_dev / PULL * 100.0));
     row("final opening (mm)", &|m| format!("{:.1}", m.final_opening * 1e3));
-    row("puller tool y: start → end (m)", &|m| format!("{:.4} → {:.4}", m.puller_y_initial, m.puller_y_final));
+    row("puller tool y − y(0) after each passage, and at the end (mm)", &|m| {
+        format!("{} ; {:.1}", m.passages.iter().map(|p| format!("{:.1}", (p.puller_y_after - m.puller_y_initial) * 1e3)).collect::<Vec<_>>().join(" → "), (m.puller_y_final - m.puller_y_initial) * 1e3)
+    });
     row("simulated / wall time (s), real-time factor", &|m| format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor));
     s
 }
