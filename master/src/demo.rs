@@ -1,6 +1,8 @@
-//! `master` with no arguments: the paper's two experiments (DESIGN §5) once the plant and controller FMUs
-//! exist; until then the most useful real run there is, the test plant `arm` under the test controller
-//! `pd` (the cell's joint interface, DESIGN §4), and it says so.
+//! `master` with no arguments: the paper's two experiments (DESIGN §5) through [`crate::scenario`] —
+//! five passages at 1 ms into `results/exp1` and `results/exp2` with the scenario metrics in their
+//! `summary.json`, the Figs. 7–9 SVGs and `results/comparison.svg`, `results/metrics.md`. Without the plant
+//! and controller FMU crates, the most useful real run there is instead: the test plant `arm` under the
+//! test controller `pd` (the cell's joint interface, DESIGN §4), and it says so.
 //!
 //! The FMUs it needs are built and packed through `xtask` when missing or older than their library
 //! (cargo does nothing when they are up to date).

@@ -28,7 +28,7 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
     let text = std::fs::read_to_string(out.path().join("results.csv")).expect("results.csv");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
-    let last: Vec<&str> = lines.filter(|l| !l.is_empty()).last().expect("rows").split(',').collect();
+    let last: Vec<&str> = lines.rfind(|l| !l.is_empty()).expect("rows").split(',').collect();
     for c in 0..metrics::COLUMNS {
         for l in 0..metrics::LAYERS {
             let k = c * metrics::LAYERS + l + 1;

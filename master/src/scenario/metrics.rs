@@ -353,6 +353,7 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
     for p in 1..=seq.passages {
         let pf = p as f64;
         let mut q = Passage { passage: p, cut_start: f64::NAN, cut_end: f64::NAN, open_layer_margin: f64::NEG_INFINITY, ..Default::default() };
+        #[allow(clippy::needless_range_loop)] // i indexes a dozen columns and the link rows
         for i in 0..n {
             if d.passage[i] == pf {
                 q.links_intact_after = d.links_intact[i];
