@@ -61,7 +61,7 @@ pub fn chart(area: &Area, title: &str, x_desc: &str, y_desc: &str, lines: &[Line
             .label(l.label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
     }
-    if lines.iter().any(|l| !l.label.is_empty()) {
+    if lines.len() > 1 {
         c.configure_series_labels()
             .position(SeriesLabelPosition::UpperMiddle)
             .background_style(WHITE.mix(0.7))
