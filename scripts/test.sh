@@ -13,13 +13,14 @@ fi
 # anyway, so the workspace is compiled once. Tests that pack a missing FMU inherit this too.
 export FMU_PROFILE=dev
 
-echo "== build and pack the FMUs"
+echo "== build and pack the FMUs (${SECONDS} s)"
 cargo run --quiet -p xtask -- pack
 
-echo "== cargo test"
+echo "== cargo test (${SECONDS} s)"
 # The importer tests skip when a test FMU is missing (for a bare `cargo test`); here it was just packed, so a missing one is a failure.
 export FMI2_REQUIRE_TEST_FMUS=1
 cargo test --workspace --quiet
 
-echo "== pytest"
+echo "== pytest (${SECONDS} s)"
 .venv/bin/python -m pytest tests/python -q
+echo "== all tests passed (${SECONDS} s)"
