@@ -9,20 +9,10 @@ use lwr::{aba, crba, forward_dynamics, jacobian, jdot, kinematics, rnea, Data, M
 use std::hint::black_box;
 use std::time::Instant;
 
-struct SplitMix(u64);
-impl SplitMix {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn uniform(&mut self, half: &Vector7, frac: f64) -> Vector7 {
-        Vector7::from_fn(|i, _| (2.0 * self.next_f64() - 1.0) * frac * half[i])
-    }
-}
+// The same seeded generator as the integration tests, so benches, example and tests draw alike.
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
 
 const ALGOS: [&str; 11] =
     ["fk", "fk_jacobian", "jdot_qd", "crba", "rnea", "nle", "gravity", "aba", "fd_cholesky", "update_all", "empty"];
@@ -30,7 +20,7 @@ const ALGOS: [&str; 11] =
 fn main() {
     let model = Model::lwr4_cutter();
     let mut data = Data::new(&model);
-    let mut rng = SplitMix(20130603);
+    let mut rng = Rng(20130603);
     let l = *model.limits();
     let ins: Vec<[Vector7; 4]> = (0..64)
         .map(|_| {
