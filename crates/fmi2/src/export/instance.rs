@@ -257,17 +257,30 @@ impl<M: FmuModel> Instance<M> {
         &desc.md.variables[s.index as usize]
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+    /// Shared body of the getters: checks each value reference's type, then asks the model.
+    #[inline(always)]
+    fn get_values<T>(
+        &mut self,
+        function: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        out: &mut [T],
+        get: impl Fn(&mut M, u32) -> Result<T, String>,
+    ) -> fmi2Status {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup("fmi2GetReal", *vr, BaseType::Real) {
+            if let Err(s) = self.lookup(function, *vr, ty) {
                 return s;
             }
-            match self.model.get_real(*vr) {
+            match get(&mut self.model, *vr) {
                 Ok(x) => *slot = x,
-                Err(e) => return self.error(&format!("fmi2GetReal: value reference {vr}: {e}")),
+                Err(e) => return self.error(&format!("{function}: value reference {vr}: {e}")),
             }
         }
         fmi2OK
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        self.get_values("fmi2GetReal", BaseType::Real, vrs, out, M::get_real)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
@@ -295,16 +308,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup("fmi2GetInteger", *vr, BaseType::Integer) {
-                return s;
-            }
-            match self.model.get_integer(*vr) {
-                Ok(x) => *slot = x,
-                Err(e) => return self.error(&format!("fmi2GetInteger: value reference {vr}: {e}")),
-            }
-        }
-        fmi2OK
+        self.get_values("fmi2GetInteger", BaseType::Integer, vrs, out, M::get_integer)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
@@ -326,16 +330,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> fmi2Status {
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            if let Err(s) = self.lookup("fmi2GetBoolean", *vr, BaseType::Boolean) {
-                return s;
-            }
-            match self.model.get_boolean(*vr) {
-                Ok(x) => *slot = x,
-                Err(e) => return self.error(&format!("fmi2GetBoolean: value reference {vr}: {e}")),
-            }
-        }
-        fmi2OK
+        self.get_values("fmi2GetBoolean", BaseType::Boolean, vrs, out, M::get_boolean)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
