@@ -528,6 +528,19 @@ impl Cell {
         meat::link_forces(&self.meat, &self.state.meat)
     }
 
+    /// The meat's link operators (`K_L` and the implicit update's `W⁻¹`, downdated at each cut, so
+    /// history-dependent in their last bits; see [`meat::MeatWorkspace`]): an FMU state saves them
+    /// with [`Cell::state`] to resume bit-identically.
+    pub fn link_operators(&self) -> meat::LinkOperators {
+        self.ws.link_operators()
+    }
+
+    /// Puts back link operators saved by [`Cell::link_operators`]; `false` (nothing changed) if
+    /// their sizes are not this model's.
+    pub fn restore_link_operators(&mut self, ops: &meat::LinkOperators) -> bool {
+        self.ws.restore_link_operators(&self.meat, ops)
+    }
+
     /// Table friction force on each friction point of B (N, world x, y) at the current velocities.
     pub fn friction_forces(&self) -> Vec<[f64; 2]> {
         let m = &self.meat;

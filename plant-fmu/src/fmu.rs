@@ -236,6 +236,8 @@ pub struct Snapshot {
     drag_impulse: [f64; 3],
     steps: u64,
     camera: Camera,
+    /// `K_L` and the implicit operators, downdated at cuts (see `Cell::link_operators`).
+    link_operators: meat::LinkOperators,
 }
 
 fn arr(v: &lwr::Vector7) -> [f64; 7] {
@@ -505,6 +507,7 @@ impl FmuModel for PlantFmu {
             drag_impulse: s.drag_impulse,
             steps: s.steps,
             camera: self.camera.clone(),
+            link_operators: self.cell.link_operators(),
         }
     }
 
@@ -532,6 +535,9 @@ impl FmuModel for PlantFmu {
         s.knife_prev = snap.knife_prev;
         s.drag_impulse = snap.drag_impulse;
         s.steps = snap.steps;
+        // Of this model (same GUID) unless corrupt; if refused, the next step rebuilds them from
+        // the restored flags: the same physics to round-off.
+        let _ = self.cell.restore_link_operators(&snap.link_operators);
         self.cell.cutter_tau = v7(&snap.cutter_tau);
         self.cell.puller_tau = v7(&snap.puller_tau);
         self.camera = snap.camera.clone();

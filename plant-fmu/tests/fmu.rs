@@ -87,6 +87,17 @@ impl Plant {
         n[0]
     }
 
+    /// Step `i` (1 ms) of a scripted knife path: the cutter tracks `script` by computed torque, the
+    /// puller holds itself against gravity.
+    fn knife_step(&mut self, script: &KnifeScript, mc: &lwr::Model, mp: &lwr::Model, i: usize) {
+        let t = i as f64 * 1e-3;
+        let (q, qd, pq) = (self.arm("cutter.q"), self.arm("cutter.qd"), self.arm("puller.q"));
+        let (q_des, qd_des) = script.desired(t);
+        self.set_tau("cutter", &computed_torque(mc, &q, &qd, &q_des, &qd_des));
+        self.set_tau("puller", &gravity(mp, &pq));
+        self.inst.do_step(t, 1e-3, true).expect("step");
+    }
+
     /// Every Real output, in value-reference order.
     fn all_outputs(&mut self) -> Vec<f64> {
         let mut names: Vec<(&String, &u32)> = self
@@ -142,12 +153,7 @@ fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
     let script = KnifeScript::cut_at(&mc, &q_home, 0.35);
     let mut intact_over_time = vec![];
     for i in 0..3000 {
-        let t = i as f64 * 1e-3;
-        let (q, qd, pq) = (p.arm("cutter.q"), p.arm("cutter.qd"), p.arm("puller.q"));
-        let (q_des, qd_des) = script.desired(t);
-        p.set_tau("cutter", &computed_torque(&mc, &q, &qd, &q_des, &qd_des));
-        p.set_tau("puller", &gravity(&mp, &pq));
-        p.inst.do_step(t, 1e-3, true).expect("step");
+        p.knife_step(&script, &mc, &mp, i);
         intact_over_time.push(p.links_intact());
     }
     let expected = layers_above(0.35);
@@ -220,6 +226,35 @@ fn an_fmu_state_saved_mid_run_continues_bit_identically() {
             .map(|x| x.to_bits())
             .collect::<Vec<_>>()
     );
+}
+
+/// Saved while the knife is cutting (links already cut, more to come), restored in place and into
+/// a fresh instance from the serialized bytes: every output, the meat's energy included (it reads
+/// the link matrix, which the state must carry since cuts downdate it), continues bit for bit.
+#[test]
+fn an_fmu_state_saved_between_cuts_continues_bit_identically() {
+    let mut p = Plant::new();
+    let c = cell(CellParams::default());
+    let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
+    let script = KnifeScript::cut_at(&mc, &p.arm("cutter.q"), 0.35);
+    let drive = |p: &mut Plant, from: usize, to: usize| (from..to).for_each(|i| p.knife_step(&script, &mc, &mp, i));
+    drive(&mut p, 0, 1600);
+    let cut_at_save = 130 - p.links_intact();
+    let state = p.inst.get_fmu_state().expect("get state");
+    let bytes = p.inst.serialize_fmu_state(&state).expect("serialize");
+    drive(&mut p, 1600, 2200);
+    let cut_after = 130 - p.links_intact();
+    assert!(cut_at_save > 0 && cut_after > cut_at_save, "links cut before the save ({cut_at_save}) and after it ({cut_after})");
+    let reference: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
+    p.inst.set_fmu_state(&state).expect("set state");
+    drive(&mut p, 1600, 2200);
+    let same = |a: &[u64], b: Vec<f64>| a.iter().zip(&b).position(|(x, y)| *x != y.to_bits());
+    assert_eq!(same(&reference, p.all_outputs()), None, "restored in place: first differing output");
+    let mut q = Plant::new();
+    let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
+    q.inst.set_fmu_state(&s2).expect("set state");
+    drive(&mut q, 1600, 2200);
+    assert_eq!(same(&reference, q.all_outputs()), None, "restored from bytes into a fresh instance: first differing output");
 }
 
 #[test]

@@ -35,19 +35,9 @@ use meat::model::MeatModel;
 use meat::pipeline::{ReduceParams, Reduction};
 use meat::state::{MeatState, MeatWorkspace};
 
-fn seeded_state(model: &MeatModel, seed: u64) -> MeatState {
-    let mut s = MeatState::new(model);
-    let mut x = seed;
-    let mut rnd = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x as f64 / u64::MAX as f64) - 0.5
-    };
-    s.q.iter_mut().for_each(|q| *q = 1e-3 * rnd());
-    s.v.iter_mut().for_each(|v| *v = 1e-2 * rnd());
-    s
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::seeded_state;
 
 fn bench(c: &mut Criterion) {
     let params = ReduceParams { resolution: Resolution { nx: 12, ny: 3, nz: 10 }, ..Default::default() };
@@ -57,7 +47,7 @@ fn bench(c: &mut Criterion) {
         let model = MeatModel::new(red.modal_data(&ma, &mb)).expect("model");
         for n_intact in [130usize, 65, 26] {
             let mut ws = MeatWorkspace::new(&model);
-            let mut s = seeded_state(&model, 7);
+            let mut s = seeded_state(&model, 7, 0.0);
             for (l, b) in s.intact.iter_mut().enumerate() {
                 *b = l % 10 >= 10 - n_intact / 13;
             }
@@ -74,7 +64,7 @@ fn bench(c: &mut Criterion) {
             let mut m0 = model.clone();
             m0.params.friction = 0.0;
             let mut ws = MeatWorkspace::new(&m0);
-            let s = seeded_state(&m0, 7);
+            let s = seeded_state(&m0, 7, 0.0);
             let w = [0.0, 100.0, 0.0, 0.1, 0.0, 0.0];
             c.bench_function(&format!("accelerations/{}+{}modes/130links/no-friction", m0.n_a, m0.n_b), |b| {
                 b.iter(|| {
@@ -84,7 +74,7 @@ fn bench(c: &mut Criterion) {
             });
         }
         if na == 60 {
-            let s = seeded_state(&model, 11);
+            let s = seeded_state(&model, 11, 0.0);
             c.bench_function("cut_check/60+63modes/130links", |b| {
                 // `_ref`: the state is cloned and dropped outside the timing, as in the plant
                 b.iter_batched_ref(
@@ -105,10 +95,11 @@ fn bench(c: &mut Criterion) {
             c.bench_function("cut_check/60+63modes/130links/pulled", |b| {
                 b.iter_batched_ref(|| pulled.clone(), |st| cut(&model, st, k0, k1, &CutParams::default()), BatchSize::SmallInput)
             });
+            // nine links flipped at once, more than are ever downdated: K_L rebuilt from scratch
             let mut s2 = s.clone();
             c.bench_function("link_matrix_rebuild/60+63modes/130links", |b| {
                 b.iter(|| {
-                    s2.intact[0] = !s2.intact[0];
+                    s2.intact[..9].iter_mut().for_each(|f| *f = !*f);
                     meat::dynamics::update_link_matrix(&model, &s2.intact, &mut ws);
                 })
             });
@@ -116,14 +107,38 @@ fn bench(c: &mut Criterion) {
             c.bench_function("implicit_velocity_increment/60+63modes/130links", |b| {
                 b.iter(|| black_box(meat::implicit_velocity_increment(&model, black_box(&s), &w, 1e-3, &mut ws)[0]))
             });
-            // a cut event: the link matrix and the implicit operator rebuilt for new flags
+            // a cut event as the plant meets it: one more link cut, K_L and the cached operator
+            // downdated, then the step's increment; after the last link the flags are reset
+            // (rebuild) outside the timing
+            let mut all = s.clone();
+            all.intact.iter_mut().for_each(|f| *f = true);
+            c.bench_function("cut_event/60+63modes/130links", |b| {
+                b.iter_custom(|iters| {
+                    let mut st = all.clone();
+                    let mut total = std::time::Duration::ZERO;
+                    let mut l = 0;
+                    for _ in 0..iters {
+                        if l + 1 == st.intact.len() {
+                            st = all.clone();
+                            l = 0;
+                        }
+                        if l == 0 {
+                            meat::implicit_velocity_increment(&model, &st, &w, 1e-3, &mut ws);
+                        }
+                        st.intact[l] = false;
+                        l += 1;
+                        let t = std::time::Instant::now();
+                        black_box(meat::implicit_velocity_increment(&model, &st, &w, 1e-3, &mut ws)[0]);
+                        total += t.elapsed();
+                    }
+                    total
+                })
+            });
+            // links restored (a reset or an FMU state of fewer cuts): both matrices rebuilt
             let mut s3 = s.clone();
-            let mut k = 0;
             c.bench_function("cut_event_rebuild/60+63modes/130links", |b| {
                 b.iter(|| {
-                    // flags cycle through ten sets: the two-entry cache of the operator always misses
-                    k = (k + 1) % 5;
-                    s3.intact[k] = !s3.intact[k];
+                    s3.intact[..9].iter_mut().for_each(|f| *f = !*f);
                     black_box(meat::implicit_velocity_increment(&model, &s3, &w, 1e-3, &mut ws)[0])
                 })
             });

@@ -13,17 +13,48 @@ use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::{MeatState, MeatWorkspace};
 
-/// Rebuilds `K_L` if the intact flags changed. Always rebuilt from scratch in link order, so the
-/// matrix is a deterministic function of the flags (FMU state restore gives identical bits).
+/// Most links removed at once by downdates; more (a restore, a reset) rebuild `K_L` from scratch.
+const MAX_DOWNDATED_LINKS: usize = 8;
+
+/// Brings `K_L` (and the implicit operators built with it) up to date with the intact flags.
 ///
-/// `K_L = k GᵀG` with `G = [−R_A, R_B]` stacked over the intact links' three directions. It is
-/// built from the transpose `Gᵀ` (one contiguous row per mode), entry by entry as
-/// `K_ij = k (Gᵀ_i · Gᵀ_j)` for j ≥ i and mirrored: half the work of summing rank-one updates,
-/// vectorized dot products, and exactly symmetric.
+/// `K_L = k GᵀG` with `G = [−R_A, R_B]` stacked over the intact links' three directions.
+/// - Built from scratch (first use, links restored, many removed at once): from the transpose `Gᵀ`
+///   (one contiguous row per mode), entry by entry as `K_ij = k (Gᵀ_i · Gᵀ_j)` for j ≥ i and
+///   mirrored: half the work of summing rank-one updates, vectorized, exactly symmetric; ≈ 0.8 ms.
+/// - At a cut (flags only cleared since the last update, at most [`MAX_DOWNDATED_LINKS`]): downdated
+///   by the removed links' rows `s = √k G_l,c`, `K_L −= Σ s sᵀ` (column by column; each entry pair
+///   (i, j), (j, i) gets the same products in the same order, so it stays exactly symmetric), and
+///   the implicit operators follow by Woodbury ([`crate::implicit`]); ≈ 20 µs instead of ≈ 1.4 ms.
+///   The result's last bits then depend on the order links were cut in, which is why an FMU state
+///   saves these matrices ([`MeatWorkspace::link_operators`]).
 pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {
-    if ws.built_for.as_deref() == Some(intact) {
-        return;
+    let old = match ws.built_for.take() {
+        Some(old) if old[..] == intact[..] => {
+            ws.built_for = Some(old);
+            return;
+        }
+        old => old,
+    };
+    let removed: Vec<usize> = match &old {
+        // only clearings, some links left: a cut
+        Some(o) if o.len() == intact.len() && o.iter().zip(intact).all(|(&was, &now)| was || !now) && intact.contains(&true) => {
+            (0..intact.len()).filter(|&l| o[l] && !intact[l]).collect()
+        }
+        _ => Vec::new(),
+    };
+    if let (Some(o), 1..=MAX_DOWNDATED_LINKS) = (&old, removed.len()) {
+        downdate(model, &removed, ws);
+        crate::implicit::follow_cut(model, o, intact, ws);
+    } else {
+        build_link_matrix(model, intact, ws);
     }
+    kernels::round_to_f32(&ws.link_matrix, &mut ws.link_matrix32);
+    ws.built_for = Some(intact.to_vec());
+}
+
+/// `K_L` from scratch (see [`update_link_matrix`]).
+fn build_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
     let k = model.params.link_stiffness;
@@ -50,22 +81,61 @@ pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorks
         }
     }
     kernels::gram(gt, n, m, k, &mut ws.link_matrix);
-    ws.built_for = Some(intact.to_vec());
+}
+
+/// `K_L −= Σ s sᵀ` over the rows `s = √k G_l,c` of the `removed` links, left in `ws.cut_rows`
+/// (r × n) for the operators' update.
+fn downdate(model: &MeatModel, removed: &[usize], ws: &mut MeatWorkspace) {
+    let (na, nb) = (model.n_a, model.n_b);
+    let n = na + nb;
+    let sk = model.params.link_stiffness.sqrt();
+    let rows = &mut ws.cut_rows;
+    rows.clear();
+    rows.resize(3 * removed.len() * n, 0.0);
+    for (row, (l, c)) in rows.chunks_exact_mut(n).zip(removed.iter().flat_map(|&l| (0..3).map(move |c| (l, c)))) {
+        let ra = &model.link_rows_a[(l * 3 + c) * na..(l * 3 + c + 1) * na];
+        let rb = &model.link_rows_b[(l * 3 + c) * nb..(l * 3 + c + 1) * nb];
+        for (x, v) in row[..na].iter_mut().zip(ra) {
+            *x = -sk * v;
+        }
+        for (x, v) in row[na..].iter_mut().zip(rb) {
+            *x = sk * v;
+        }
+    }
+    let r = 3 * removed.len();
+    let mut coef = vec![0.0; r];
+    for (j, col) in ws.link_matrix.chunks_exact_mut(n).enumerate() {
+        for (c, s) in coef.iter_mut().zip(rows.chunks_exact(n)) {
+            *c = -s[j];
+        }
+        kernels::scatter(rows, &coef, col);
+    }
 }
 
 /// Modal accelerations q̈ (returned in `ws.acc`) for the state and the grasp wrench
 /// `w = [F (N); M (N·m)]` applied to the meat at [`MeatModel::grasp_reference`], world frame.
+/// All in f64: the reference evaluation (the plant's implicit update takes the link product in
+/// single precision, see [`crate::implicit`]).
 pub fn modal_accelerations<'w>(
     model: &MeatModel,
     state: &MeatState,
     grasp_wrench: &[f64; 6],
     ws: &'w mut MeatWorkspace,
 ) -> &'w [f64] {
-    modal_forces(model, state, grasp_wrench, ws);
+    modal_forces(model, state, grasp_wrench, Products::Double, ws);
     for (a, im) in ws.acc.iter_mut().zip(&model.inv_mass) {
         *a *= im;
     }
     &ws.acc
+}
+
+/// The precision of the dense link product `K_L (q + τ q̇)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Products {
+    /// f64 matrix and input.
+    Double,
+    /// The single-precision copy of `K_L` and input, f64 accumulation (`kernels::scatter_f32`).
+    Single,
 }
 
 /// Generalized modal forces `Q − Ω² q − D q̇` (the right-hand side before the modal masses), in
@@ -74,6 +144,7 @@ pub(crate) fn modal_forces(
     model: &MeatModel,
     state: &MeatState,
     grasp_wrench: &[f64; 6],
+    products: Products,
     ws: &mut MeatWorkspace,
 ) {
     update_link_matrix(model, &state.intact, ws);
@@ -99,7 +170,13 @@ pub(crate) fn modal_forces(
     {
         *a = -k * q - d * v;
     }
-    kernels::scatter(&ws.link_matrix[..n * n], &ws.tmp[..n], &mut ws.acc[..n]);
+    match products {
+        Products::Double => kernels::scatter(&ws.link_matrix[..n * n], &ws.tmp[..n], &mut ws.acc[..n]),
+        Products::Single => {
+            kernels::round_to_f32(&ws.tmp[..n], &mut ws.tmp32[..n]);
+            kernels::scatter_f32(&ws.link_matrix32[..n * n], &ws.tmp32[..n], &mut ws.acc[..n]);
+        }
+    }
     let vb = &state.v[na..];
     let acc_b = &mut ws.acc[na..];
     // table friction on B: in-plane point velocities v_p = R_p q̇_B (scatter of the transposed

@@ -22,37 +22,85 @@
 //! same equilibria (F = 0).
 //!
 //! Cost: one n × n product by the cached `W⁻¹` on top of the forces (≈ 15 k multiply-adds); `W⁻¹`
-//! is rebuilt (Gauss–Jordan, n³ multiply-adds) only when a link is cut or the step length changes;
-//! two step lengths are cached (a communication step's full sub-steps and its shortened last one).
+//! is built (Gauss–Jordan, n³ multiply-adds, ≈ 0.4 ms) when a step length is first used, and
+//! follows each cut by a Woodbury update of rank 3 per link removed (≈ 6 n² multiply-adds,
+//! ≈ 15 µs; [`follow_cut`]); two step lengths are cached (a communication step's full sub-steps
+//! and its shortened last one).
+//!
+//! **Precision.** The two dense per-step products, `K_L (q + τ q̇)` in the forces and `W⁻¹ F`
+//! here, run on single-precision copies of the matrices and inputs, with blocks of eight products
+//! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): twice as fast as f64 and half
+//! the cache footprint. What that costs in accuracy: each product is within ≈ 3·10⁻⁷ of the sum
+//! of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed matrix,
+//! which leaves the equilibria exact (F = 0 gives Δq̇ = 0 whatever the operator's rounding);
+//! for the link forces it is ≈ 10⁻⁶ of their value where the two muscles move together (tens of
+//! mN on the 100 N pull), far below the model's own errors (the modal truncation's 10⁻³). The f64
+//! matrices are the reference the copies are rounded from; [`crate::modal_accelerations`] (the
+//! explicit evaluation) uses them. Everything stays deterministic and bit-identical across SIMD
+//! widths (tested).
 
-use crate::dynamics::modal_forces;
+use crate::dynamics::{modal_forces, Products};
 use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::{MeatState, MeatWorkspace};
+use serde::{Deserialize, Serialize};
 
 /// A cached `W⁻¹` for one step length and one set of intact links.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub(crate) struct ImplicitOperator {
     h: f64,
     intact: Vec<bool>,
     /// `W⁻¹`, n × n (row-major as computed; used by columns, i.e. its transpose, equal up to
     /// round-off since W is symmetric).
     w_inv: Vec<f64>,
+    /// `w_inv` rounded to single precision, for the per-step product (derived, not saved).
+    #[serde(skip)]
+    w_inv32: Vec<f32>,
+}
+
+impl ImplicitOperator {
+    /// The operator has `nn` entries and a usable step length (a restored state is checked).
+    pub(crate) fn fits(&self, nn: usize) -> bool {
+        self.w_inv.len() == nn && self.h > 0.0 && self.h.is_finite()
+    }
+
+    pub(crate) fn intact(&self) -> &[bool] {
+        &self.intact
+    }
+
+    pub(crate) fn h(&self) -> f64 {
+        self.h
+    }
+
+    pub(crate) fn w_inv(&self) -> &[f64] {
+        &self.w_inv
+    }
+
+    /// Rounds `w_inv` into `w_inv32` (after a build, a downdate or a restore).
+    pub(crate) fn refresh_single(&mut self) {
+        self.w_inv32.resize(self.w_inv.len(), 0.0);
+        kernels::round_to_f32(&self.w_inv, &mut self.w_inv32);
+    }
 }
 
 /// Most step lengths kept at once.
 const CACHED: usize = 2;
 
+/// The link damping over stiffness, τ = c/k (s): the link damping matrix is τ K_L.
+fn link_tau(model: &MeatModel) -> f64 {
+    let p = &model.params;
+    if p.link_stiffness != 0.0 {
+        p.link_damping / p.link_stiffness
+    } else {
+        0.0
+    }
+}
+
 /// Builds `W⁻¹ = (M + h C₀)⁻¹` for the link matrix in `ws` (already built for `intact`).
 fn build(model: &MeatModel, h: f64, intact: &[bool], link_matrix: &[f64]) -> ImplicitOperator {
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
-    let p = &model.params;
-    let tau = if p.link_stiffness != 0.0 {
-        p.link_damping / p.link_stiffness
-    } else {
-        0.0
-    };
+    let tau = link_tau(model);
     // W row-major (symmetric, so also column-major), then inverted in place
     let mut w = vec![0.0; n * n];
     for (i, row) in w.chunks_exact_mut(n).enumerate() {
@@ -72,7 +120,73 @@ fn build(model: &MeatModel, h: f64, intact: &[bool], link_matrix: &[f64]) -> Imp
     // parameters are checked finite and ≥ 0, so this cannot fail short of a corrupt model.
     let ok = kernels::invert_spd_in_place(&mut w, n);
     assert!(ok, "M + h C0 is not symmetric positive definite");
-    ImplicitOperator { h, intact: intact.to_vec(), w_inv: w }
+    let mut op = ImplicitOperator { h, intact: intact.to_vec(), w_inv: w, w_inv32: Vec::new() };
+    op.refresh_single();
+    op
+}
+
+/// Follows a cut from the intact flags `old` to `new` (a subset): the cached operators built for
+/// `old` get the Woodbury update for the removed links' rows in `ws.cut_rows` (`s_a = √k G_l,c`,
+/// r × n, as [`crate::dynamics::update_link_matrix`] leaves them), the others are dropped.
+///
+/// Removing links takes `h τ Σ_a s_a s_aᵀ` off `W`, so with `P = W⁻¹` and `Z = P [s_1 … s_r]`:
+/// `P' = P + hτ Z S⁻¹ Zᵀ`, `S = I − hτ [s_a · z_c]` (r × r, positive definite because `W'` is).
+/// An operator whose `S` is not (round-off on a corrupt model) is dropped and rebuilt from `K_L`
+/// when next needed.
+pub(crate) fn follow_cut(model: &MeatModel, old: &[bool], new: &[bool], ws: &mut MeatWorkspace) {
+    let n = model.n_modes();
+    let alpha_per_h = link_tau(model);
+    for mut op in std::mem::take(&mut ws.implicit) {
+        if op.intact != old {
+            continue;
+        }
+        let alpha = op.h * alpha_per_h;
+        if alpha == 0.0 || woodbury(&mut op.w_inv, n, &ws.cut_rows, alpha) {
+            op.intact = new.to_vec();
+            op.refresh_single();
+            ws.implicit.push(op);
+        }
+    }
+}
+
+/// `P ← P + α Z S⁻¹ Zᵀ` with `Z = P U`, `S = I − α Uᵀ Z`, for the r rows of `u` (r × n): the inverse
+/// of `P⁻¹ − α U Uᵀ`. `P` is stored as its transpose (row-major W⁻¹ used by columns, see
+/// [`ImplicitOperator`]), which the symmetric update does not distinguish. `false` if `S` is not
+/// positive definite.
+fn woodbury(p: &mut [f64], n: usize, u: &[f64], alpha: f64) -> bool {
+    let r = u.len() / n;
+    let mut z = vec![0.0; r * n];
+    for (za, ua) in z.chunks_exact_mut(n).zip(u.chunks_exact(n)) {
+        kernels::scatter(p, ua, za);
+    }
+    let mut s = vec![0.0; r * r];
+    for a in 0..r {
+        for c in a..r {
+            let (ua, uc) = (&u[a * n..(a + 1) * n], &u[c * n..(c + 1) * n]);
+            let (za, zc) = (&z[a * n..(a + 1) * n], &z[c * n..(c + 1) * n]);
+            // uᵀ P u is symmetric; averaging the two round-offs keeps S exactly so
+            let v = 0.5 * (kernels::dot(ua, zc) + kernels::dot(uc, za));
+            let e = if a == c { 1.0 - alpha * v } else { -alpha * v };
+            s[a * r + c] = e;
+            s[c * r + a] = e;
+        }
+    }
+    if !kernels::invert_spd_in_place(&mut s, r) {
+        return false;
+    }
+    // Y = S⁻¹ Z (rows y_a = Σ_c S⁻¹_ac z_c), then row i of P gets Σ_a (α y_a[i]) z_a
+    let mut y = vec![0.0; r * n];
+    for (ya, sa) in y.chunks_exact_mut(n).zip(s.chunks_exact(r)) {
+        kernels::scatter(&z, sa, ya);
+    }
+    let mut coef = vec![0.0; r];
+    for (i, row) in p.chunks_exact_mut(n).enumerate() {
+        for (c, ya) in coef.iter_mut().zip(y.chunks_exact(n)) {
+            *c = alpha * ya[i];
+        }
+        kernels::scatter(&z, &coef, row);
+    }
+    true
 }
 
 /// The velocity increment `h W⁻¹ F(q, q̇)` of one step of length `h` (s) with the grasp wrench
@@ -85,8 +199,8 @@ pub fn implicit_velocity_increment<'w>(
     h: f64,
     ws: &'w mut MeatWorkspace,
 ) -> &'w [f64] {
-    // the forces first: they bring the link matrix up to date for the operator below
-    modal_forces(model, state, grasp_wrench, ws);
+    // the forces first: they bring the link matrix (and the operators, at a cut) up to date
+    modal_forces(model, state, grasp_wrench, Products::Single, ws);
     let k = match ws
         .implicit
         .iter()
@@ -104,8 +218,9 @@ pub fn implicit_velocity_increment<'w>(
     };
     let n = model.n_modes();
     ws.tmp[..n].iter_mut().for_each(|x| *x = 0.0);
-    // W⁻¹ F as a sum of W⁻¹'s columns weighted by F (column-major storage)
-    kernels::scatter(&ws.implicit[k].w_inv, &ws.acc[..n], &mut ws.tmp[..n]);
+    // W⁻¹ F as a sum of W⁻¹'s columns weighted by F (column-major storage), in single precision
+    kernels::round_to_f32(&ws.acc[..n], &mut ws.tmp32[..n]);
+    kernels::scatter_f32(&ws.implicit[k].w_inv32, &ws.tmp32[..n], &mut ws.tmp[..n]);
     for (a, t) in ws.acc.iter_mut().zip(&ws.tmp) {
         *a = h * t;
     }

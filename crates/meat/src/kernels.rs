@@ -77,8 +77,13 @@ fn scatter_avx2(rows: &[f64], a: &[f64], y: &mut [f64]) {
     scatter_body(rows, a, y)
 }
 
+/// The scatter for f64 or f32 matrices (`T`), always into an f64 `y`: a block's sum is formed in
+/// `T` and added to `y` (for f64 the conversion is the identity).
 #[inline(always)]
-fn scatter_body(rows: &[f64], a: &[f64], y: &mut [f64]) {
+fn scatter_body<T>(rows: &[T], a: &[T], y: &mut [f64])
+where
+    T: Copy + std::ops::Mul<Output = T> + std::ops::Add<Output = T> + Into<f64>,
+{
     let n = y.len();
     if n == 0 {
         return;
@@ -87,12 +92,12 @@ fn scatter_body(rows: &[f64], a: &[f64], y: &mut [f64]) {
     let mut coefs = a.chunks_exact(8);
     for (b, c) in (&mut blocks).zip(&mut coefs) {
         // re-slicing to exactly n lets the compiler drop every bounds check in the loop
-        let r: [&[f64]; 8] = std::array::from_fn(|k| &b[k * n..(k + 1) * n]);
+        let r: [&[T]; 8] = std::array::from_fn(|k| &b[k * n..(k + 1) * n]);
         let (r0, r1, r2, r3, r4, r5, r6, r7) = (r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7]);
         let (c0, c1, c2, c3, c4, c5, c6, c7) = (c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
         for j in 0..n {
-            y[j] += ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3))
-                + ((r4[j] * c4 + r5[j] * c5) + (r6[j] * c6 + r7[j] * c7));
+            let s = ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3)) + ((r4[j] * c4 + r5[j] * c5) + (r6[j] * c6 + r7[j] * c7));
+            y[j] += s.into();
         }
     }
     let rest = blocks.remainder();
@@ -103,13 +108,44 @@ fn scatter_body(rows: &[f64], a: &[f64], y: &mut [f64]) {
         let (r0, r1, r2, r3) = (&b[..n], &b[n..2 * n], &b[2 * n..3 * n], &b[3 * n..4 * n]);
         let (c0, c1, c2, c3) = (c[0], c[1], c[2], c[3]);
         for j in 0..n {
-            y[j] += (r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3);
+            y[j] += ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3)).into();
         }
     }
     for (r, &c) in blocks.remainder().chunks_exact(n).zip(coefs.remainder()) {
-        for (yj, e) in y.iter_mut().zip(r) {
-            *yj += e * c;
+        for (yj, &e) in y.iter_mut().zip(r) {
+            *yj += (e * c).into();
         }
+    }
+}
+
+/// `y += Σ_r a[r] · rows[r·n..(r+1)·n]` like [`scatter`], for a matrix and coefficients stored in
+/// single precision: each block of eight (then four, then one) products is summed in f32 and the
+/// block's sum is added to the f64 `y`. Twice the elements per instruction of the f64 scatter and
+/// half the memory, for the two dense per-step products of the implicit meat update (see
+/// [`crate::implicit`] for the accuracy this keeps). No FMA, one order of operations fixed in the
+/// source: the AVX2 build gives the baseline's bits, like [`scatter`].
+pub(crate) fn scatter_f32(rows: &[f32], a: &[f32], y: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        #[allow(unsafe_code)]
+        // SAFETY: `scatter_f32_avx2` only needs AVX2, which the running CPU has (checked just above).
+        unsafe {
+            return scatter_f32_avx2(rows, a, y);
+        }
+    }
+    scatter_body(rows, a, y)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn scatter_f32_avx2(rows: &[f32], a: &[f32], y: &mut [f64]) {
+    scatter_body(rows, a, y)
+}
+
+/// `out[i] = x[i]` rounded to the nearest f32 (lengths as the shorter of the two).
+pub(crate) fn round_to_f32(x: &[f64], out: &mut [f32]) {
+    for (o, v) in out.iter_mut().zip(x) {
+        *o = *v as f32;
     }
 }
 
@@ -271,6 +307,31 @@ mod tests {
                 same,
                 "n {n} m {m}: AVX2 and baseline scatter differ in the last bits"
             );
+        }
+    }
+
+    #[test]
+    fn single_precision_scatter_matches_f64_and_is_bit_identical_across_instruction_sets() {
+        for (n, m) in [(123, 123), (63, 56), (7, 13), (1, 9), (5, 3)] {
+            let rows: Vec<f64> = (0..m * n).map(|k| ((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)).collect();
+            let a: Vec<f64> = (0..m).map(|k| ((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)).collect();
+            let (rows32, a32): (Vec<f32>, Vec<f32>) = (rows.iter().map(|&x| x as f32).collect(), a.iter().map(|&x| x as f32).collect());
+            let mut want = vec![0.0; n];
+            scatter_body(&rows, &a, &mut want);
+            let mut got = vec![0.0; n];
+            scatter_f32(&rows32, &a32, &mut got);
+            // error bound: f32 rounding of the entries, of the coefficients and of the partial sums,
+            // relative to the sum of the magnitudes of the terms
+            for j in 0..n {
+                let mag: f64 = (0..m).map(|r| (rows[r * n + j] * a[r]).abs()).sum();
+                assert!((got[j] - want[j]).abs() <= 1e-6 * mag, "n {n} m {m} col {j}: {} vs {}", got[j], want[j]);
+            }
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                let mut base = vec![0.0; n];
+                scatter_body(&rows32, &a32, &mut base);
+                assert!(base.iter().zip(&got).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline differ");
+            }
         }
     }
 

@@ -87,4 +87,4 @@ pub use dynamics::{
 pub use error::{MeatError, ModalFileError};
 pub use implicit::implicit_velocity_increment;
 pub use model::{MeatModel, MeatParams};
-pub use state::{MeatState, MeatWorkspace};
+pub use state::{LinkOperators, MeatState, MeatWorkspace};

@@ -1,6 +1,9 @@
 //! Reduction, modal file, dynamics, cutting and statics on a coarse mesh (fast in the dev profile),
 //! with the default-mesh statics comparison as an ignored test.
 
+mod common;
+
+use common::seeded_state;
 use std::sync::OnceLock;
 
 use meat::cutting::{cut, instantaneous_cuts, swept_cuts, CutParams, CutTest};
@@ -269,28 +272,13 @@ fn reference_accelerations(
         .collect()
 }
 
-fn seeded_state(model: &MeatModel, seed: u64) -> MeatState {
-    let mut s = MeatState::new(model);
-    let mut x = seed;
-    let mut rnd = || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x as f64 / u64::MAX as f64) - 0.5
-    };
-    s.q.iter_mut().for_each(|q| *q = 1e-3 * rnd());
-    s.v.iter_mut().for_each(|v| *v = 1e-2 * rnd());
-    s.intact.iter_mut().for_each(|b| *b = rnd() < 0.3);
-    s
-}
-
 #[test]
 fn optimized_accelerations_match_reference_and_are_deterministic() {
     let c = coarse();
     let model = MeatModel::new(c.data.clone()).expect("model");
     let w = [3.0, 100.0, -2.0, 0.1, -0.2, 0.05];
     for seed in [1, 7, 42] {
-        let s = seeded_state(&model, seed);
+        let s = seeded_state(&model, seed, 0.2);
         let mut ws = MeatWorkspace::new(&model);
         let want = reference_accelerations(&model, &s, &w, &mut ws);
         let got = modal_accelerations(&model, &s, &w, &mut ws).to_vec();
@@ -381,7 +369,7 @@ fn implicit_increment_is_consistent_to_first_order() {
     let c = coarse();
     let model = MeatModel::new(c.data.clone()).expect("model");
     let w = [3.0, 100.0, -2.0, 0.1, -0.2, 0.05];
-    let s = seeded_state(&model, 3);
+    let s = seeded_state(&model, 3, 0.2);
     let mut ws = MeatWorkspace::new(&model);
     let acc = modal_accelerations(&model, &s, &w, &mut ws).to_vec();
     let scale = acc.iter().fold(0.0f64, |m, a| m.max(a.abs()));
@@ -458,35 +446,182 @@ fn implicit_damping_and_friction_are_stable_beyond_the_explicit_limit() {
     assert!(e_imp < 0.1 * e0, "implicit: {e0} -> {e_imp}");
 }
 
-/// The cached `W⁻¹` follows the intact links and the step length: the increment after a cut (or
-/// with another h) is the one a fresh workspace computes, bit for bit.
+/// The cached `W⁻¹` follows the intact links and the step length: after many links cut at once
+/// (a rebuild) or with another h, the increment is the one a fresh workspace computes, bit for bit.
 #[test]
 fn implicit_operator_cache_follows_cuts_and_step_length() {
     let c = coarse();
     let model = MeatModel::new(c.data.clone()).expect("model");
     let w = [1.0, 50.0, 0.0, 0.0, 0.0, 0.0];
-    let mut s = seeded_state(&model, 11);
+    let mut s = seeded_state(&model, 11, 0.2);
     s.intact.iter_mut().for_each(|b| *b = true);
     let mut ws = MeatWorkspace::new(&model);
-    for (h, cut_up_to) in [
-        (1e-3, 0),
-        (4e-4, 0),
-        (1e-3, 20),
-        (1e-3, 20),
-        (4e-4, 40),
-        (2e-4, 40),
-        (1e-3, 40),
-    ] {
+    for (h, cut_up_to) in [(1e-3, 0), (4e-4, 0), (1e-3, 20), (1e-3, 20), (4e-4, 40), (2e-4, 40), (1e-3, 40)] {
         s.intact.iter_mut().take(cut_up_to).for_each(|b| *b = false);
         let got = implicit_velocity_increment(&model, &s, &w, h, &mut ws).to_vec();
-        let want = implicit_velocity_increment(&model, &s, &w, h, &mut MeatWorkspace::new(&model))
-            .to_vec();
-        assert_eq!(
-            got.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-            want.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
-            "h {h}, {cut_up_to} cut"
-        );
+        let want = implicit_velocity_increment(&model, &s, &w, h, &mut MeatWorkspace::new(&model)).to_vec();
+        assert_eq!(bits(&got), bits(&want), "h {h}, {cut_up_to} cut");
     }
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+fn max_abs(x: &[f64]) -> f64 {
+    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+fn max_abs_diff(x: &[f64], y: &[f64]) -> f64 {
+    assert_eq!(x.len(), y.len());
+    x.iter().zip(y).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+}
+
+/// At a cut, `K_L` and the implicit operators are downdated (rank 3 per link removed) instead of
+/// rebuilt. Cutting every link, one or two per event in a scrambled order, with two step lengths
+/// cached: both stay within 1e-12 of a fresh build (relative to their largest entry with all links
+/// intact), and the increments agree to the single-precision products' level. A wrong downdate
+/// (links' damping left in W) would be off by the link damping's share of W, ≈ 1e-2 here.
+#[test]
+fn cut_downdates_match_a_fresh_build() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let w = [1.0, 50.0, 0.0, 0.0, 0.0, 0.0];
+    let mut s = seeded_state(&model, 11, 0.2);
+    s.intact.iter_mut().for_each(|b| *b = true);
+    let nl = model.n_links();
+    let order: Vec<usize> = (0..nl).map(|i| (i * 37) % nl).collect();
+    let mut seen = order.clone();
+    seen.sort_unstable();
+    seen.dedup();
+    assert_eq!(seen.len(), nl, "the scrambled order is a permutation");
+    let mut ws = MeatWorkspace::new(&model);
+    let mut full = MeatWorkspace::new(&model);
+    meat::dynamics::update_link_matrix(&model, &s.intact, &mut full);
+    let k_scale = max_abs(&full.link_matrix);
+    let (mut done, mut event, mut worst_k, mut worst_op, mut worst_dv, mut link_share) = (0, 0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    while done < nl {
+        let take = if event % 5 == 4 { 2 } else { 1 };
+        for &l in order.iter().skip(done).take(take) {
+            s.intact[l] = false;
+        }
+        done += take;
+        event += 1;
+        for h in [1e-3, 4e-4] {
+            let got = implicit_velocity_increment(&model, &s, &w, h, &mut ws).to_vec();
+            let mut fresh = MeatWorkspace::new(&model);
+            let want = implicit_velocity_increment(&model, &s, &w, h, &mut fresh).to_vec();
+            worst_k = worst_k.max(max_abs_diff(&ws.link_matrix, &fresh.link_matrix) / k_scale);
+            let (op, op_fresh) = (ws.implicit_operator(h).expect("cached"), fresh.implicit_operator(h).expect("built"));
+            worst_op = worst_op.max(max_abs_diff(op, op_fresh) / max_abs(op_fresh));
+            worst_dv = worst_dv.max(max_abs_diff(&got, &want) / max_abs(&want));
+            if h == 1e-3 && done == 1 {
+                // how much the links' damping weighs in W⁻¹: the size of an error a wrong update makes
+                let mut none = s.clone();
+                none.intact.iter_mut().for_each(|b| *b = false);
+                let mut ws_none = MeatWorkspace::new(&model);
+                implicit_velocity_increment(&model, &none, &w, h, &mut ws_none);
+                link_share = max_abs_diff(op_fresh, ws_none.implicit_operator(h).expect("built")) / max_abs(op_fresh);
+            }
+        }
+    }
+    println!("{event} cut events: K_L {worst_k:.2e}, W⁻¹ {worst_op:.2e} (links' share {link_share:.2e}), increment {worst_dv:.2e}");
+    assert!(worst_k <= 1e-12, "K_L drifted {worst_k:e}");
+    assert!(worst_op <= 1e-12, "W⁻¹ drifted {worst_op:e}");
+    assert!(worst_dv <= 1e-5, "increments differ by {worst_dv:e}");
+    assert!(link_share > 1e3 * worst_op.max(1e-15), "the links' share of W⁻¹ ({link_share:e}) must dwarf the drift, else this proves nothing");
+}
+
+/// The implicit increment's dense products run in single precision (f64 accumulation): against
+/// `h W⁻¹ F` solved in f64 (nalgebra LU on W assembled here from the model's public data and the
+/// f64 forces of `modal_accelerations`), the gap stays at the f32 rounding level, ≈ 1e-7 of the
+/// increment, for random states with and without cuts and for a pulled, rigidly shifted B (where
+/// the link forces are small differences of large terms).
+#[test]
+fn single_precision_increment_matches_an_f64_solve() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let (na, nb, n) = (model.n_a, model.n_b, model.n_modes());
+    let w = [3.0, 100.0, -2.0, 0.1, -0.2, 0.05];
+    let tau = model.params.link_damping / model.params.link_stiffness;
+    let mut worst = 0.0f64;
+    let mut states: Vec<MeatState> = [1, 7, 42].iter().map(|&seed| seeded_state(&model, seed, 0.2)).collect();
+    // B shifted ≈ 30 mm along one rigid mode (its softest), 2 mm of relative motion in A
+    let mut shifted = MeatState::new(&model);
+    let rigid_y = (0..nb).min_by(|&i, &j| model.stiffness[na + i].total_cmp(&model.stiffness[na + j])).expect("B has modes");
+    shifted.q[na + rigid_y] = 0.03 / model.inv_mass[na + rigid_y].sqrt();
+    shifted.q[0] = 2e-3;
+    states.push(shifted);
+    for s in &states {
+        let mut ws = MeatWorkspace::new(&model);
+        let f: Vec<f64> = modal_accelerations(&model, s, &w, &mut ws).iter().zip(&model.inv_mass).map(|(a, im)| a / im).collect();
+        for h in [1e-3, 2.5e-4] {
+            let wm = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+                let mut cij = tau * ws.link_matrix[j * n + i];
+                if i >= na && j >= na {
+                    cij += model.friction_slope[(i - na) * nb + (j - na)];
+                }
+                if i == j {
+                    cij += model.damping[i] + 1.0 / (h * model.inv_mass[i]);
+                }
+                h * cij
+            });
+            let want = wm.lu().solve(&nalgebra::DVector::from_row_slice(&f)).expect("W is invertible") * h;
+            let got = implicit_velocity_increment(&model, s, &w, h, &mut ws).to_vec();
+            let gap = max_abs_diff(&got, want.as_slice()) / max_abs(want.as_slice());
+            worst = worst.max(gap);
+        }
+    }
+    println!("single vs double precision increment: {worst:.2e} of the largest component");
+    assert!(worst <= 1e-5, "{worst:e}");
+}
+
+/// The link operators saved with the state let a restored run resume bit for bit; without them a
+/// fresh build of `K_L` differs in its last bits (which is why an FMU state carries them).
+#[test]
+fn saved_link_operators_resume_bit_identically() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let (w, h) = ([2.0, 80.0, -1.0, 0.0, 0.0, 0.0], 1e-3);
+    let mut s = seeded_state(&model, 5, 0.2);
+    s.intact.iter_mut().for_each(|b| *b = true);
+    let step = |s: &mut MeatState, ws: &mut MeatWorkspace, i: usize| {
+        if i % 7 == 3 {
+            let nl = s.intact.len();
+            s.intact[(i / 7 * 11) % nl] = false;
+        }
+        let dv = implicit_velocity_increment(&model, s, &w, h, ws).to_vec();
+        for ((q, v), d) in s.q.iter_mut().zip(s.v.iter_mut()).zip(&dv) {
+            *v += d;
+            *q += h * *v;
+        }
+    };
+    let mut ws = MeatWorkspace::new(&model);
+    (0..100).for_each(|i| step(&mut s, &mut ws, i));
+    let (saved, ops) = (s.clone(), ws.link_operators());
+    (100..200).for_each(|i| step(&mut s, &mut ws, i));
+
+    let mut ws2 = MeatWorkspace::new(&model);
+    assert!(ws2.restore_link_operators(&model, &ops));
+    let mut s2 = saved.clone();
+    (100..200).for_each(|i| step(&mut s2, &mut ws2, i));
+    assert_eq!(bits(&s2.q), bits(&s.q));
+    assert_eq!(bits(&s2.v), bits(&s.v));
+    assert_eq!(bits(&ws2.link_matrix), bits(&ws.link_matrix));
+
+    let mut ws3 = MeatWorkspace::new(&model);
+    let mut s3 = saved.clone();
+    (100..200).for_each(|i| step(&mut s3, &mut ws3, i));
+    assert_ne!(bits(&ws3.link_matrix), bits(&ws.link_matrix), "a fresh K_L should differ in its last bits from the downdated one");
+
+    // operators of another model size are refused, and leave the workspace as it was
+    let (ma, mb) = c.red.modes(10, 10, true).expect("modes");
+    let small = MeatModel::new(c.red.modal_data(&ma, &mb)).expect("model");
+    let mut ws4 = MeatWorkspace::new(&small);
+    let before = ws4.link_matrix.clone();
+    assert!(!ws4.restore_link_operators(&small, &ops));
+    assert_eq!(bits(&ws4.link_matrix), bits(&before));
+    assert!(ws4.implicit_operator(h).is_none());
 }
 
 /// The one-dot-product opening equals the per-link mean, and its cached row follows the flags.
@@ -496,7 +631,7 @@ fn fast_opening_matches_the_per_link_mean() {
     let model = MeatModel::new(c.data.clone()).expect("model");
     let mut ws = MeatWorkspace::new(&model);
     for seed in [2, 5, 9] {
-        let mut s = seeded_state(&model, seed);
+        let mut s = seeded_state(&model, seed, 0.2);
         for cut_all in [false, true] {
             if cut_all {
                 s.intact.iter_mut().for_each(|b| *b = false);
@@ -672,7 +807,7 @@ fn cut_broad_phase_matches_brute_force() {
     let c = coarse();
     let model = MeatModel::new(c.data.clone()).expect("model");
     let g = meat::geometry::BlockGeometry::default();
-    let mut states = vec![seeded_state(&model, 3), seeded_state(&model, 5)];
+    let mut states = vec![seeded_state(&model, 3, 0.2), seeded_state(&model, 5, 0.2)];
     let mut pulled = MeatState::new(&model);
     let mut ws = MeatWorkspace::new(&model);
     for _ in 0..400 {
