@@ -304,17 +304,17 @@ pub fn link_forces(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
 }
 
 /// Midpoint of each link's two ends (m, world): the vision primitive of §II-D.
+///
+/// One product of the stacked modal coordinates with a constant midpoint map (`MeatModel`'s
+/// `midpoint_cols`, ½ of the link rows, transposed) in single precision with f64 accumulation
+/// (`kernels::scatter_f32`): 390 × 123 multiply-adds, ≈ 3 µs instead of ≈ 15 µs for 780 f64 dot
+/// products. The rounding is ≈ 10⁻⁷ of the displacements (nanometres; tested against
+/// [`link_end_positions`]), far below any camera's resolution.
 pub fn link_midpoints(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
-    (0..model.n_links())
-        .map(|l| {
-            let (a, b) = link_end_positions(model, state, l);
-            [
-                0.5 * (a[0] + b[0]),
-                0.5 * (a[1] + b[1]),
-                0.5 * (a[2] + b[2]),
-            ]
-        })
-        .collect()
+    let mut y = model.midpoint_rest.clone();
+    let q32: Vec<f32> = state.q.iter().map(|&x| x as f32).collect();
+    kernels::scatter_f32(&model.midpoint_cols, &q32, &mut y);
+    y.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect()
 }
 
 /// [`mean_opening`] as one dot product: the opening is linear in q, `o · q` with

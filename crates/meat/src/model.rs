@@ -63,6 +63,12 @@ pub struct MeatModel {
     pub friction_slope: Vec<f64>,
     /// Normal force at each friction point (N).
     pub friction_normal: Vec<f64>,
+    /// Midpoint map for [`crate::dynamics::link_midpoints`], single precision: row i (stacked mode
+    /// i) holds ½ × that mode's displacement of every link end, `[k·3 + c]` over the links (one
+    /// contiguous row per mode, for the scatter). Derived at construction.
+    pub(crate) midpoint_cols: Vec<f32>,
+    /// Rest midpoints, `[k·3 + c]` (m, world).
+    pub(crate) midpoint_rest: Vec<f64>,
     /// The file content (surface nodes and shapes for visualisation).
     pub data: ModalData,
     /// Broad phase of [`crate::cutting::cut`], derived from the link rows and rest positions.
@@ -190,6 +196,15 @@ impl MeatModel {
                 }
             }
         }
+        let n_l = link_rest_a.len();
+        let mut midpoint_cols = vec![0.0f32; (n_a + n_b) * 3 * n_l];
+        for (i, row) in midpoint_cols.chunks_exact_mut(3 * n_l).enumerate() {
+            for (kc, x) in row.iter_mut().enumerate() {
+                let v = if i < n_a { link_rows_a[kc * n_a + i] } else { link_rows_b[kc * n_b + i - n_a] };
+                *x = (0.5 * v) as f32;
+            }
+        }
+        let midpoint_rest = (0..3 * n_l).map(|kc| 0.5 * (link_rest_a[kc / 3][kc % 3] + link_rest_b[kc / 3][kc % 3])).collect();
         let rigid: Vec<bool> = data
             .b
             .kind
@@ -225,6 +240,8 @@ impl MeatModel {
             friction_cols,
             friction_slope,
             friction_normal: data.table_normal.clone(),
+            midpoint_cols,
+            midpoint_rest,
             data,
         })
     }

@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use meat::cutting::{cut, instantaneous_cuts, swept_cuts, CutParams, CutTest};
 use meat::dynamics::{
-    energy, grasp_patch_motion, integrate_verlet, link_forces, mean_opening, modal_accelerations,
+    energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
 };
 use meat::error::ModalFileError;
 use meat::implicit::implicit_velocity_increment;
@@ -530,6 +530,32 @@ fn cut_downdates_match_a_fresh_build() {
     assert!(worst_op <= 1e-12, "W⁻¹ drifted {worst_op:e}");
     assert!(worst_dv <= 1e-5, "increments differ by {worst_dv:e}");
     assert!(link_share > 1e3 * worst_op.max(1e-15), "the links' share of W⁻¹ ({link_share:e}) must dwarf the drift, else this proves nothing");
+}
+
+/// The single-precision midpoint map against the f64 link end positions: within a nanometre
+/// for random states and for B shifted by centimetres (its softest mode).
+#[test]
+fn link_midpoints_match_the_link_end_positions() {
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let mut states: Vec<MeatState> = [3, 8].iter().map(|&seed| seeded_state(&model, seed, 0.0)).collect();
+    let mut shifted = MeatState::new(&model);
+    let softest = (0..model.n_b).min_by(|&i, &j| model.stiffness[model.n_a + i].total_cmp(&model.stiffness[model.n_a + j])).expect("B has modes");
+    shifted.q[model.n_a + softest] = 0.03 / model.inv_mass[model.n_a + softest].sqrt();
+    states.push(shifted);
+    let mut worst = 0.0f64;
+    for s in &states {
+        let mid = link_midpoints(&model, s);
+        assert_eq!(mid.len(), model.n_links());
+        for (l, m) in mid.iter().enumerate() {
+            let (a, b) = meat::dynamics::link_end_positions(&model, s, l);
+            for c in 0..3 {
+                worst = worst.max((m[c] - 0.5 * (a[c] + b[c])).abs());
+            }
+        }
+    }
+    println!("midpoints: worst gap to the f64 end positions {worst:.2e} m");
+    assert!(worst < 1e-9, "{worst:e} m");
 }
 
 /// The implicit increment's dense products run in single precision (f64 accumulation): against
