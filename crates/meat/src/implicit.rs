@@ -24,18 +24,20 @@
 //! Cost: one n × n product by the cached `W⁻¹` on top of the forces (≈ 15 k multiply-adds); `W⁻¹`
 //! is built (Gauss–Jordan, n³ multiply-adds, ≈ 0.4 ms) when a step length is first used, and
 //! follows each cut by a Woodbury update of rank 3 per link removed (≈ 6 n² multiply-adds,
-//! ≈ 15 µs; [`follow_cut`]); two step lengths are cached (a communication step's full sub-steps
+//! tens of µs; [`follow_cut`]); two step lengths are cached (a communication step's full sub-steps
 //! and its shortened last one).
 //!
 //! **Precision.** The two dense per-step products, `K_L (q + τ q̇)` in the forces and `W⁻¹ F`
 //! here, run on single-precision copies of the matrices and inputs, with blocks of eight products
-//! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): twice as fast as f64 and half
+//! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): ≈ 1.5 times as fast as f64 and half
 //! the cache footprint. What that costs in accuracy: each product is within ≈ 3·10⁻⁷ of the sum
 //! of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed matrix,
-//! which leaves the equilibria exact (F = 0 gives Δq̇ = 0 whatever the operator's rounding);
-//! for the link forces it is ≈ 10⁻⁶ of their value where the two muscles move together (tens of
-//! mN on the 100 N pull), far below the model's own errors (the modal truncation's 10⁻³). The f64
-//! matrices are the reference the copies are rounded from; [`crate::modal_accelerations`] (the
+//! which leaves the equilibria exact (F = 0 gives Δq̇ = 0 whatever the operator's rounding); for
+//! the link forces it is a perturbation of the same order of the link stiffness. Against an f64
+//! LU solve of `h W⁻¹ F` the increment differs by 1.3·10⁻⁷ of its largest component, B shifted
+//! by centimetres included (test `single_precision_increment_matches_an_f64_solve`): far below the
+//! model's own errors (the modal truncation's 10⁻³, the 1 ms step's 10⁻⁵). The f64 matrices are
+//! the reference the copies are rounded from; [`crate::modal_accelerations`] (the
 //! explicit evaluation) uses them. Everything stays deterministic and bit-identical across SIMD
 //! widths (tested).
 
