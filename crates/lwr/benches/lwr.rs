@@ -94,6 +94,22 @@ fn bench(c: &mut Criterion) {
             black_box(data.nonlinear_effects[0])
         })
     });
+    // What a computed-torque law needs: the kinematics-only pass, then τ = A w + H as one RNEA at q̈ = w
+    // on its frames (compare update_all, which forms A and H).
+    g.bench_function("update_kinematics", |b| {
+        b.iter(|| {
+            let i = &ins[next()];
+            data.update_kinematics(&model, &i.q, &i.qd);
+            black_box(data.jdot_qd[0])
+        })
+    });
+    g.bench_function("update_kinematics+rnea_from_frames", |b| {
+        b.iter(|| {
+            let i = &ins[next()];
+            data.update_kinematics(&model, &i.q, &i.qd);
+            black_box(rnea::rnea_from_frames(&model, &mut data, &i.qd, &i.qdd, None))
+        })
+    });
     g.finish();
 }
 

@@ -115,11 +115,19 @@ impl Data {
     /// Equivalent to calling `forward`, `tool_jacobian`, `tool_jdot_qd`, `tool_velocity`,
     /// `mass_matrix` and `nonlinear_effects` in turn.
     pub fn update_all(&mut self, model: &Model, q: &Vector7, qd: &Vector7) {
+        self.update_kinematics(model, q, qd);
+        crate::crba::compute_from_frames(model, self);
+        self.nonlinear_effects = crate::rnea::compute_from_rotations(model, self, qd, None, true, None);
+    }
+
+    /// The kinematic part of [`Data::update_all`] alone: frames and tool pose, J, tool velocity and
+    /// J̇q̇ at (q, q̇) (eqs. 1, 15, 20), from one forward-kinematics pass; A and H are not touched.
+    /// A computed-torque law needs no more than this: it can evaluate τ = A w + H (eq. 17) as one
+    /// RNEA at q̈ = w on the same frames, [`crate::rnea::rnea_from_frames`], instead of forming A.
+    pub fn update_kinematics(&mut self, model: &Model, q: &Vector7, qd: &Vector7) {
         crate::kinematics::forward(model, self, q);
         crate::jacobian::compute_from_frames(model, self);
         self.tool_velocity = self.jacobian * qd;
         crate::jdot::compute_from_frames(model, self, qd);
-        crate::crba::compute_from_frames(model, self);
-        self.nonlinear_effects = crate::rnea::compute_from_rotations(model, self, qd, None, true, None);
     }
 }

@@ -10,7 +10,7 @@
 //! |---|---|
 //! | eq. (1) `x_i`, `ẋ = J θ̇`, `ẍ = J θ̈ + J̇ θ̇` | [`kinematics::forward`], [`jacobian::tool_jacobian`], [`jdot::tool_jdot_qd`] |
 //! | eq. (2) `τ = A θ̈ + H + Jᵀ h` | [`crba::mass_matrix`] (A), [`rnea::nonlinear_effects`] (H), [`rnea::rnea`], [`aba::aba`] |
-//! | eqs. (15)–(17), (20) | [`Data::update_all`]: J, J̇q̇, A, H at once |
+//! | eqs. (15)–(17), (20) | [`Data::update_all`]: J, J̇q̇, A, H at once; or [`Data::update_kinematics`] (J, J̇q̇) and τ = A w + H by [`rnea::rnea_from_frames`] |
 //!
 //! # Conventions (same as `reference/lwr/README.md`)
 //! - SI units; angles in rad.

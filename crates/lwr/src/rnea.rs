@@ -58,6 +58,25 @@ pub fn rnea(
     data.tau
 }
 
+/// [`rnea`] at the configuration of the last [`crate::kinematics::forward`] on `data` (or
+/// [`Data::update_kinematics`], [`Data::update_all`], or any call that runs it): τ = A(q) q̈ + H(q, q̇) − Jᵀ F
+/// (N·m), eq. (2), reusing the joint rotations and frames already in `data` instead of recomputing them
+/// from q. The caller guarantees that `data` holds the kinematics of the intended q. With q̈ = w this is
+/// the computed-torque law τ = A w + H of eq. (17) without forming A: one Newton–Euler pass with q̈
+/// replaced by w (how Khalil & Dombre evaluate the computed-torque law) costs less than CRBA plus H
+/// plus the product. Same wrench convention as [`rnea`]. Stores τ in `data.tau`.
+pub fn rnea_from_frames(
+    model: &Model,
+    data: &mut Data,
+    qd: &Vector7,
+    qdd: &Vector7,
+    wrench_on_tool: Option<&Vector6>,
+) -> Vector7 {
+    let ext = wrench_on_tool.map(|w| wrench_to_frame7(model, data, w));
+    data.tau = compute_from_rotations(model, data, qd, Some(qdd), true, ext);
+    data.tau
+}
+
 /// H(q, q̇) = C(q, q̇) q̇ + g(q) + f_v ∘ q̇ (N·m), eq. (2): RNEA at q̈ = 0 (Pinocchio's
 /// `nonLinearEffects` when friction is zero). Stores it in `data.nonlinear_effects`.
 pub fn nonlinear_effects(model: &Model, data: &mut Data, q: &Vector7, qd: &Vector7) -> Vector7 {

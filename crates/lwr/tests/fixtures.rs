@@ -110,6 +110,14 @@ fn fixtures_match_pinocchio_for_both_robots() {
         errs.push(("update_all.Jdot_qd", rel_err(all.jdot_qd.iter().copied(), c.jdot_qd.iter())));
         errs.push(("update_all.M", rel_err(rows(&all.mass_matrix), c.m.iter().flatten())));
         errs.push(("update_all.H", rel_err(all.nonlinear_effects.iter().copied(), c.h.iter())));
+        // The kinematics-only pass, and the inverse dynamics on its frames.
+        let mut kin = Data::new(model);
+        kin.update_kinematics(model, &q, &qd);
+        errs.push(("update_kinematics.tool_p", rel_err(kin.tool.translation.iter().copied(), c.tool_p.iter())));
+        errs.push(("update_kinematics.J", rel_err(rows(&kin.jacobian), c.j.iter().flatten())));
+        errs.push(("update_kinematics.Jdot_qd", rel_err(kin.jdot_qd.iter().copied(), c.jdot_qd.iter())));
+        let t = rnea::rnea_from_frames(model, &mut kin, &qd, &qdd, None);
+        errs.push(("rnea_from_frames", rel_err(t.iter().copied(), c.tau_rnea.iter())));
 
         for (what, e) in errs {
             if worst.iter().all(|(w, _, _)| *w != what) {

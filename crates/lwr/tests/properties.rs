@@ -411,13 +411,19 @@ fn a_rotated_base_rotates_gravity_into_frame_0() {
 
 #[test]
 fn update_all_equals_the_separate_calls() {
+    // Also the kinematics-only pass (its fields of the separate calls) and RNEA on its frames (the τ of
+    // `rnea` from q, which recomputes the rotations, and the frames for a wrench), bit for bit; for the
+    // torque, A q̈ + H − Jᵀ F from CRBA is the independent check.
     let mut rng = Rng(19);
+    let wrench = Vector6::new(3.0, -2.0, 5.0, 0.1, 0.2, -0.3);
     for (_, mut model) in models() {
         model.set_viscous_friction(Vector7::repeat(0.1)).unwrap();
-        let (mut d1, mut d2) = (Data::new(&model), Data::new(&model));
+        model.set_rotor_inertia(Vector7::repeat(0.05)).unwrap();
+        let (mut d1, mut d2, mut d3) = (Data::new(&model), Data::new(&model), Data::new(&model));
         for _ in 0..10 {
-            let (q, qd, _) = rng.state(&model);
+            let (q, qd, qdd) = rng.state(&model);
             d1.update_all(&model, &q, &qd);
+            d3.update_kinematics(&model, &q, &qd);
             let tool = *kinematics::forward(&model, &mut d2, &q);
             let j = *jacobian::tool_jacobian(&model, &mut d2, &q);
             let jd = jdot::tool_jdot_qd(&model, &mut d2, &q, &qd);
@@ -430,6 +436,13 @@ fn update_all_equals_the_separate_calls() {
             assert_eq!(d1.mass_matrix, a);
             assert_eq!(d1.nonlinear_effects, h);
             assert_eq!(d1.tool_velocity, v);
+            assert_eq!((d3.frames, d3.tool, d3.jacobian, d3.jdot_qd, d3.tool_velocity), (d2.frames, tool, j, jd, v));
+            for f in [None, Some(&wrench)] {
+                let tau = rnea::rnea_from_frames(&model, &mut d3, &qd, &qdd, f);
+                assert_eq!((tau, d3.tau), (rnea::rnea(&model, &mut d2, &q, &qd, &qdd, f), tau));
+                let expected = a * qdd + h - f.map_or(Vector7::zeros(), |f| j.tr_mul(f));
+                assert!((tau - expected).amax() < 1e-12 * expected.amax(), "{tau} vs {expected}");
+            }
         }
     }
 }
