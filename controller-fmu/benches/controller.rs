@@ -1,8 +1,9 @@
 //! Controller cost per 1 ms step, split: vision (one camera sample: Delaunay + guide line + fit, done
 //! every vision_period = 40 steps), the cutting law (eqs. 15–17), the pulling law (eq. 20), and a whole
 //! controller step between camera samples and at one. Finer entries show where each part's time goes:
-//! the triangulation alone, the robot model pass (`lwr`, shared by both laws), the redundancy
-//! resolution, and the inverse arc length of the cut trajectory.
+//! the triangulation alone, the robot model passes (`lwr`: the laws' kinematics pass and their torque
+//! as one RNEA; the full `update_all` for comparison), the redundancy resolution, and the inverse arc
+//! length of the cut trajectory.
 //!
 //! Two link sets: the nominal grid (what the plant shows at t = 0: an exactly regular grid, every cell
 //! cocircular, which sends the Delaunay predicates to their slow exact path) and a deformed one (a
@@ -70,6 +71,13 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("control: robot model pass (lwr update_all)", |b| {
         b.iter(|| cutter.update(black_box(&q), black_box(&qd)))
+    });
+    c.bench_function("control: kinematics pass (lwr update_kinematics)", |b| {
+        b.iter(|| cutter.update_kinematics(black_box(&q), black_box(&qd)))
+    });
+    let w = Vector7::from([0.3, -0.2, 0.1, 0.5, -0.4, 0.2, 0.1]);
+    c.bench_function("control: computed torque (RNEA at q̈ = w)", |b| {
+        b.iter(|| cutter.computed_torque(black_box(&qd), black_box(&w)))
     });
     cutter.update(&q, &qd);
     let (j, wx) = (

@@ -33,6 +33,19 @@ impl RobotModel {
     pub fn update(&mut self, q: &Vector7, qd: &Vector7) {
         self.data.update_all(&self.model, q, qd);
     }
+
+    /// FK, J, J̇q̇ and tool velocity at (q, q̇) in `self.data`: all that the laws read before their torque,
+    /// which [`RobotModel::computed_torque`] then takes from the same frames (A and H are not formed).
+    pub fn update_kinematics(&mut self, q: &Vector7, qd: &Vector7) {
+        self.data.update_kinematics(&self.model, q, qd);
+    }
+
+    /// τ = A w + H (eq. 17) at the q of the last [`RobotModel::update_kinematics`] and at q̇ `qd`: one RNEA
+    /// with q̈ = w on the frames already in `self.data`. Equal to the product with A from CRBA plus H to
+    /// rounding, at a third of their cost, and it spares the 7×7 product.
+    pub fn computed_torque(&mut self, qd: &Vector7, w: &Vector7) -> Vector7 {
+        lwr::rnea::rnea_from_frames(&self.model, &mut self.data, qd, w, None)
+    }
 }
 
 /// The Cholesky factor of JJᵀ, or, near a singularity where that factorization fails, of the damped
@@ -60,11 +73,89 @@ pub fn pseudo_inverse(j: &Matrix6x7) -> lwr::Matrix7x6 {
 /// one Cholesky solve for a single right-hand side instead of the explicit inverse, J⁺ and the 7×7
 /// projector: about a quarter of the time, and equal to the explicit form to rounding. With J⁺ = 0 (both
 /// factorizations failed) it gives w = Z, as the explicit form does.
+///
+/// The factorization and both triangular solves are written out on fixed arrays ([`jjt_factor`],
+/// [`jjt_solve`]) in nalgebra's operation order, so the result is the one of `jjt_cholesky(j)?.solve(…)`
+/// bit for bit, without its generic column views (which cost more than the arithmetic at this size).
 pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) -> Vector7 {
     let z = -kn * qd;
-    match jjt_cholesky(j) {
-        Some(ch) => z + j.transpose() * ch.solve(&(wx - j * z)),
-        None => z,
+    let l = match jjt_factor(j, 0.0).or_else(|| jjt_factor(j, 1e-6)) {
+        Some(l) => l,
+        None => return z,
+    };
+    // b = w_x − J Z, each entry summed over the joints in order (as nalgebra's gemv).
+    let mut b = [0.0; 6];
+    for (r, br) in b.iter_mut().enumerate() {
+        let mut s = j[(r, 0)] * z[0];
+        for k in 1..7 {
+            s += j[(r, k)] * z[k];
+        }
+        *br = wx[r] - s;
+    }
+    jjt_solve(&l, &mut b);
+    // w = Z + Jᵀ y
+    Vector7::from_fn(|i, _| {
+        let mut s = j[(0, i)] * b[0];
+        for (r, br) in b.iter().enumerate().skip(1) {
+            s += j[(r, i)] * br;
+        }
+        z[i] + s
+    })
+}
+
+/// Lower Cholesky factor of JJᵀ + damping·I as `l[column][row]` (rows ≥ column), or None where
+/// nalgebra's `Cholesky::new` fails (a pivot that is zero, negative or NaN). Left-looking, in the
+/// order of `Cholesky::new` and of `j * j.transpose()`, so the factor equals `jjt_cholesky`'s bit for
+/// bit. Only the lower triangle of the symmetric JJᵀ is formed (147 products instead of 252).
+fn jjt_factor(j: &Matrix6x7, damping: f64) -> Option<[[f64; 6]; 6]> {
+    let mut l = [[0.0; 6]; 6];
+    for c in 0..6 {
+        for r in c..6 {
+            let mut s = j[(r, 0)] * j[(c, 0)];
+            for k in 1..7 {
+                s += j[(r, k)] * j[(c, k)];
+            }
+            l[c][r] = s;
+        }
+        l[c][c] += damping;
+    }
+    for c in 0..6 {
+        for k in 0..c {
+            let f = l[k][c];
+            for r in c..6 {
+                l[c][r] -= f * l[k][r];
+            }
+        }
+        let d = l[c][c];
+        // try_sqrt of nalgebra's Cholesky: no factor unless the pivot is > 0.
+        if !(d > 0.0) {
+            return None;
+        }
+        let d = d.sqrt();
+        l[c][c] = d;
+        for r in c + 1..6 {
+            l[c][r] /= d;
+        }
+    }
+    Some(l)
+}
+
+/// Solves L Lᵀ y = b in place (L from [`jjt_factor`]): forward then backward substitution, in the
+/// order of nalgebra's `Cholesky::solve_mut`.
+fn jjt_solve(l: &[[f64; 6]; 6], b: &mut [f64; 6]) {
+    for i in 0..6 {
+        let y = b[i] / l[i][i];
+        b[i] = y;
+        for r in i + 1..6 {
+            b[r] -= y * l[i][r];
+        }
+    }
+    for i in (0..6).rev() {
+        let mut dot = 0.0;
+        for r in i + 1..6 {
+            dot += l[i][r] * b[r];
+        }
+        b[i] = (b[i] - dot) / l[i][i];
     }
 }
 
@@ -112,7 +203,7 @@ pub fn cutting_torque(
     d: &Desired,
     g: &CuttingGains,
 ) -> CuttingCommand {
-    robot.update(q, qd);
+    robot.update_kinematics(q, qd);
     let data = &robot.data;
     let r_d = knife_rotation(d.theta);
     let error = pose_error(&d.position(), &r_d, data);
@@ -125,7 +216,7 @@ pub fn cutting_torque(
     // eq. (16), corrected
     let w = joint_acceleration(&data.jacobian, &wx, qd, g.kn);
     // eq. (17)
-    let tau = data.mass_matrix * w + data.nonlinear_effects;
+    let tau = robot.computed_torque(qd, &w);
     CuttingCommand { tau, error }
 }
 
@@ -187,6 +278,65 @@ mod tests {
         }
         let zero = Matrix6x7::zeros();
         assert_eq!(joint_acceleration(&zero, &wx, &qd, 10.0), explicit(&zero));
+    }
+
+    /// Joint accelerations and Jacobians over a spread of configurations of both robots (a passage's
+    /// worth of the workspace), with non-zero q̇.
+    fn spread(n: usize) -> Vec<(RobotModel, Vector7, Vector7)> {
+        (0..n)
+            .map(|k| {
+                let robot = if k % 2 == 0 { Robot::Cutter } else { Robot::Puller };
+                let s = k as f64;
+                let q = robot.initial_configuration() + Vector7::from_fn(|i, _| 0.7 * (1.3 * s + 0.7 * i as f64).sin());
+                let qd = Vector7::from_fn(|i, _| 0.4 * (0.9 * s - 1.1 * i as f64).cos());
+                (RobotModel::new(robot, 0.1, 1.0), q, qd)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn joint_acceleration_is_nalgebras_cholesky_solve_bit_for_bit() {
+        // The previous form, on nalgebra's Cholesky, is the reference: the written-out factor and solves
+        // follow its operation order, so the results are equal, not only close.
+        let nalgebra_form = |j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64| {
+            let z = -kn * qd;
+            match jjt_cholesky(j) {
+                Some(ch) => z + j.transpose() * ch.solve(&(wx - j * z)),
+                None => z,
+            }
+        };
+        let wx = Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2);
+        let mut js = vec![];
+        for (mut r, q, qd) in spread(40) {
+            r.update_kinematics(&q, &qd);
+            js.push((r.data.jacobian, qd));
+        }
+        // Where JJᵀ has a zero pivot (a zero row of J) the undamped factorization fails and the damped
+        // one is used; with J = 0 both fail.
+        let mut rank_deficient = js[0].0;
+        rank_deficient.row_mut(2).fill(0.0);
+        js.push((rank_deficient, js[0].1));
+        assert!(jjt_factor(&rank_deficient, 0.0).is_none() && jjt_factor(&rank_deficient, 1e-6).is_some());
+        js.push((Matrix6x7::zeros(), js[1].1));
+        for (j, qd) in &js {
+            assert_eq!(joint_acceleration(j, &wx, qd, 10.0), nalgebra_form(j, &wx, qd, 10.0));
+        }
+    }
+
+    #[test]
+    fn computed_torque_equals_a_w_plus_h() {
+        // The RNEA at q̈ = w against A w + H from CRBA and the RNEA at q̈ = 0 (the previous evaluation of
+        // eq. 17), for accelerations of the size the laws command.
+        let mut worst: f64 = 0.0;
+        for (k, (mut r, q, qd)) in spread(40).into_iter().enumerate() {
+            let w = Vector7::from_fn(|i, _| 3.0 * (0.5 * k as f64 + 1.7 * i as f64).sin());
+            r.update(&q, &qd);
+            let reference = r.data.mass_matrix * w + r.data.nonlinear_effects;
+            r.update_kinematics(&q, &qd);
+            let tau = r.computed_torque(&qd, &w);
+            worst = worst.max((tau - reference).amax() / reference.amax());
+        }
+        assert!(worst < 1e-14, "max relative difference {worst:e}");
     }
 
     #[test]

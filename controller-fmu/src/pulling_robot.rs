@@ -88,7 +88,7 @@ pub fn pulling_torque(
     h: &Vector6,
     g: &PullingGains,
 ) -> PullingCommand {
-    robot.update(q, qd);
+    robot.update_kinematics(q, qd);
     let data = &robot.data;
     let error = pose_error(p_d, r_d, data);
     let dxd = -data.tool_velocity;
@@ -107,7 +107,8 @@ pub fn pulling_torque(
         wx[i] += lambda * (kd * dxd[i] + spring + kf * (h_d[i] - h[i]));
     }
     let w = joint_acceleration(&data.jacobian, &wx, qd, g.kn);
-    let tau = data.mass_matrix * w + data.nonlinear_effects + data.jacobian.transpose() * h;
+    let jt_h = data.jacobian.transpose() * h;
+    let tau = robot.computed_torque(qd, &w) + jt_h;
     PullingCommand { tau, error }
 }
 
