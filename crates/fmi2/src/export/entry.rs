@@ -307,14 +307,7 @@ pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRef
 /// As [`get`].
 pub unsafe fn get_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> c_int {
     unsafe {
-        get::<M, fmi2Boolean>(c, "fmi2GetBoolean", vr, n, v, |i, vr, out| {
-            let mut b = vec![false; vr.len()];
-            let s = i.get_boolean(vr, &mut b);
-            for (o, x) in out.iter_mut().zip(b) {
-                *o = x as fmi2Boolean;
-            }
-            s
-        })
+        get::<M, fmi2Boolean>(c, "fmi2GetBoolean", vr, n, v, |i, vr, out| i.get_boolean_c(vr, out))
     }
 }
 
@@ -350,10 +343,7 @@ pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRef
 /// As [`set`].
 pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> c_int {
     unsafe {
-        set::<M, fmi2Boolean>(c, "fmi2SetBoolean", vr, n, v, |i, vr, vals| {
-            let b: Vec<bool> = vals.iter().map(|&x| x != 0).collect();
-            i.set_boolean(vr, &b)
-        })
+        set::<M, fmi2Boolean>(c, "fmi2SetBoolean", vr, n, v, |i, vr, vals| i.set_boolean_c(vr, vals))
     }
 }
 

@@ -51,6 +51,42 @@ pub mod mask {
     pub const CANCEL_STEP: u32 = 0; // never: steps are synchronous, so no step is ever in progress
 }
 
+/// The lists of value references of one base type that passed a check (the last two distinct ones: a
+/// master typically repeats the same one or two lists step after step, such as the connections' sources
+/// after every step and the recorded variables at rows). A list that passed once passes again: the check
+/// depends on the variable table only (and, for setters, on the state, which the caller keys on), so a
+/// repeated list is checked with one comparison instead of a table access per value.
+#[derive(Debug, Default)]
+struct Checked {
+    lists: [Vec<u32>; 2],
+    /// The entry the next new list replaces.
+    next: usize,
+}
+
+impl Checked {
+    #[inline]
+    fn contains(&self, vrs: &[u32]) -> bool {
+        !vrs.is_empty() && self.lists.iter().any(|l| l.as_slice() == vrs)
+    }
+
+    fn remember(&mut self, vrs: &[u32]) {
+        if let Some(l) = self.lists.get_mut(self.next) {
+            l.clear();
+            l.extend_from_slice(vrs);
+        }
+        self.next = (self.next + 1) % self.lists.len();
+    }
+}
+
+fn type_index(ty: BaseType) -> usize {
+    match ty {
+        BaseType::Real => 0,
+        BaseType::Integer => 1,
+        BaseType::Boolean => 2,
+        BaseType::String => 3,
+    }
+}
+
 /// Two communication points are the same if they differ by rounding only.
 fn is_close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
@@ -68,6 +104,13 @@ pub struct Instance<M: FmuModel> {
     last_successful_time: f64,
     /// Buffers behind the pointers `fmi2GetString` returned; valid until the next call, as the standard asks.
     strings: Vec<CString>,
+    /// The Booleans of the last `fmi2GetBoolean`/`fmi2SetBoolean` (the model's `bool`s; the C ABI's are
+    /// `int`s), kept so that a call does not allocate.
+    booleans: Vec<bool>,
+    /// Lists of value references that passed the getters' check, by base type (see [`Checked`]).
+    checked_get: [Checked; 4],
+    /// Lists that passed the setters' check in StepComplete with no `min`/`max` among them, by base type.
+    checked_set: [Checked; 4],
     /// Live snapshots by address, so that a pointer the host passes back is checked before it is used.
     snapshots: HashMap<usize, Box<Snapshot<M::State>>>,
 }
@@ -86,6 +129,9 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             last_successful_time: 0.0,
             strings: Vec::new(),
+            booleans: Vec::new(),
+            checked_get: Default::default(),
+            checked_set: Default::default(),
             snapshots: HashMap::new(),
         }
     }
@@ -269,10 +315,14 @@ impl<M: FmuModel> Instance<M> {
         get: impl Fn(&mut M, &[u32], &mut [T]) -> Result<(), (usize, String)>,
     ) -> fmi2Status {
         let n = vrs.len().min(out.len());
-        for vr in &vrs[..n] {
-            if let Err(s) = self.lookup(function, *vr, ty) {
-                return s;
+        let k = type_index(ty);
+        if !self.checked_get[k].contains(&vrs[..n]) {
+            for vr in &vrs[..n] {
+                if let Err(s) = self.lookup(function, *vr, ty) {
+                    return s;
+                }
             }
+            self.checked_get[k].remember(&vrs[..n]);
         }
         match get(&mut self.model, &vrs[..n], &mut out[..n]) {
             Ok(()) => fmi2OK,
@@ -288,6 +338,19 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        let n = vrs.len().min(values.len());
+        if self.checked_set_list(&vrs[..n], BaseType::Real) {
+            // Every reference is a settable, unbounded Real: only the values are left to check.
+            for (vr, &x) in vrs.iter().zip(values) {
+                if x.is_nan() {
+                    return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(*vr)));
+                }
+                if let Err(e) = self.model.set_real(*vr, x) {
+                    return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(*vr)));
+                }
+            }
+            return fmi2OK;
+        }
         for (vr, &x) in vrs.iter().zip(values) {
             let s = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
                 Ok(s) => s,
@@ -308,6 +371,7 @@ impl<M: FmuModel> Instance<M> {
                 return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.var(s).name));
             }
         }
+        self.remember_set_list(&vrs[..n], BaseType::Real);
         fmi2OK
     }
 
@@ -338,6 +402,15 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
+        let n = vrs.len().min(values.len());
+        if self.checked_set_list(&vrs[..n], BaseType::Boolean) {
+            for (vr, &x) in vrs.iter().zip(values) {
+                if let Err(e) = self.model.set_boolean(*vr, x) {
+                    return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.name(*vr)));
+                }
+            }
+            return fmi2OK;
+        }
         for (vr, &x) in vrs.iter().zip(values) {
             let v = match self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
                 Ok(s) => self.var(s),
@@ -347,7 +420,55 @@ impl<M: FmuModel> Instance<M> {
                 return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", v.name));
             }
         }
+        self.remember_set_list(&vrs[..n], BaseType::Boolean);
         fmi2OK
+    }
+
+    /// `fmi2GetBoolean` into the C ABI's `int`s, through the kept buffer of `bool`s. As before the buffer,
+    /// `out` is written also on failure (the values before the failing one, `fmi2False` after it).
+    pub fn get_boolean_c(&mut self, vrs: &[u32], out: &mut [crate::sys::fmi2Boolean]) -> fmi2Status {
+        let mut b = std::mem::take(&mut self.booleans);
+        b.clear();
+        b.resize(vrs.len(), false);
+        let s = self.get_boolean(vrs, &mut b);
+        for (o, x) in out.iter_mut().zip(&b) {
+            *o = crate::sys::fmi2Boolean::from(*x);
+        }
+        self.booleans = b;
+        s
+    }
+
+    /// `fmi2SetBoolean` from the C ABI's `int`s (non-zero is true), through the kept buffer of `bool`s.
+    pub fn set_boolean_c(&mut self, vrs: &[u32], values: &[crate::sys::fmi2Boolean]) -> fmi2Status {
+        let mut b = std::mem::take(&mut self.booleans);
+        b.clear();
+        b.extend(values.iter().map(|&x| x != 0));
+        let s = self.set_boolean(vrs, &b);
+        self.booleans = b;
+        s
+    }
+
+    /// Whether `vrs` passed the setters' check of type `ty` before, in StepComplete (where a master sets its
+    /// inputs step after step) with no bounded variable among them: nothing but the values is left to check.
+    #[inline]
+    fn checked_set_list(&self, vrs: &[u32], ty: BaseType) -> bool {
+        self.phase == StepComplete && self.checked_set[type_index(ty)].contains(vrs)
+    }
+
+    /// After a successful set in StepComplete: remembers `vrs` unless a variable among them has bounds.
+    fn remember_set_list(&mut self, vrs: &[u32], ty: BaseType) {
+        if self.phase != StepComplete || self.checked_set[type_index(ty)].contains(vrs) {
+            return;
+        }
+        if vrs.iter().all(|vr| self.desc.slot(*vr).is_some_and(|s| !s.bounded)) {
+            self.checked_set[type_index(ty)].remember(vrs);
+        }
+    }
+
+    /// The name of a variable, for messages (off the fast path).
+    #[cold]
+    fn name(&self, vr: u32) -> &str {
+        self.desc.variable(vr).map_or("?", |v| v.name.as_str())
     }
 
     /// Returns the strings' buffers; the pointers stay valid until the next call on this instance.
@@ -510,5 +631,165 @@ impl<M: FmuModel> Instance<M> {
         let key = &*b as *const Snapshot<M::State> as usize;
         self.snapshots.insert(key, b);
         Ok(key)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::{Log, ModelInfo, VariableTable};
+    use std::sync::{Arc, Mutex};
+
+    /// Outputs y[i] = 10·vr, inputs u[1..3] and a bounded input `b` that store what is set, a fixed parameter,
+    /// Boolean outputs; it records every value the exporter hands it.
+    struct Probe {
+        set: Vec<(u32, f64)>,
+    }
+
+    impl FmuModel for Probe {
+        type State = ();
+        fn info() -> ModelInfo {
+            ModelInfo::bare("probe")
+        }
+        fn variables() -> Vec<ScalarVariable> {
+            let mut t = VariableTable::new();
+            for i in 1..=4 {
+                t.real_output(&format!("y[{i}]"), "", "");
+            }
+            for i in 1..=3 {
+                t.real_input(&format!("u[{i}]"), 0.0, "", "");
+            }
+            let b = t.real_input("b", 0.0, "", "");
+            t.with_range(b, Some(0.0), None);
+            t.real_parameter("p", 1.0, "", "");
+            t.boolean_output("f", "");
+            t.real_output("y5", "", "");
+            t.build()
+        }
+        fn instantiate(_: &Context) -> Result<Self, String> {
+            Ok(Probe { set: Vec::new() })
+        }
+        fn do_step(&mut self, _: f64, _: f64, _: &Log) -> Result<(), ModelError> {
+            Ok(())
+        }
+        fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+            Ok(10.0 * f64::from(vr))
+        }
+        fn set_real(&mut self, vr: u32, x: f64) -> Result<(), String> {
+            if x.is_infinite() {
+                return Err("must be finite".to_owned());
+            }
+            self.set.push((vr, x));
+            Ok(())
+        }
+        fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+            Ok(vr % 2 == 1)
+        }
+        fn save_state(&self) {}
+        fn restore_state(&mut self, _: &()) {}
+    }
+
+    /// An initialized instance (StepComplete) and the messages it logs.
+    fn probe() -> (Instance<Probe>, Arc<Mutex<Vec<String>>>) {
+        let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
+        let messages = Arc::new(Mutex::new(Vec::new()));
+        let logger = Logger::capture("probe", messages.clone());
+        let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
+        let mut inst = Instance::new(desc, logger, ctx, Probe { set: Vec::new() });
+        assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        (inst, messages)
+    }
+
+    fn last(messages: &Mutex<Vec<String>>) -> String {
+        messages.lock().expect("log").last().cloned().unwrap_or_default()
+    }
+
+    const Y: [u32; 4] = [0, 1, 2, 3];
+    const U: [u32; 3] = [4, 5, 6];
+    const B: u32 = 7;
+    const P: u32 = 8;
+    const F: u32 = 9;
+
+    /// A list of references checked once is not checked again by lookups, but every other list is: a list
+    /// that differs from a remembered one in one place, by a prefix or by order, is refused or accepted
+    /// exactly as the first time, with the same message.
+    #[test]
+    fn a_remembered_getter_list_does_not_let_another_list_through() {
+        let (mut inst, log) = probe();
+        let mut out = [0.0; 4];
+        for _ in 0..3 {
+            assert_eq!(inst.get_real(&Y, &mut out), fmi2OK);
+            assert_eq!(out, [0.0, 10.0, 20.0, 30.0]);
+        }
+        let mut five = [0.0; 5];
+        assert_eq!(inst.get_real(&[0, 1, F, 3, 10], &mut five), fmi2Error);
+        assert_eq!(last(&log), "fmi2GetReal: value reference 9 is `f`, a Boolean variable, not Real");
+        assert_eq!(inst.get_real(&[0, 1, 2, 3, 4242], &mut five), fmi2Error);
+        assert_eq!(last(&log), "fmi2GetReal: unknown value reference 4242");
+        assert_eq!(inst.get_real(&[0, 1, 2], &mut out[..3]), fmi2OK, "a prefix of a remembered list");
+        assert_eq!(inst.get_real(&[3, 2, 1, 0], &mut out), fmi2OK);
+        assert_eq!(out, [30.0, 20.0, 10.0, 0.0]);
+        assert_eq!(inst.get_real(&Y, &mut out), fmi2OK, "still remembered");
+        assert_eq!(inst.get_real(&[0, 1, F, 3], &mut out), fmi2Error, "same length as a remembered list");
+        // Booleans have their own lists, and go through the kept buffer of the C ABI.
+        let mut flags = [7; 2];
+        assert_eq!(inst.get_boolean_c(&[F, F], &mut flags), fmi2OK);
+        assert_eq!(flags, [1, 1]);
+        assert_eq!(inst.get_boolean_c(&[F, 0], &mut flags), fmi2Error);
+        assert_eq!(last(&log), "fmi2GetBoolean: value reference 0 is `y[1]`, a Real variable, not Boolean");
+    }
+
+    /// Setters remember a list only in StepComplete and only without bounded variables; on a remembered list
+    /// NaN is still refused, naming the variable, and the model still sees every value in order.
+    #[test]
+    fn a_remembered_setter_list_still_checks_values_and_other_lists() {
+        let (mut inst, log) = probe();
+        for k in 0..3 {
+            let x = f64::from(k);
+            assert_eq!(inst.set_real(&U, &[x, x + 0.5, -x]), fmi2OK);
+        }
+        assert_eq!(inst.model.set.len(), 9);
+        assert_eq!(inst.model.set[6..], [(4, 2.0), (5, 2.5), (6, -2.0)]);
+        inst.model.set.clear();
+        assert_eq!(inst.set_real(&U, &[1.0, f64::NAN, 3.0]), fmi2Error);
+        assert_eq!(last(&log), "fmi2SetReal: `u[2]` = NaN is refused");
+        assert_eq!(inst.model.set, [(4, 1.0)], "values before the refused one are set, as value by value");
+        assert_eq!(inst.set_real(&U, &[1.0, 2.0, f64::INFINITY]), fmi2Error);
+        assert_eq!(last(&log), "fmi2SetReal: `u[3]` = inf: must be finite");
+        // A list with a parameter, an output or a bounded input is checked every time.
+        assert_eq!(inst.set_real(&[4, 5, P], &[0.0; 3]), fmi2Error);
+        assert!(last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set"), "{}", last(&log));
+        assert_eq!(inst.set_real(&[4, 5, 0], &[0.0; 3]), fmi2Error);
+        assert!(last(&log).contains("`y[1]`"), "{}", last(&log));
+        for _ in 0..2 {
+            assert_eq!(inst.set_real(&[4, B], &[0.0, 1.0]), fmi2OK);
+        }
+        assert_eq!(inst.set_real(&[4, B], &[0.0, -1.0]), fmi2Error);
+        assert!(last(&log).contains("`b` = -1 is outside"), "{}", last(&log));
+        assert_eq!(inst.set_boolean_c(&[F], &[1]), fmi2Error, "an output");
+        // A remembered list does not get past the state machine (checked before, by the entry points).
+        assert_eq!(inst.terminate(), fmi2OK);
+        assert!(!inst.allowed("fmi2SetReal", mask::SET));
+        assert_eq!(last(&log), "fmi2SetReal: illegal call sequence: not allowed in state Terminated");
+    }
+
+    /// A setter list is remembered in StepComplete only: one set in Instantiated (a fixed parameter and an
+    /// input) is checked again in StepComplete, where the parameter cannot be set.
+    #[test]
+    fn setter_lists_of_other_states_are_not_remembered() {
+        let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
+        let log = Arc::new(Mutex::new(Vec::new()));
+        let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
+        let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new() });
+        for _ in 0..2 {
+            assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2OK);
+        }
+        assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2Error);
+        assert!(last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set in state StepComplete"), "{}", last(&log));
     }
 }

@@ -47,13 +47,31 @@ pub struct Logger {
     env: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; LOG_CATEGORIES.len()],
+    /// The messages sent, for the exporter's own tests (a Rust test cannot define the C variadic callback).
+    #[cfg(test)]
+    captured: Option<std::sync::Arc<std::sync::Mutex<Vec<String>>>>,
 }
 
 impl Logger {
     pub fn new(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Self {
         let instance_name = CString::new(instance_name.replace('\0', " ")).unwrap_or_default();
-        let mut l = Self { callback, env, instance_name, enabled: [true; LOG_CATEGORIES.len()] };
+        let mut l = Self {
+            callback,
+            env,
+            instance_name,
+            enabled: [true; LOG_CATEGORIES.len()],
+            #[cfg(test)]
+            captured: None,
+        };
         l.set_debug(logging_on);
+        l
+    }
+
+    /// A logger without a callback that keeps the messages it would send in `sink`.
+    #[cfg(test)]
+    pub(crate) fn capture(instance_name: &str, sink: std::sync::Arc<std::sync::Mutex<Vec<String>>>) -> Self {
+        let mut l = Self::new(None, std::ptr::null_mut(), instance_name, false);
+        l.captured = Some(sink);
         l
     }
 
@@ -90,6 +108,10 @@ impl Logger {
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
         if !self.wants(category) {
             return;
+        }
+        #[cfg(test)]
+        if let Some(sink) = &self.captured {
+            sink.lock().unwrap_or_else(|e| e.into_inner()).push(message.to_owned());
         }
         let Some(callback) = self.callback else { return };
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();

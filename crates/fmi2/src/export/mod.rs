@@ -40,6 +40,14 @@ pub struct ModelInfo {
     pub default_experiment: Option<DefaultExperiment>,
 }
 
+#[cfg(test)]
+impl ModelInfo {
+    /// The info of a test model: an identifier and nothing else.
+    pub(crate) fn bare(id: &'static str) -> Self {
+        Self { model_identifier: id, model_name: id, description: "", author: "", version: "", needs_resources: false, default_experiment: None }
+    }
+}
+
 /// What the model gets to know about its instance when it is created (and re-created by `fmi2Reset`).
 #[derive(Debug, Clone)]
 pub struct Context {
@@ -357,15 +365,7 @@ mod tests {
     impl FmuModel for Toy {
         type State = ();
         fn info() -> ModelInfo {
-            ModelInfo {
-                model_identifier: "toy",
-                model_name: "toy",
-                description: "",
-                author: "",
-                version: "",
-                needs_resources: false,
-                default_experiment: None,
-            }
+            ModelInfo::bare("toy")
         }
         fn variables() -> Vec<ScalarVariable> {
             TABLE.with(|t| t.borrow().clone())
