@@ -19,6 +19,9 @@ use std::sync::OnceLock;
 pub const MODAL_FILE: &str = "meat.modes";
 /// Number of aponeurosis links the variable table exposes (DESIGN §2 grid, 13 × 10).
 pub const LINKS: usize = 130;
+/// Value references per link in the table, consecutive: `link[k].x`, `.y`, `.z`, `.intact`. The getters
+/// serve runs of them from the held frame by this arithmetic (a test checks it against the table).
+const LINK_VRS: usize = 4;
 
 const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
@@ -250,6 +253,22 @@ fn slot_in(slots: &[Slot], vr: u32) -> Result<Slot, String> {
     slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
 }
 
+/// Serves `vrs` from `held[first..]` as far as they are `vr_of(0), vr_of(1), …`, the references of its
+/// values in order (at most to its end): copies those values into `out` and returns how many (0 if `first`
+/// is past the end).
+#[inline(always)]
+fn serve_run<T: Copy>(vrs: &[u32], out: &mut [T], held: &[T], first: usize, vr_of: impl Fn(usize) -> u64) -> usize {
+    let max = held.len().saturating_sub(first).min(vrs.len()).min(out.len());
+    let len = vrs.iter().take(max).enumerate().take_while(|(j, vr)| u64::from(**vr) == vr_of(*j)).count();
+    match (out.get_mut(..len), held.get(first..first + len)) {
+        (Some(dst), Some(src)) => {
+            dst.copy_from_slice(src);
+            len
+        }
+        _ => 0,
+    }
+}
+
 /// Reads and checks the modal file in the resources directory.
 pub fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
     let dir = ctx.require_resources()?;
@@ -280,16 +299,59 @@ impl PlantFmu {
         }
     }
 
-    /// `out[i]` = `value(vrs[i])` with the rebuild check and the slot table once for the batch.
+    /// `out[i]` = `value(vrs[i])` with the rebuild check and the slot table once for the batch; a run of
+    /// held camera values is served by `held` in one go (it returns how many values it wrote, 0 if the
+    /// slot starts none). Errors are those of the value-by-value path, at the same index: a run stops at
+    /// the first reference that does not continue it, and that one goes through `value`.
     #[inline(always)]
-    fn batch<T>(&mut self, vrs: &[u32], out: &mut [T], value: impl Fn(&mut Self, u32, Slot) -> Result<T, String>) -> Result<(), (usize, String)> {
+    fn batch<T>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+        value: impl Fn(&mut Self, u32, Slot) -> Result<T, String>,
+        held: impl Fn(&mut Self, &[u32], Slot, &mut [T]) -> usize,
+    ) -> Result<(), (usize, String)> {
         self.ensure_built().map_err(|e| (0, e))?;
         let slots = &table().1;
-        for (i, (vr, o)) in vrs.iter().zip(out.iter_mut()).enumerate() {
-            let slot = slot_in(slots, *vr).map_err(|e| (i, e))?;
-            *o = value(self, *vr, slot).map_err(|e| (i, e))?;
+        let n = vrs.len().min(out.len());
+        let mut i = 0;
+        while let (Some(rest), Some(dst)) = (vrs.get(i..n), out.get_mut(i..n)) {
+            let Some(&vr) = rest.first() else { break };
+            let slot = slot_in(slots, vr).map_err(|e| (i, e))?;
+            let served = held(self, rest, slot, dst);
+            if served > 0 {
+                i += served;
+                continue;
+            }
+            if let Some(o) = dst.first_mut() {
+                *o = value(self, vr, slot).map_err(|e| (i, e))?;
+            }
+            i += 1;
         }
         Ok(())
+    }
+
+    /// A run of link coordinates from the held frame: `vrs[0]` is coordinate `c` of link `k`, and the run
+    /// goes on while each next reference is that of the next coordinate in the table (x, y, z of a link,
+    /// then x of the next link: its intact flag's reference is skipped), which is the next value of the
+    /// frame's midpoints. The master's read of every link's x, y, z is one copy of 390 values.
+    #[inline(always)]
+    fn held_coords(&mut self, vrs: &[u32], slot: Slot, out: &mut [f64]) -> usize {
+        let Slot::LinkCoord(k, c) = slot else { return 0 };
+        let Some(base) = vrs.first().and_then(|&vr| u64::from(vr).checked_sub((LINK_VRS * k + c) as u64)) else { return 0 };
+        let first = 3 * k + c;
+        let held = self.camera.frame(&self.cell).midpoints.as_flattened();
+        serve_run(vrs, out, held, first, |j| base + ((first + j) / 3 * LINK_VRS + (first + j) % 3) as u64)
+    }
+
+    /// A run of link intact flags from the held frame: `vrs[0]` is that of link `k`, each next one that
+    /// of the next link.
+    #[inline(always)]
+    fn held_intact(&mut self, vrs: &[u32], slot: Slot, out: &mut [bool]) -> usize {
+        let Slot::LinkIntact(k) = slot else { return 0 };
+        let Some(&vr0) = vrs.first() else { return 0 };
+        let held = &self.camera.frame(&self.cell).intact;
+        serve_run(vrs, out, held, k, |j| u64::from(vr0) + (j * LINK_VRS) as u64)
     }
 
     /// The value of one Real (the cell is built), shared by `get_real` and `get_reals` (inlined into
@@ -422,13 +484,14 @@ impl FmuModel for PlantFmu {
     }
 
     /// The master reads ~570 values per step (mostly the 390 link coordinates): the per-call work
-    /// (rebuild check, slot table) is done once per batch.
+    /// (rebuild check, slot table) is done once per batch, and the link coordinates, requested in the
+    /// table's order, are one copy from the held frame.
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
-        self.batch(vrs, out, Self::real)
+        self.batch(vrs, out, Self::real, Self::held_coords)
     }
 
     fn get_booleans(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), (usize, String)> {
-        self.batch(vrs, out, Self::boolean)
+        self.batch(vrs, out, Self::boolean, Self::held_intact)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
@@ -543,5 +606,118 @@ impl FmuModel for PlantFmu {
         self.camera = snap.camera.clone();
         self.camera.restored();
         self.stale();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::model_description::BaseType;
+
+    /// A plant at rest, then stepped (torques zero: the arms fall, the meat moves) so that the held frame
+    /// differs from the initial one; `period` is the camera's.
+    fn moved_plant(period: f64) -> PlantFmu {
+        // One generation of the modal file for the tests of this binary (they run in parallel).
+        static DIR: std::sync::Mutex<Option<std::path::PathBuf>> = std::sync::Mutex::new(None);
+        let dir = DIR
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get_or_insert_with(|| xtask::plant_resources().expect("the modal file can be generated"))
+            .clone();
+        let ctx = Context { instance_name: "test".to_owned(), resource_dir: Some(dir), visible: false };
+        let mut p = PlantFmu::instantiate(&ctx).expect("the plant instantiates");
+        p.params.camera_period = period;
+        p.setup_experiment(0.0, None, None);
+        p.rebuild().expect("valid parameters");
+        let h = 1e-3;
+        for n in 0..25 {
+            // do_step without a logger: what it does, in its order
+            p.stale();
+            p.cell.advance(h).expect("a step");
+            p.camera.after_step((n + 1) as f64 * h, &p.cell);
+        }
+        p
+    }
+
+    fn vrs_of(ty: BaseType) -> Vec<u32> {
+        table().0.iter().filter(|v| v.kind.base_type() == ty).map(|v| v.value_reference).collect()
+    }
+
+    fn vr(name: &str) -> u32 {
+        table().0.iter().find(|v| v.name == name).map(|v| v.value_reference).expect("a variable")
+    }
+
+    #[test]
+    fn link_value_references_follow_the_run_arithmetic() {
+        let slots = &table().1;
+        let base = vr("link[1].x") as usize;
+        for k in 0..LINKS {
+            for c in 0..3 {
+                assert!(matches!(slots[base + LINK_VRS * k + c], Slot::LinkCoord(kk, cc) if kk == k && cc == c));
+            }
+            assert!(matches!(slots[base + LINK_VRS * k + 3], Slot::LinkIntact(kk) if kk == k));
+        }
+    }
+
+    /// The batch getters (runs served from the held frame) give exactly the values of one get per
+    /// reference, for the whole table, for runs that start and end inside a link or at its boundaries,
+    /// for references out of order and repeated, and with per-point frames (period 0).
+    #[test]
+    fn batch_gets_equal_one_get_per_reference() {
+        for period in [0.01, 0.0] {
+            let mut p = moved_plant(period);
+            let reals = vrs_of(BaseType::Real);
+            let (x1, z1, y2, x130, z130) = (vr("link[1].x"), vr("link[1].z"), vr("link[2].y"), vr("link[130].x"), vr("link[130].z"));
+            let coords: Vec<u32> = (0..LINKS as u32).flat_map(|k| [0, 1, 2].map(|c| x1 + 4 * k + c)).collect();
+            let lists: Vec<Vec<u32>> = vec![
+                reals.clone(),
+                coords.clone(),
+                coords[1..].to_vec(),
+                coords[2..7].to_vec(),
+                coords[..coords.len() - 1].to_vec(),
+                vec![z1, y2, x130, z130, x1],
+                vec![y2, y2, x1 + 1, x1 + 2],
+                coords.iter().rev().copied().collect(),
+                [vec![vr("cutter.q[1]"), vr("puller.wrench[6]")], coords[..5].to_vec(), vec![vr("knife.y"), vr("meat.energy")]].concat(),
+            ];
+            for list in &lists {
+                let mut batch = vec![f64::NAN; list.len()];
+                p.get_reals(list, &mut batch).expect("valid references");
+                let single: Vec<f64> = list.iter().map(|&v| p.get_real(v).expect("a Real")).collect();
+                assert_eq!(batch.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), single.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "{list:?}");
+            }
+            let frame = p.camera.frame(&p.cell).clone();
+            let mut all = vec![0.0; coords.len()];
+            p.get_reals(&coords, &mut all).expect("valid");
+            assert_eq!(all, frame.midpoints.as_flattened(), "every coordinate of the held frame, in order");
+            assert!(frame.midpoints.iter().any(|m| m[1] != 0.0));
+
+            let intact: Vec<u32> = (0..LINKS as u32).map(|k| x1 + 3 + 4 * k).collect();
+            for list in [intact.clone(), intact[1..].to_vec(), intact[..3].to_vec(), vec![intact[5], intact[4], intact[6]], vrs_of(BaseType::Boolean)] {
+                let mut batch = vec![false; list.len()];
+                p.get_booleans(&list, &mut batch).expect("valid references");
+                let single: Vec<bool> = list.iter().map(|&v| p.get_boolean(v).expect("a Boolean")).collect();
+                assert_eq!(batch, single, "{list:?}");
+            }
+        }
+    }
+
+    /// A reference that breaks a run is reported at its index with the message of one get, and the
+    /// values before it are written.
+    #[test]
+    fn a_bad_reference_inside_a_run_is_reported_at_its_index() {
+        let mut p = moved_plant(0.01);
+        let x1 = vr("link[1].x");
+        for (bad, message) in [(x1 + 3, format!("{} is not a Real", x1 + 3)), (100_000, "no variable with value reference 100000".to_owned())] {
+            let list = [x1, x1 + 1, x1 + 2, bad, x1 + 4];
+            let mut out = [f64::NAN; 5];
+            assert_eq!(p.get_reals(&list, &mut out), Err((3, message)));
+            let single: Vec<f64> = list[..3].iter().map(|&v| p.get_real(v).expect("a Real")).collect();
+            assert_eq!(&out[..3], &single[..]);
+            assert!(out[3].is_nan() && out[4].is_nan(), "nothing written from the bad reference on");
+        }
+        let list = [x1 + 3, x1 + 7, x1 + 4, x1 + 11];
+        let mut out = [true; 4];
+        assert_eq!(p.get_booleans(&list, &mut out), Err((2, format!("{} is not a Boolean", x1 + 4))));
     }
 }
