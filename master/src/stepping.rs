@@ -30,7 +30,8 @@
 //!
 //! **What is set when**: an input is set only when its value differs from the one last set into that FMU
 //! (Reals bit for bit, `f64::to_bits`; the others by value), since the FMU keeps an input's value until it
-//! is set again (FMI 2.0 §2.1.7, §4.2.1; see `Node::write_inputs`). The first write after initialization
+//! is set again (FMI 2.0 §2.1.7, §4.2.1; see `Node::write_inputs`). The comparison goes over runs of
+//! consecutive bus slots 8 values at a time; only a chunk that differs is gathered value by value. The first write after initialization
 //! sets every input, and so does every write with `set_all_inputs` (`--set-all-inputs`, for FMUs that
 //! wrongly expect their inputs every step). The plant's camera outputs, for instance, change once per
 //! frame: the controller gets them set once per 40 steps. The values an FMU computes with are the same
@@ -178,6 +179,9 @@ impl Bus {
 struct Inputs<T> {
     vrs: Vec<u32>,
     sources: Vec<usize>,
+    /// `sources` as runs of consecutive bus slots (built once with the buffers): a run is compared with the
+    /// values last set a chunk at a time, and only a chunk that differs is gathered value by value.
+    runs: Vec<Run>,
     /// The values last set into the FMU, input by input (what it holds, when `known`).
     values: Vec<T>,
     /// Whether `values` is what the FMU holds: false until the first successful set after instantiation (the
@@ -193,38 +197,79 @@ struct Inputs<T> {
     set: u64,
 }
 
+/// Inputs `input..input + len`, fed by the bus slots `source..source + len`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Run {
+    input: usize,
+    source: usize,
+    len: usize,
+}
+
+/// `sources` cut into maximal runs of consecutive slots (the usual wiring, an FMU's outputs read in
+/// variable order into one bus range and connected to inputs in the same order, is a few long runs).
+fn runs(sources: &[usize]) -> Vec<Run> {
+    let mut runs: Vec<Run> = Vec::new();
+    for (input, &source) in sources.iter().enumerate() {
+        match runs.last_mut() {
+            Some(r) if r.source.checked_add(r.len) == Some(source) => r.len += 1,
+            _ => runs.push(Run { input, source, len: 1 }),
+        }
+    }
+    runs
+}
+
+/// Inputs compared at a time: a chunk whose values all equal those last set costs a few vector
+/// operations; one that differs is gathered value by value. 8 Reals are one cache line; the joint values
+/// that change every step then cost their own chunks only, not the long runs of held camera values.
+const CHUNK: usize = 8;
+
 /// Equality of input values as the FMU would see it: Reals bit for bit (so -0.0 differs from 0.0 and a NaN
 /// equals the same NaN), the others by value.
 trait SameValue: Copy {
-    fn same(self, other: Self) -> bool;
+    /// A bit pattern that is equal exactly when the values are the same.
+    fn bits(self) -> u64;
+
+    #[inline]
+    fn same(self, other: Self) -> bool {
+        self.bits() == other.bits()
+    }
 }
 
 impl SameValue for f64 {
     #[inline]
-    fn same(self, other: f64) -> bool {
-        self.to_bits() == other.to_bits()
+    fn bits(self) -> u64 {
+        self.to_bits()
     }
 }
 
 impl SameValue for i32 {
     #[inline]
-    fn same(self, other: i32) -> bool {
-        self == other
+    fn bits(self) -> u64 {
+        u64::from(self as u32)
     }
 }
 
 impl SameValue for bool {
     #[inline]
-    fn same(self, other: bool) -> bool {
-        self == other
+    fn bits(self) -> u64 {
+        u64::from(self)
     }
 }
 
+/// Whether every value of `a` is the same as the one of `b` at its index: without an early exit, so that it
+/// compiles to vector operations.
+#[inline]
+fn all_same<T: SameValue>(a: &[T], b: &[T]) -> bool {
+    a.iter().zip(b).fold(0, |diff, (x, y)| diff | (x.bits() ^ y.bits())) == 0
+}
+
 impl<T: Clone> Inputs<T> {
-    /// Sizes the buffers of the changed subset once, one slot per input: gathering into them never allocates.
+    /// Sizes the buffers of the changed subset once, one slot per input (gathering into them never
+    /// allocates), and cuts the sources into runs.
     fn size_buffers(&mut self) {
         self.changed_vrs.clone_from(&self.vrs);
         self.changed.clone_from(&self.values);
+        self.runs = runs(&self.sources);
     }
 }
 
@@ -235,25 +280,40 @@ impl<T: SameValue> Inputs<T> {
     fn gather(&mut self, bus: &[T], missing: T, all: bool) -> (&[u32], &[T]) {
         let n = self.vrs.len();
         self.offered += n as u64;
+        let Inputs { vrs, runs, values, changed_vrs, changed, .. } = self;
         if all || !self.known {
-            for (v, &s) in self.values.iter_mut().zip(&self.sources) {
-                *v = bus.get(s).copied().unwrap_or(missing);
+            for r in runs.iter() {
+                let (Some(dst), src) = (values.get_mut(r.input..r.input + r.len), bus.get(r.source..r.source + r.len)) else { continue };
+                match src {
+                    Some(src) => dst.copy_from_slice(src),
+                    None => gather_each(dst, r.source, bus, missing),
+                }
             }
             self.set += n as u64;
             return (&self.vrs, &self.values);
         }
-        // Without branches: every input is written to slot k of the changed buffers, and k moves past it
-        // only if it changed (k never exceeds the input's own index, so the slot exists).
+        // Chunk by chunk of each run: a chunk equal to the values last set is skipped; in one that differs,
+        // every input is written to slot k of the changed buffers, and k moves past it only if it changed,
+        // without branches (k never exceeds the input's own index, so the slot exists).
         let mut k = 0;
-        for ((v, &s), &vr) in self.values.iter_mut().zip(&self.sources).zip(&self.vrs) {
-            let x = bus.get(s).copied().unwrap_or(missing);
-            let changed = !x.same(*v);
-            *v = x;
-            if let (Some(cv), Some(cx)) = (self.changed_vrs.get_mut(k), self.changed.get_mut(k)) {
-                *cv = vr;
-                *cx = x;
+        for r in runs.iter() {
+            let (Some(last), Some(vr)) = (values.get_mut(r.input..r.input + r.len), vrs.get(r.input..r.input + r.len)) else { continue };
+            let Some(src) = bus.get(r.source..r.source + r.len) else {
+                // A slot the bus lacks (not in a plan this master builds): value by value with `missing`.
+                for (j, (v, &vr)) in last.iter_mut().zip(vr).enumerate() {
+                    let x = bus.get(r.source + j).copied().unwrap_or(missing);
+                    k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
+                }
+                continue;
+            };
+            for ((src, last), vr) in src.chunks(CHUNK).zip(last.chunks_mut(CHUNK)).zip(vr.chunks(CHUNK)) {
+                if all_same(src, last) {
+                    continue;
+                }
+                for ((&x, v), &vr) in src.iter().zip(last.iter_mut()).zip(vr) {
+                    k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
+                }
             }
-            k += usize::from(changed);
         }
         self.set += k as u64;
         if k == n {
@@ -262,6 +322,26 @@ impl<T: SameValue> Inputs<T> {
             (self.changed_vrs.get(..k).unwrap_or_default(), self.changed.get(..k).unwrap_or_default())
         }
     }
+}
+
+/// `dst[j]` = the bus value at `source + j`, `missing` where the bus has none.
+fn gather_each<T: Copy>(dst: &mut [T], source: usize, bus: &[T], missing: T) {
+    for (j, v) in dst.iter_mut().enumerate() {
+        *v = bus.get(source + j).copied().unwrap_or(missing);
+    }
+}
+
+/// Stores `x` as the value last set of input `vr` and writes it to slot `k` of the changed buffers; returns
+/// the next slot: `k + 1` if `x` differs from the value before, else `k` (the slot is overwritten next).
+#[inline(always)]
+fn keep_if_changed<T: SameValue>(x: T, last: &mut T, vr: u32, k: usize, changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
+    let differs = !x.same(*last);
+    *last = x;
+    if let (Some(cv), Some(cx)) = (changed_vrs.get_mut(k), changed.get_mut(k)) {
+        *cv = vr;
+        *cx = x;
+    }
+    k + usize::from(differs)
 }
 
 /// The variables of one type one component reads together (after each step, or for a row): one contiguous
@@ -706,6 +786,79 @@ fn add_input<T>(inputs: &mut Inputs<T>, vr: u32, source: usize, zero: T) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// What `gather` must return, value by value: the inputs whose new value differs (bit for bit) from the
+    /// one last set, all with `every`; updates `last`.
+    fn reference(vrs: &[u32], sources: &[usize], last: &mut [f64], bus: &[f64], every: bool) -> (Vec<u32>, Vec<f64>) {
+        let mut out = (Vec::new(), Vec::new());
+        for ((&vr, &s), v) in vrs.iter().zip(sources).zip(last.iter_mut()) {
+            let x = bus.get(s).copied().unwrap_or(f64::NAN);
+            if every || x.to_bits() != v.to_bits() {
+                out.0.push(vr);
+                out.1.push(x);
+            }
+            *v = x;
+        }
+        out
+    }
+
+    #[test]
+    fn sources_are_cut_into_runs_of_consecutive_slots() {
+        let r = |input, source, len| Run { input, source, len };
+        assert_eq!(runs(&[]), vec![]);
+        assert_eq!(runs(&[4, 5, 6, 9, 10, 3, 3, 7]), vec![r(0, 4, 3), r(3, 9, 2), r(5, 3, 1), r(6, 3, 1), r(7, 7, 1)]);
+        assert_eq!(runs(&[0, 1, 2, 3]), vec![r(0, 0, 4)]);
+    }
+
+    /// The chunked gather sets exactly the inputs a value-by-value comparison sets, in the same order: long
+    /// and short runs, changes at chunk and run boundaries, -0.0 against 0.0, NaNs, repeated and missing
+    /// bus slots, first write and `all`.
+    #[test]
+    fn chunked_gather_sets_what_a_value_by_value_comparison_sets() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut rand = move |n: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % n
+        };
+        let wirings: Vec<Vec<usize>> = vec![
+            (0..424).collect(),
+            (100..124).chain(0..30).chain(200..217).collect(),
+            vec![5, 5, 6, 7, 2, 3, 4, 1000, 8, 9],
+            (0..17).rev().collect(),
+            (0..9).collect(),
+        ];
+        for sources in wirings {
+            let n = sources.len();
+            let mut inputs = Inputs::<f64> { vrs: (0..n as u32).map(|i| 7 * i + 3).collect(), sources: sources.clone(), values: vec![0.0; n], ..Default::default() };
+            inputs.size_buffers();
+            let mut last = vec![0.0; n];
+            let mut bus: Vec<f64> = (0..500).map(|i| i as f64 * 0.5).collect();
+            for write in 0..60 {
+                // a few changes per write, or none, or many; some to the same value, some to its negative zero
+                for _ in 0..[0, 1, 3, 40][rand(4) as usize] {
+                    let s = rand(bus.len() as u64) as usize;
+                    bus[s] = match rand(5) {
+                        0 => bus[s],
+                        1 => -0.0,
+                        2 => 0.0,
+                        3 => f64::NAN,
+                        _ => rand(1000) as f64 / 7.0,
+                    };
+                }
+                let all = write % 17 == 5;
+                let every = all || !inputs.known;
+                let expected = reference(&inputs.vrs, &sources, &mut last, &bus, every);
+                let (vrs, values) = inputs.gather(&bus, f64::NAN, all);
+                assert_eq!(vrs, &expected.0[..], "write {write}, sources {sources:?}");
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(values), bits(&expected.1), "write {write}");
+                assert_eq!(bits(&inputs.values), bits(&last));
+                inputs.known = true;
+            }
+        }
+    }
 
     #[test]
     fn schedule_counts_steps_without_drift() {
