@@ -19,9 +19,6 @@ use std::sync::OnceLock;
 pub const MODAL_FILE: &str = "meat.modes";
 /// Number of aponeurosis links the variable table exposes (DESIGN §2 grid, 13 × 10).
 pub const LINKS: usize = 130;
-/// Value references per link in the table, consecutive: `link[k].x`, `.y`, `.z`, `.intact`. The getters
-/// serve runs of them from the held frame by this arithmetic (a test checks it against the table).
-const LINK_VRS: usize = 4;
 
 const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
@@ -68,6 +65,26 @@ type SlotOf = fn(usize) -> Slot;
 fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
     static TABLE: OnceLock<(Vec<ScalarVariable>, Vec<Slot>)> = OnceLock::new();
     TABLE.get_or_init(build_table)
+}
+
+/// The value references of the held frame's values, in its order: every link's x, y, z (the midpoints
+/// flattened), and every link's intact flag. A request that follows one of these lists is one copy.
+fn held_vrs() -> &'static (Vec<u32>, Vec<u32>) {
+    static HELD: OnceLock<(Vec<u32>, Vec<u32>)> = OnceLock::new();
+    HELD.get_or_init(|| {
+        let (mut coords, mut intact) = (vec![u32::MAX; 3 * LINKS], vec![u32::MAX; LINKS]);
+        for (vr, slot) in table().1.iter().enumerate() {
+            let entry = match *slot {
+                Slot::LinkCoord(k, c) => coords.get_mut(3 * k + c),
+                Slot::LinkIntact(k) => intact.get_mut(k),
+                _ => None,
+            };
+            if let Some(e) = entry {
+                *e = vr as u32;
+            }
+        }
+        (coords, intact)
+    })
 }
 
 fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
@@ -253,13 +270,12 @@ fn slot_in(slots: &[Slot], vr: u32) -> Result<Slot, String> {
     slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
 }
 
-/// Serves `vrs` from `held[first..]` as far as they are `vr_of(0), vr_of(1), …`, the references of its
-/// values in order (at most to its end): copies those values into `out` and returns how many (0 if `first`
-/// is past the end).
+/// Serves `vrs` from `held[first..]` as far as they are `held_vrs[first..]`, the references of its values
+/// in order: copies those values into `out` and returns how many (0 if `first` is past the end).
 #[inline(always)]
-fn serve_run<T: Copy>(vrs: &[u32], out: &mut [T], held: &[T], first: usize, vr_of: impl Fn(usize) -> u64) -> usize {
-    let max = held.len().saturating_sub(first).min(vrs.len()).min(out.len());
-    let len = vrs.iter().take(max).enumerate().take_while(|(j, vr)| u64::from(**vr) == vr_of(*j)).count();
+fn serve_run<T: Copy>(vrs: &[u32], out: &mut [T], held: &[T], first: usize, held_vrs: &[u32]) -> usize {
+    let n = held.len().min(out.len()).saturating_sub(first);
+    let len = common_prefix(vrs, held_vrs.get(first..).unwrap_or_default()).min(n);
     match (out.get_mut(..len), held.get(first..first + len)) {
         (Some(dst), Some(src)) => {
             dst.copy_from_slice(src);
@@ -267,6 +283,15 @@ fn serve_run<T: Copy>(vrs: &[u32], out: &mut [T], held: &[T], first: usize, vr_o
         }
         _ => 0,
     }
+}
+
+/// The length of the common prefix of `a` and `b`: 8 references at a time (compared without an early exit,
+/// so that it vectorizes), then one by one.
+fn common_prefix(a: &[u32], b: &[u32]) -> usize {
+    let n = a.len().min(b.len());
+    let (a, b) = (a.get(..n).unwrap_or_default(), b.get(..n).unwrap_or_default());
+    let same = a.chunks_exact(8).zip(b.chunks_exact(8)).take_while(|(x, y)| x.iter().zip(*y).fold(0, |d, (p, q)| d | (p ^ q)) == 0).count() * 8;
+    same + a.iter().zip(b).skip(same).take_while(|(x, y)| x == y).count()
 }
 
 /// Reads and checks the modal file in the resources directory.
@@ -333,15 +358,13 @@ impl PlantFmu {
 
     /// A run of link coordinates from the held frame: `vrs[0]` is coordinate `c` of link `k`, and the run
     /// goes on while each next reference is that of the next coordinate in the table (x, y, z of a link,
-    /// then x of the next link: its intact flag's reference is skipped), which is the next value of the
-    /// frame's midpoints. The master's read of every link's x, y, z is one copy of 390 values.
+    /// then x of the next link), which is the next value of the frame's midpoints. The master's read of
+    /// every link's x, y, z is one copy of 390 values.
     #[inline(always)]
     fn held_coords(&mut self, vrs: &[u32], slot: Slot, out: &mut [f64]) -> usize {
         let Slot::LinkCoord(k, c) = slot else { return 0 };
-        let Some(base) = vrs.first().and_then(|&vr| u64::from(vr).checked_sub((LINK_VRS * k + c) as u64)) else { return 0 };
-        let first = 3 * k + c;
         let held = self.camera.frame(&self.cell).midpoints.as_flattened();
-        serve_run(vrs, out, held, first, |j| base + ((first + j) / 3 * LINK_VRS + (first + j) % 3) as u64)
+        serve_run(vrs, out, held, 3 * k + c, &held_vrs().0)
     }
 
     /// A run of link intact flags from the held frame: `vrs[0]` is that of link `k`, each next one that
@@ -349,9 +372,7 @@ impl PlantFmu {
     #[inline(always)]
     fn held_intact(&mut self, vrs: &[u32], slot: Slot, out: &mut [bool]) -> usize {
         let Slot::LinkIntact(k) = slot else { return 0 };
-        let Some(&vr0) = vrs.first() else { return 0 };
-        let held = &self.camera.frame(&self.cell).intact;
-        serve_run(vrs, out, held, k, |j| u64::from(vr0) + (j * LINK_VRS) as u64)
+        serve_run(vrs, out, &self.camera.frame(&self.cell).intact, k, &held_vrs().1)
     }
 
     /// The value of one Real (the cell is built), shared by `get_real` and `get_reals` (inlined into
@@ -648,15 +669,22 @@ mod tests {
     }
 
     #[test]
-    fn link_value_references_follow_the_run_arithmetic() {
-        let slots = &table().1;
-        let base = vr("link[1].x") as usize;
+    fn held_value_references_are_those_of_the_table() {
+        let (coords, intact) = held_vrs();
         for k in 0..LINKS {
-            for c in 0..3 {
-                assert!(matches!(slots[base + LINK_VRS * k + c], Slot::LinkCoord(kk, cc) if kk == k && cc == c));
+            for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+                assert_eq!(coords[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
             }
-            assert!(matches!(slots[base + LINK_VRS * k + 3], Slot::LinkIntact(kk) if kk == k));
+            assert_eq!(intact[k], vr(&format!("link[{}].intact", k + 1)));
         }
+        assert_eq!(common_prefix(&[1, 2, 3], &[1, 2, 4, 5]), 2);
+        let long: Vec<u32> = (0..37).collect();
+        for cut in [0, 5, 8, 9, 16, 36] {
+            let mut other = long.clone();
+            other[cut] = 99;
+            assert_eq!(common_prefix(&long, &other), cut);
+        }
+        assert_eq!(common_prefix(&long, &long[..20]), 20);
     }
 
     /// The batch getters (runs served from the held frame) give exactly the values of one get per
