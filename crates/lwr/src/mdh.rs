@@ -8,6 +8,17 @@
 
 use crate::math::{Matrix3, Vector3};
 
+/// The twists α of Table I are all 0 or ±π/2, where `Rot_x(α)` is a signed permutation of y and z:
+/// the products with it then need no multiplication. [`Twist::General`] is any other α.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum Twist {
+    Zero,
+    HalfPi,
+    MinusHalfPi,
+    #[default]
+    General,
+}
+
 /// Constant part of one MDH joint: the twist `Rot_x(α)` and the offset `p`, precomputed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct MdhGeometry {
@@ -21,6 +32,8 @@ pub(crate) struct MdhGeometry {
     pub p: Vector3,
     /// `p != 0`: lets the algorithms skip the translation terms of joints 1, 2, 4 and 6 of the LWR.
     pub has_offset: bool,
+    /// Which of the special twists (ca, sa) is, after the snap in [`MdhGeometry::new`].
+    pub twist: Twist,
 }
 
 impl MdhGeometry {
@@ -31,7 +44,16 @@ impl MdhGeometry {
         let (sa, ca) = alpha.sin_cos();
         let (ca, sa) = (snap(ca), snap(sa));
         let p = Vector3::new(d, -r * sa, r * ca);
-        Self { ca, sa, c2a: ca * ca - sa * sa, s2a: 2.0 * ca * sa, p, has_offset: p != Vector3::zeros() }
+        let twist = if ca == 1.0 && sa == 0.0 {
+            Twist::Zero
+        } else if ca == 0.0 && sa == 1.0 {
+            Twist::HalfPi
+        } else if ca == 0.0 && sa == -1.0 {
+            Twist::MinusHalfPi
+        } else {
+            Twist::General
+        };
+        Self { ca, sa, c2a: ca * ca - sa * sa, s2a: 2.0 * ca * sa, p, has_offset: p != Vector3::zeros(), twist }
     }
 }
 
@@ -47,13 +69,37 @@ pub(crate) struct MdhRotation {
     pub sq: f64,
     pub c2q: f64,
     pub s2q: f64,
+    pub twist: Twist,
 }
 
 impl MdhRotation {
     #[inline]
     pub fn new(g: &MdhGeometry, theta: f64) -> Self {
         let (sq, cq) = theta.sin_cos();
-        Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq }
+        Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq, twist: g.twist }
+    }
+
+    /// `Rot_x(α) (y, z)ᵀ = (ca y − sa z, sa y + ca z)`. For the special twists the same values without
+    /// the products by 0 and ±1 (exact, so equal to the general expression up to the sign of a zero).
+    #[inline(always)]
+    fn rot_x(&self, y: f64, z: f64) -> (f64, f64) {
+        match self.twist {
+            Twist::Zero => (y, z),
+            Twist::HalfPi => (-z, y),
+            Twist::MinusHalfPi => (z, -y),
+            Twist::General => (self.ca * y - self.sa * z, self.sa * y + self.ca * z),
+        }
+    }
+
+    /// `Rot_x(α)ᵀ (y, z)ᵀ = (ca y + sa z, −sa y + ca z)`, special twists as in [`MdhRotation::rot_x`].
+    #[inline(always)]
+    fn rot_x_t(&self, y: f64, z: f64) -> (f64, f64) {
+        match self.twist {
+            Twist::Zero => (y, z),
+            Twist::HalfPi => (z, -y),
+            Twist::MinusHalfPi => (-z, y),
+            Twist::General => (self.ca * y + self.sa * z, -self.sa * y + self.ca * z),
+        }
     }
 
     /// The 3×3 matrix `R`.
@@ -68,14 +114,14 @@ impl MdhRotation {
     pub fn apply(&self, v: &Vector3) -> Vector3 {
         let u0 = self.cq * v.x - self.sq * v.y;
         let u1 = self.sq * v.x + self.cq * v.y;
-        Vector3::new(u0, self.ca * u1 - self.sa * v.z, self.sa * u1 + self.ca * v.z)
+        let (u1, u2) = self.rot_x(u1, v.z);
+        Vector3::new(u0, u1, u2)
     }
 
     /// `Rᵀ v`: a vector of frame j−1 expressed in frame j.
     #[inline]
     pub fn apply_t(&self, v: &Vector3) -> Vector3 {
-        let u1 = self.ca * v.y + self.sa * v.z;
-        let u2 = -self.sa * v.y + self.ca * v.z;
+        let (u1, u2) = self.rot_x_t(v.y, v.z);
         Vector3::new(self.cq * v.x + self.sq * u1, -self.sq * v.x + self.cq * u1, u2)
     }
 
@@ -83,8 +129,11 @@ impl MdhRotation {
     #[inline]
     pub fn right_mul(&self, m: &Matrix3) -> Matrix3 {
         let c0 = m.column(0).into_owned();
-        let c1 = m.column(1) * self.ca + m.column(2) * self.sa;
-        let c2 = m.column(2) * self.ca - m.column(1) * self.sa;
+        // [c1 c2] = [m1 m2] Rot_x(α) (the y-z block): row by row, Rot_x(α)ᵀ applied to (m_i1, m_i2).
+        let (mut c1, mut c2) = (Vector3::zeros(), Vector3::zeros());
+        for i in 0..3 {
+            (c1[i], c2[i]) = self.rot_x_t(m[(i, 1)], m[(i, 2)]);
+        }
         let d0 = c0 * self.cq + c1 * self.sq;
         let d1 = c1 * self.cq - c0 * self.sq;
         Matrix3::from_columns(&[d0, d1, c2])
@@ -103,14 +152,16 @@ impl MdhRotation {
         let t02 = self.cq * s[(0, 2)] - self.sq * s[(1, 2)];
         let t12 = self.sq * s[(0, 2)] + self.cq * s[(1, 2)];
         let t22 = s[(2, 2)];
-        // Rot_x(α) T Rot_x(α)ᵀ: the same in the (y, z) plane by α.
+        // Rot_x(α) T Rot_x(α)ᵀ: the same in the (y, z) plane by α (2α = 0 or ±π for the special twists:
+        // c2a = ±1, s2a = 0, and the same sums as the general case).
         let a = 0.5 * (t11 + t22);
         let b = 0.5 * (t11 - t22);
-        let u11 = a + b * self.c2a - t12 * self.s2a;
-        let u22 = a - b * self.c2a + t12 * self.s2a;
-        let u12 = b * self.s2a + t12 * self.c2a;
-        let u01 = self.ca * t01 - self.sa * t02;
-        let u02 = self.sa * t01 + self.ca * t02;
+        let (u11, u22, u12) = match self.twist {
+            Twist::Zero => (a + b, a - b, t12),
+            Twist::HalfPi | Twist::MinusHalfPi => (a - b, a + b, -t12),
+            Twist::General => (a + b * self.c2a - t12 * self.s2a, a - b * self.c2a + t12 * self.s2a, b * self.s2a + t12 * self.c2a),
+        };
+        let (u01, u02) = self.rot_x(t01, t02);
         Matrix3::new(t00, u01, u02, u01, u11, u12, u02, u12, u22)
     }
 
@@ -118,7 +169,7 @@ impl MdhRotation {
     #[inline]
     pub fn rotate(&self, m: &Matrix3) -> Matrix3 {
         // Rows then columns, each a plane rotation: Rot_z first, then Rot_x.
-        let (cq, sq, ca, sa) = (self.cq, self.sq, self.ca, self.sa);
+        let (cq, sq) = (self.cq, self.sq);
         // N = Rot_z M: rows 0, 1 mix.
         let r0 = m.row(0) * cq - m.row(1) * sq;
         let r1 = m.row(0) * sq + m.row(1) * cq;
@@ -129,11 +180,14 @@ impl MdhRotation {
         };
         let (r0, r1, r2) = (p(&r0), p(&r1), p(&r2));
         // Q = Rot_x P: rows 1, 2 mix.
-        let s1 = r1 * ca - r2 * sa;
-        let s2 = r1 * sa + r2 * ca;
+        let (mut s1, mut s2) = (r1, r2);
+        for i in 0..3 {
+            (s1[i], s2[i]) = self.rot_x(r1[i], r2[i]);
+        }
         // Q Rot_xᵀ: columns 1, 2 mix.
         let q = |r: &nalgebra::RowVector3<f64>| {
-            nalgebra::RowVector3::new(r[0], r[1] * ca - r[2] * sa, r[1] * sa + r[2] * ca)
+            let (y, z) = self.rot_x(r[1], r[2]);
+            nalgebra::RowVector3::new(r[0], y, z)
         };
         Matrix3::from_rows(&[q(&r0), q(&s1), q(&s2)])
     }
@@ -168,5 +222,28 @@ mod tests {
                 assert!((r.rotate_sym(&s) - dense * s * dense.transpose()).norm() < 1e-13);
             }
         }
+    }
+
+    #[test]
+    fn special_twists_give_the_general_products_bit_for_bit() {
+        // The permutation shortcuts against the general formulas with the same (snapped) ca, sa: equal
+        // to the bit (== also takes −0 for 0, the one difference products by exact zeros can make).
+        let v = Vector3::new(0.3, -1.2, 0.7);
+        let m = Matrix3::new(1.0, 2.0, -3.0, 0.5, -0.4, 0.9, 2.2, -1.1, 0.6);
+        let s = m + m.transpose();
+        let mut special = 0;
+        for g in geoms() {
+            for &q in &[0.0, 0.4, -2.1] {
+                let r = MdhRotation::new(&g, q);
+                special += usize::from(r.twist != Twist::General);
+                let general = MdhRotation { twist: Twist::General, ..r };
+                assert_eq!(r.apply(&v), general.apply(&v));
+                assert_eq!(r.apply_t(&v), general.apply_t(&v));
+                assert_eq!(r.right_mul(&m), general.right_mul(&m));
+                assert_eq!(r.rotate(&m), general.rotate(&m));
+                assert_eq!(r.rotate_sym(&s), general.rotate_sym(&s));
+            }
+        }
+        assert_eq!(special, 9);
     }
 }
