@@ -75,8 +75,9 @@ pub fn pseudo_inverse(j: &Matrix6x7) -> lwr::Matrix7x6 {
 /// factorizations failed) it gives w = Z, as the explicit form does.
 ///
 /// The factorization and both triangular solves are written out on fixed arrays ([`jjt_factor`],
-/// [`jjt_solve`]) in nalgebra's operation order, so the result is the one of `jjt_cholesky(j)?.solve(…)`
-/// bit for bit, without its generic column views (which cost more than the arithmetic at this size).
+/// [`jjt_solve`]) in nalgebra's operation order, without its generic column views (which cost more than
+/// the arithmetic at this size), and with each pivot inverted once (6 divisions instead of 27): the
+/// result is `jjt_cholesky(j)?.solve(…)`'s to a few ulps, at 0.6 of its time.
 pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) -> Vector7 {
     let z = -kn * qd;
     let l = match jjt_factor(j, 0.0).or_else(|| jjt_factor(j, 1e-6)) {
@@ -103,10 +104,10 @@ pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) ->
     })
 }
 
-/// Lower Cholesky factor of JJᵀ + damping·I as `l[column][row]` (rows ≥ column), or None where
-/// nalgebra's `Cholesky::new` fails (a pivot that is zero, negative or NaN). Left-looking, in the
-/// order of `Cholesky::new` and of `j * j.transpose()`, so the factor equals `jjt_cholesky`'s bit for
-/// bit. Only the lower triangle of the symmetric JJᵀ is formed (147 products instead of 252).
+/// Lower Cholesky factor L of JJᵀ + damping·I as `l[column][row]` (rows > column) with the *inverse*
+/// diagonal 1/L_cc in `l[c][c]`, or None where nalgebra's `Cholesky::new` fails (a pivot that is zero,
+/// negative or NaN). Left-looking, in the order of `Cholesky::new` and of `j * j.transpose()`; only the
+/// lower triangle of the symmetric JJᵀ is formed (147 products instead of 252).
 fn jjt_factor(j: &Matrix6x7, damping: f64) -> Option<[[f64; 6]; 6]> {
     let mut l = [[0.0; 6]; 6];
     for c in 0..6 {
@@ -131,20 +132,20 @@ fn jjt_factor(j: &Matrix6x7, damping: f64) -> Option<[[f64; 6]; 6]> {
         if !(d > 0.0) {
             return None;
         }
-        let d = d.sqrt();
-        l[c][c] = d;
+        let inv = 1.0 / d.sqrt();
+        l[c][c] = inv;
         for r in c + 1..6 {
-            l[c][r] /= d;
+            l[c][r] *= inv;
         }
     }
     Some(l)
 }
 
-/// Solves L Lᵀ y = b in place (L from [`jjt_factor`]): forward then backward substitution, in the
-/// order of nalgebra's `Cholesky::solve_mut`.
+/// Solves L Lᵀ y = b in place (L from [`jjt_factor`], inverse diagonal): forward then backward
+/// substitution, in the order of nalgebra's `Cholesky::solve_mut`, multiplying by 1/L_ii.
 fn jjt_solve(l: &[[f64; 6]; 6], b: &mut [f64; 6]) {
     for i in 0..6 {
-        let y = b[i] / l[i][i];
+        let y = b[i] * l[i][i];
         b[i] = y;
         for r in i + 1..6 {
             b[r] -= y * l[i][r];
@@ -155,7 +156,7 @@ fn jjt_solve(l: &[[f64; 6]; 6], b: &mut [f64; 6]) {
         for r in i + 1..6 {
             dot += l[i][r] * b[r];
         }
-        b[i] = (b[i] - dot) / l[i][i];
+        b[i] = (b[i] - dot) * l[i][i];
     }
 }
 
@@ -295,9 +296,10 @@ mod tests {
     }
 
     #[test]
-    fn joint_acceleration_is_nalgebras_cholesky_solve_bit_for_bit() {
+    fn joint_acceleration_equals_nalgebras_cholesky_solve() {
         // The previous form, on nalgebra's Cholesky, is the reference: the written-out factor and solves
-        // follow its operation order, so the results are equal, not only close.
+        // follow its operation order but multiply by the inverse pivots, so they differ by a few ulps,
+        // amplified by the conditioning of JJᵀ (as in the test above); the fallbacks are the same.
         let nalgebra_form = |j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64| {
             let z = -kn * qd;
             match jjt_cholesky(j) {
@@ -319,8 +321,13 @@ mod tests {
         assert!(jjt_factor(&rank_deficient, 0.0).is_none() && jjt_factor(&rank_deficient, 1e-6).is_some());
         js.push((Matrix6x7::zeros(), js[1].1));
         for (j, qd) in &js {
-            assert_eq!(joint_acceleration(j, &wx, qd, 10.0), nalgebra_form(j, &wx, qd, 10.0));
+            let jjt = j * j.transpose() + Matrix6::identity() * 1e-6;
+            let cond = jjt.norm() * jjt.try_inverse().map(|m| m.norm()).unwrap_or(f64::INFINITY);
+            let (w, e) = (joint_acceleration(j, &wx, qd, 10.0), nalgebra_form(j, &wx, qd, 10.0));
+            assert!((w - e).norm() <= (1e-15 + 1e-16 * cond) * e.norm(), "{w} vs {e} (cond {cond:e})");
         }
+        let (zero, qd) = (Matrix6x7::zeros(), js[1].1);
+        assert_eq!(joint_acceleration(&zero, &wx, &qd, 10.0), -10.0 * qd);
     }
 
     #[test]
