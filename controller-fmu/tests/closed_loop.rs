@@ -263,3 +263,32 @@ fn impedance_motion_stays_bounded_when_the_spring_is_removed() {
     assert!((pos.last().unwrap().1 - 0.06).abs() < 0.005);
     assert!(drift < 1e-3);
 }
+
+/// The law's torque along a closed-loop turning move against eq. (17) evaluated the way it was before
+/// the RNEA form: A and H from `update_all` (CRBA and RNEA at q̈ = 0), w = J⁺w_x + (I − J⁺J)Z with J⁺
+/// formed from nalgebra's Cholesky, τ = A w + H. Equal to rounding at every step.
+#[test]
+fn law_torque_equals_a_w_plus_h_with_the_explicit_pseudo_inverse_along_a_move() {
+    let mut arm = Arm::new(Robot::Cutter);
+    let (mut robot, mut reference) = (RobotModel::new(Robot::Cutter, 0.1, 1.0), RobotModel::new(Robot::Cutter, 0.1, 1.0));
+    let g = CuttingGains::default();
+    let mv = controller::trajectory::Move { from: [0.36, 0.21, 0.45], from_theta: 0.0, to: [0.40, 0.25, 0.35], to_theta: -0.22, duration: 1.5 };
+    let mut worst: f64 = 0.0;
+    for i in 0..1500 {
+        let d: Desired = mv.at(i as f64 * H);
+        let c = cutting_torque(&mut robot, &arm.q, &arm.qd, &d, &g);
+        reference.update(&arm.q, &arm.qd);
+        let r = &reference.data;
+        let e = controller::cutting_robot::pose_error(&d.position(), &knife_rotation(d.theta), r);
+        let xd_d = Vector6::new(d.v[0], d.v[1], d.v[2], 0.0, 0.0, d.theta_d);
+        let xdd_d = Vector6::new(d.a[0], d.a[1], d.a[2], 0.0, 0.0, d.theta_dd);
+        let wx = xdd_d + (xd_d - r.tool_velocity) * g.kd + e * g.kp - r.jdot_qd;
+        let jp = controller::cutting_robot::pseudo_inverse(&r.jacobian);
+        let w = jp * wx + (lwr::Matrix7::identity() - jp * r.jacobian) * (-g.kn * arm.qd);
+        let tau = r.mass_matrix * w + r.nonlinear_effects;
+        worst = worst.max((c.tau - tau).amax() / tau.amax());
+        arm.step(&c.tau, H, &no_wrench);
+    }
+    eprintln!("turning move: max |Δτ|/max|τ| against A w + H = {worst:.2e}");
+    assert!(worst < 1e-13, "{worst:e}");
+}
