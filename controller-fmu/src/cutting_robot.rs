@@ -108,6 +108,9 @@ pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) ->
 /// diagonal 1/L_cc in `l[c][c]`, or None where nalgebra's `Cholesky::new` fails (a pivot that is zero,
 /// negative or NaN). Left-looking, in the order of `Cholesky::new` and of `j * j.transpose()`; only the
 /// lower triangle of the symmetric JJᵀ is formed (147 products instead of 252).
+// Index loops with constant bounds unroll completely; the slice-iterator form clippy suggests does not
+// (measured: joint_acceleration 0.22 → 0.31 µs).
+#[allow(clippy::needless_range_loop)]
 fn jjt_factor(j: &Matrix6x7, damping: f64) -> Option<[[f64; 6]; 6]> {
     let mut l = [[0.0; 6]; 6];
     for c in 0..6 {
