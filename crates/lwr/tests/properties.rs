@@ -448,6 +448,25 @@ fn update_all_equals_the_separate_calls() {
 }
 
 #[test]
+fn aba_from_frames_equals_aba_from_q() {
+    // After the tool velocity (FK and J, as the plant computes its grasp wrench), ABA on those frames
+    // gives q̈ of `aba` from q to the bit, with and without a wrench.
+    let mut rng = Rng(22);
+    let f = Vector6::new(-4.0, 30.0, 2.0, 0.3, -0.1, 0.2);
+    for (_, model) in models() {
+        let (mut kin, mut fresh) = (Data::new(&model), Data::new(&model));
+        for _ in 0..10 {
+            let (q, qd, _) = rng.state(&model);
+            let tau = rng.uniform(&model.limits().tau_max, 0.3);
+            kinematics::tool_velocity(&model, &mut kin, &q, &qd);
+            for w in [Some(&f), None] {
+                assert_eq!(aba::aba_from_frames(&model, &mut kin, &qd, &tau, w), aba::aba(&model, &mut fresh, &q, &qd, &tau, w));
+            }
+        }
+    }
+}
+
+#[test]
 fn same_inputs_give_bit_identical_results() {
     // Determinism: two Data, same inputs, same bits (the FMU save/restore relies on it).
     let model = Model::lwr4_cutter();
