@@ -391,10 +391,10 @@ impl Cell {
     fn substep(&mut self, h: f64) {
         let g = self.grasp_forces();
         let s = &mut self.state;
-        let qdd_p = aba::aba(
+        // grasp_forces just ran the puller's kinematics at s.puller.q: ABA reuses its frames
+        let qdd_p = aba::aba_from_frames(
             &self.puller,
             &mut self.puller_data,
-            &s.puller.q,
             &s.puller.qd,
             &self.puller_tau,
             Some(&g.on_tool),
