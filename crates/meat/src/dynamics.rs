@@ -129,12 +129,13 @@ pub fn modal_accelerations<'w>(
     &ws.acc
 }
 
-/// The precision of the dense link product `K_L (q + τ q̇)`.
+/// The precision of the products of the forces: the dense link product `K_L (q + τ q̇)` and the
+/// friction points' velocities and forces.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Products {
-    /// f64 matrix and input.
+    /// f64 matrices and inputs.
     Double,
-    /// The single-precision copy of `K_L` and input, f64 accumulation (`kernels::scatter_f32`).
+    /// Single-precision copies of the matrices and inputs, f64 accumulation (`kernels::scatter_f32`).
     Single,
 }
 
@@ -184,15 +185,28 @@ pub(crate) fn modal_forces(
     let mu = model.params.friction;
     if mu > 0.0 {
         let vr2 = model.params.friction_velocity.powi(2);
-        let fric = &mut ws.friction[..2 * model.friction_normal.len()];
+        let np = 2 * model.friction_normal.len();
+        let fric = &mut ws.friction[..np];
         fric.iter_mut().for_each(|f| *f = 0.0);
-        kernels::scatter(&model.friction_cols, vb, fric);
+        match products {
+            Products::Double => kernels::scatter(&model.friction_cols, vb, fric),
+            Products::Single => {
+                kernels::round_to_f32(vb, &mut ws.tmp32[..nb]);
+                kernels::scatter_f32(&model.friction_cols32, &ws.tmp32[..nb], fric);
+            }
+        }
         for (f, nf) in fric.chunks_exact_mut(2).zip(&model.friction_normal) {
             let s = -mu * nf / (f[0] * f[0] + f[1] * f[1] + vr2).sqrt();
             f[0] *= s;
             f[1] *= s;
         }
-        kernels::scatter(&model.friction_rows, fric, acc_b);
+        match products {
+            Products::Double => kernels::scatter(&model.friction_rows, fric, acc_b),
+            Products::Single => {
+                kernels::round_to_f32(fric, &mut ws.tmp32[..np]);
+                kernels::scatter_f32(&model.friction_rows32, &ws.tmp32[..np], acc_b);
+            }
+        }
     }
     // grasp wrench, projected in by the transpose of the patch motion map
     kernels::scatter(&model.grasp_rows, grasp_wrench, acc_b);

@@ -63,6 +63,10 @@ pub struct MeatModel {
     pub friction_slope: Vec<f64>,
     /// Normal force at each friction point (N).
     pub friction_normal: Vec<f64>,
+    /// `friction_cols` and `friction_rows` in single precision, for the plant's implicit update
+    /// (see [`crate::implicit`], "Precision"). Derived at construction.
+    pub(crate) friction_cols32: Vec<f32>,
+    pub(crate) friction_rows32: Vec<f32>,
     /// Midpoint map for [`crate::dynamics::link_midpoints`], single precision: row i (stacked mode
     /// i) holds ½ × that mode's displacement of every link end, `[k·3 + c]` over the links (one
     /// contiguous row per mode, for the scatter). Derived at construction.
@@ -177,7 +181,7 @@ impl MeatModel {
             friction_rows.extend_from_slice(data.b.row(node as usize, 1));
         }
         let n_rows = 2 * data.table_nodes.len();
-        let friction_cols = (0..n_b * n_rows)
+        let friction_cols: Vec<f64> = (0..n_b * n_rows)
             .map(|k| friction_rows[(k % n_rows) * n_b + k / n_rows])
             .collect();
         // the friction's slope at rest, b_p = μ N_p / v_reg per point: its Jacobian ∂f/∂q̇_B at q̇ = 0
@@ -236,6 +240,8 @@ impl MeatModel {
             link_rows_b,
             grasp_reference: reference_point(&pos, &data.grasp_weights),
             grasp_rows,
+            friction_cols32: friction_cols.iter().map(|&x: &f64| x as f32).collect(),
+            friction_rows32: friction_rows.iter().map(|&x| x as f32).collect(),
             friction_rows,
             friction_cols,
             friction_slope,

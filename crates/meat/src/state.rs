@@ -73,7 +73,7 @@ impl MeatWorkspace {
             link_matrix32: vec![0.0; n * n],
             built_for: None,
             cut_rows: Vec::new(),
-            tmp32: vec![0.0; n],
+            tmp32: vec![0.0; n.max(2 * model.friction_normal.len())],
             acc: vec![0.0; n],
             tmp: vec![0.0; n],
             link_rows_t: Vec::new(),
