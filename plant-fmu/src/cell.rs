@@ -239,6 +239,10 @@ pub struct Cell {
     cutter: Model,
     puller: Model,
     cutter_data: Data,
+    /// The q of the cutter's last forward kinematics in `cutter_data` (frames and rotations are a
+    /// function of it): lets the next ABA skip them. `None`: `cutter_data` may hold rotations of
+    /// another q.
+    cutter_kin_q: Option<Vector7>,
     puller_data: Data,
     meat: MeatModel,
     ws: MeatWorkspace,
@@ -317,6 +321,7 @@ impl Cell {
             cutter,
             puller,
             cutter_data,
+            cutter_kin_q: None,
             puller_data,
             meat,
             ws,
@@ -406,14 +411,15 @@ impl Cell {
         } else {
             None
         };
-        let qdd_c = aba::aba(
-            &self.cutter,
-            &mut self.cutter_data,
-            &s.cutter.q,
-            &s.cutter.qd,
-            &self.cutter_tau,
-            drag.as_ref(),
-        );
+        // The knife FK at the end of the previous substep left the cutter's frames at this q,
+        // unless the state was set since (restore, rollback): reuse them when q is that q, bit for bit.
+        let qdd_c = if self.cutter_kin_q == Some(s.cutter.q) {
+            aba::aba_from_frames(&self.cutter, &mut self.cutter_data, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
+        } else {
+            // without a wrench aba updates only the rotations: the frames no longer match them
+            self.cutter_kin_q = None;
+            aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
+        };
         let dv =
             meat::implicit_velocity_increment(&self.meat, &s.meat, &g.on_meat, h, &mut self.ws);
         for arm in [(&mut s.puller, qdd_p), (&mut s.cutter, qdd_c)] {
@@ -427,6 +433,7 @@ impl Cell {
         // cutting at every internal step, on the knife tip's segment over the step (DESIGN §2)
         let knife =
             kinematics::forward(&self.cutter, &mut self.cutter_data, &s.cutter.q).translation;
+        self.cutter_kin_q = Some(s.cutter.q);
         let now = [knife.x, knife.y, knife.z];
         let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife_prev, now, &self.cut);
         if n_cut > 0 && self.params.knife_drag > 0.0 {
@@ -493,6 +500,7 @@ impl Cell {
     pub fn knife(&mut self) -> [f64; 3] {
         let p = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q)
             .translation;
+        self.cutter_kin_q = Some(self.state.cutter.q);
         [p.x, p.y, p.z]
     }
 
