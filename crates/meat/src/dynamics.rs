@@ -22,10 +22,10 @@ const MAX_DOWNDATED_LINKS: usize = 8;
 /// - Built from scratch (first use, links restored, many removed at once): from the transpose `Gᵀ`
 ///   (one contiguous row per mode), entry by entry as `K_ij = k (Gᵀ_i · Gᵀ_j)` for j ≥ i and
 ///   mirrored: half the work of summing rank-one updates, vectorized, exactly symmetric; ≈ 0.8 ms.
-/// - At a cut (flags only cleared since the last update, at most [`MAX_DOWNDATED_LINKS`]): downdated
+/// - At a cut (flags only cleared since the last update, at most eight links): downdated
 ///   by the removed links' rows `s = √k G_l,c`, `K_L −= Σ s sᵀ` (column by column; each entry pair
 ///   (i, j), (j, i) gets the same products in the same order, so it stays exactly symmetric), and
-///   the implicit operators follow by Woodbury ([`crate::implicit`]); ≈ 20 µs instead of ≈ 1.4 ms.
+///   the implicit operators follow by Woodbury ([`crate::implicit`]); ≈ 50 µs instead of ≈ 1.4 ms.
 ///   The result's last bits then depend on the order links were cut in, which is why an FMU state
 ///   saves these matrices ([`MeatWorkspace::link_operators`]).
 pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {

@@ -24,7 +24,7 @@
 //! Cost: one n × n product by the cached `W⁻¹` on top of the forces (≈ 15 k multiply-adds); `W⁻¹`
 //! is built (Gauss–Jordan, n³ multiply-adds, ≈ 0.4 ms) when a step length is first used, and
 //! follows each cut by a Woodbury update of rank 3 per link removed (≈ 6 n² multiply-adds,
-//! tens of µs; [`follow_cut`]); two step lengths are cached (a communication step's full sub-steps
+//! tens of µs; `follow_cut`); two step lengths are cached (a communication step's full sub-steps
 //! and its shortened last one).
 //!
 //! **Precision.** The two dense per-step products, `K_L (q + τ q̇)` in the forces and `W⁻¹ F`

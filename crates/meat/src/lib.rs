@@ -34,24 +34,26 @@
 //! only sets the table normal forces of the friction.
 //!
 //! # Performance (per plant step; figures and scaling table in `benches/meat.rs`)
-//! - [`dynamics::modal_accelerations`] costs `n² + 4 P n_B + 6 n_B` multiply-adds (n modes, P
-//!   friction points): the dense link product `K_L (q + (c/k) q̇)` and the friction's velocities
-//!   out and forces back; ≈ 22 k at the default size, ≈ 3.9 µs on the development machine (AMD
-//!   EPYC, AVX2), whatever the number of intact links.
+//! - [`dynamics::modal_accelerations`] (f64, the reference evaluation) costs `n² + 4 P n_B + 6 n_B`
+//!   multiply-adds (n modes, P friction points): the dense link product `K_L (q + (c/k) q̇)` and the
+//!   friction's velocities out and forces back; ≈ 22 k at the default size, ≈ 3.6 µs on the
+//!   development machine (AMD EPYC, AVX2), whatever the number of intact links.
 //! - [`implicit::implicit_velocity_increment`], what the plant calls once per 1 ms step, adds the
-//!   n × n product by the cached `(M + h C₀)⁻¹`: ≈ 6.4 µs in all.
+//!   n × n product by the cached `(M + h C₀)⁻¹` and runs its products on single-precision copies
+//!   (f64 accumulation, 1.2·10⁻⁷ of the increment; see [`implicit`]): ≈ 4.6 µs in all.
 //! - The kernels (private `kernels` module) are contiguous, bounds-check free and vectorized, with
 //!   every sum's order fixed in the source, and have AVX2 builds picked at run time (the `unsafe`
 //!   there is only the call after the CPU check): results are bit-identical across runs, machines
-//!   and SIMD widths (rustc never contracts to FMA; tested). The dense products run at ≈ 6.5
-//!   multiply-adds/ns, about the L2 bandwidth for the 121 kB matrices.
+//!   and SIMD widths (rustc never contracts to FMA; tested). The f64 products run at ≈ 6.5
+//!   multiply-adds/ns, this core's rate for separate multiplies and adds; f32 at about 1.5 times that.
 //! - [`cutting::cut`]: ≈ 0.4 µs, O(log n_links + candidates) (broad phase in `cutting`).
-//! - A cut rebuilds `K_L` (Gram product, ≈ 0.8 ms) and the implicit operator (in-place Gauss–Jordan,
-//!   ≈ 0.4–0.6 ms) at the next evaluation, once per step in which links are cut.
-//! - Fewer multiply-adds, not better loops, is what is left: 30 + 33 modes cost 1.7 µs for the
-//!   accelerations (check their accuracy against the statics table first); rank-3 downdates of
-//!   `K_L` and the operator at a cut (≈ 20 µs instead of ≈ 1.4 ms) would need the matrices in the
-//!   FMU state to keep restores bit-identical.
+//! - A cut downdates `K_L` and the cached implicit operators by rank 3 per link removed (Woodbury):
+//!   ≈ 50 µs with the step's increment, instead of ≈ 1.1 ms for rebuilding both (Gram product and
+//!   Gauss–Jordan, still used at first use, when links come back, or for more than 8 at once). The
+//!   downdated bits depend on the cut order: [`state::LinkOperators`] carries them in an FMU state.
+//! - [`dynamics::link_midpoints`]: one single-precision product with a constant 123 × 390 map, ≈ 5 µs.
+//! - Fewer multiply-adds, not better loops, is what is left: 30 + 33 modes cost about a quarter of
+//!   the products (check their accuracy against the statics table first).
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 // Dense numerical kernels index several arrays with one loop variable on purpose.
