@@ -133,10 +133,20 @@ def test_fmpy_simulate_ssp_matches_the_master_bit_for_bit(master_bin, cell, fmpy
 def test_fmpy_simulate_ssp_matches_the_master_at_1_ms(master_bin, cell, tmp_path):
     """h = 1 ms. The calls differ only in the time: fmpy's t_n is a running sum of 0.001, ours t0 + n·h. Over
     1500 steps they differ by at most n·ε·t_n ≈ 1500 · 1.1e-16 · 1.5 s ≈ 2.5e-13 s a priori (5.5e-14 s in fact),
-    2.5e-10 of a step. A signal evaluated that much earlier or later moves by about that fraction of its change
-    over one step, so we allow 1e-8 of each output's largest one-step change (40x the a-priori bound) plus
-    1e-12 absolute (outputs constant up to rounding). Measured: at most 2e-11 of a one-step change, about
-    a third of the outputs identical. (fmpy takes a 1501st step: its sum after 1500 steps is below 1.5.)"""
+    2.5e-10 of a step. For a smooth model a signal evaluated that much earlier or later moves by about that
+    fraction of its change over one step: 1e-8 of it covers that 40 times. The plant is not smooth at the
+    last bits, though: its meat products round their inputs (modal coordinates, velocities, forces) to single
+    precision (meat::implicit, "Precision"), so an input that differs between the two runs by far less than
+    half an f32 ulp is either rounded the same way or one ulp, 6e-8 of it, apart. Such a flip perturbs the
+    step by about 1e-7 of the quantities rounded, which are of the size of the whole motion (B's rigid
+    translation enters every link midpoint), and the perturbation stays in the state. So besides 1e-8 of
+    each output's largest one-step change we allow 1e-5 of its largest magnitude or range over the run (a
+    hundred flips' 1e-7 each, over 1500 steps of a few hundred rounded values), plus 1e-12 absolute: still
+    below what a difference in the protocol would make (an input one step late moves an output by a whole
+    step's change, ≥ 1e-4 of its magnitude for the joints and the midpoints). Measured: at most 1.9e-7 of a
+    magnitude (a puller joint velocity, near zero), about a quarter of the outputs identical;
+    before the f32 products at most 2e-11 of a one-step change. (fmpy takes a 1501st step: its sum after
+    1500 steps is below 1.5.)"""
     h = 1e-3
     theirs = simulate_with_fmpy(cell[0], h)
     ours = run_ours(master_bin, cell[1], tmp_path / "ours", h, "zero")
@@ -148,15 +158,16 @@ def test_fmpy_simulate_ssp_matches_the_master_at_1_ms(master_bin, cell, tmp_path
         a = np.array(ours[k][1:])
         b = np.asarray(theirs[k][:n], dtype=float)
         step_change = np.max(np.abs(np.diff(a)))
-        tol = 1e-8 * step_change + 1e-12
+        size = max(np.max(a) - np.min(a), np.max(np.abs(a)))
+        tol = 1e-8 * step_change + 1e-5 * size + 1e-12
         d = np.max(np.abs(a - b))
-        assert d <= tol, f"{k}: |ours - fmpy| = {d:.3g} > {tol:.3g} (largest one-step change {step_change:.3g})"
+        assert d <= tol, f"{k}: |ours - fmpy| = {d:.3g} > {tol:.3g} (largest one-step change {step_change:.3g}, size {size:.3g})"
         identical += d == 0
-        if step_change > 1e-9:
-            used.append((d / step_change, k))
+        if size > 1e-9:
+            used.append((d / size, k))
     worst = max(used)
     print(f"1 ms: {identical} of {len(ours) - 1} outputs identical; largest difference {worst[0]:.2g} of a "
-          f"one-step change ({worst[1]})")
+          f"magnitude ({worst[1]})")
 
 
 def test_default_first_step_differs(master_bin, cell, fmpy_exact, tmp_path):
