@@ -45,18 +45,8 @@ pub fn aba(
     tau: &Vector7,
     wrench_on_tool: Option<&Vector6>,
 ) -> Vector7 {
-    let ext = match wrench_on_tool {
-        Some(w) => {
-            crate::kinematics::forward(model, data, q);
-            Some(crate::rnea::wrench_to_frame7(model, data, w))
-        }
-        None => {
-            crate::kinematics::update_joint_rotations(model, data, q);
-            None
-        }
-    };
-    compute_from_rotations(model, data, qd, tau, ext);
-    data.qdd
+    crate::kinematics::prepare_dynamics(model, data, q, wrench_on_tool.is_some());
+    aba_from_frames(model, data, qd, tau, wrench_on_tool)
 }
 
 /// [`aba`] at the configuration of the last [`crate::kinematics::forward`] on `data` (or any call that runs

@@ -18,6 +18,16 @@ pub(crate) fn update_joint_rotations(model: &Model, data: &mut Data, q: &Vector7
     }
 }
 
+/// What the dynamics passes need of the kinematics at `q`: the joint rotations, and the frames too when
+/// a tool wrench must be brought into frame 7 (`frames`). The `*_from_frames` passes then run on them.
+pub(crate) fn prepare_dynamics(model: &Model, data: &mut Data, q: &Vector7, frames: bool) {
+    if frames {
+        forward(model, data, q);
+    } else {
+        update_joint_rotations(model, data, q);
+    }
+}
+
 /// Computes the world placement of frames 0..7 (`data.frames`) and of the tool (`data.tool`) at
 /// joint positions `q` (rad). Returns the tool placement: rotation = axes of frame 7 in world
 /// coordinates, translation = tool point in the world frame (m).

@@ -44,18 +44,8 @@ pub fn rnea(
     qdd: &Vector7,
     wrench_on_tool: Option<&Vector6>,
 ) -> Vector7 {
-    let ext = match wrench_on_tool {
-        Some(w) => {
-            crate::kinematics::forward(model, data, q);
-            Some(wrench_to_frame7(model, data, w))
-        }
-        None => {
-            crate::kinematics::update_joint_rotations(model, data, q);
-            None
-        }
-    };
-    data.tau = compute_from_rotations(model, data, qd, Some(qdd), true, ext);
-    data.tau
+    crate::kinematics::prepare_dynamics(model, data, q, wrench_on_tool.is_some());
+    rnea_from_frames(model, data, qd, qdd, wrench_on_tool)
 }
 
 /// [`rnea`] at the configuration of the last [`crate::kinematics::forward`] on `data` (or
