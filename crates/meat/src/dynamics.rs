@@ -139,6 +139,19 @@ pub(crate) enum Products {
     Single,
 }
 
+/// `y += rowsᵀ x` (the scatter) in the requested precision: the f64 `rows`, or their single-precision
+/// copy `rows32` with `x` rounded into the scratch `x32` (at least as long as `x`).
+pub(crate) fn scatter_in(products: Products, rows: &[f64], rows32: &[f32], x: &[f64], x32: &mut [f32], y: &mut [f64]) {
+    match products {
+        Products::Double => kernels::scatter(rows, x, y),
+        Products::Single => {
+            let x32 = &mut x32[..x.len()];
+            kernels::round_to_f32(x, x32);
+            kernels::scatter_f32(rows32, x32, y);
+        }
+    }
+}
+
 /// Generalized modal forces `Q − Ω² q − D q̇` (the right-hand side before the modal masses), in
 /// `ws.acc`; see [`modal_accelerations`].
 pub(crate) fn modal_forces(
@@ -171,13 +184,7 @@ pub(crate) fn modal_forces(
     {
         *a = -k * q - d * v;
     }
-    match products {
-        Products::Double => kernels::scatter(&ws.link_matrix[..n * n], &ws.tmp[..n], &mut ws.acc[..n]),
-        Products::Single => {
-            kernels::round_to_f32(&ws.tmp[..n], &mut ws.tmp32[..n]);
-            kernels::scatter_f32(&ws.link_matrix32[..n * n], &ws.tmp32[..n], &mut ws.acc[..n]);
-        }
-    }
+    scatter_in(products, &ws.link_matrix[..n * n], &ws.link_matrix32[..n * n], &ws.tmp[..n], &mut ws.tmp32, &mut ws.acc[..n]);
     let vb = &state.v[na..];
     let acc_b = &mut ws.acc[na..];
     // table friction on B: in-plane point velocities v_p = R_p q̇_B (scatter of the transposed
@@ -185,28 +192,15 @@ pub(crate) fn modal_forces(
     let mu = model.params.friction;
     if mu > 0.0 {
         let vr2 = model.params.friction_velocity.powi(2);
-        let np = 2 * model.friction_normal.len();
-        let fric = &mut ws.friction[..np];
+        let fric = &mut ws.friction[..2 * model.friction_normal.len()];
         fric.iter_mut().for_each(|f| *f = 0.0);
-        match products {
-            Products::Double => kernels::scatter(&model.friction_cols, vb, fric),
-            Products::Single => {
-                kernels::round_to_f32(vb, &mut ws.tmp32[..nb]);
-                kernels::scatter_f32(&model.friction_cols32, &ws.tmp32[..nb], fric);
-            }
-        }
+        scatter_in(products, &model.friction_cols, &model.friction_cols32, vb, &mut ws.tmp32, fric);
         for (f, nf) in fric.chunks_exact_mut(2).zip(&model.friction_normal) {
             let s = -mu * nf / (f[0] * f[0] + f[1] * f[1] + vr2).sqrt();
             f[0] *= s;
             f[1] *= s;
         }
-        match products {
-            Products::Double => kernels::scatter(&model.friction_rows, fric, acc_b),
-            Products::Single => {
-                kernels::round_to_f32(fric, &mut ws.tmp32[..np]);
-                kernels::scatter_f32(&model.friction_rows32, &ws.tmp32[..np], acc_b);
-            }
-        }
+        scatter_in(products, &model.friction_rows, &model.friction_rows32, fric, &mut ws.tmp32, acc_b);
     }
     // grasp wrench, projected in by the transpose of the patch motion map
     kernels::scatter(&model.grasp_rows, grasp_wrench, acc_b);
@@ -326,8 +320,7 @@ pub fn link_forces(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
 /// [`link_end_positions`]), far below any camera's resolution.
 pub fn link_midpoints(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
     let mut y = model.midpoint_rest.clone();
-    let q32: Vec<f32> = state.q.iter().map(|&x| x as f32).collect();
-    kernels::scatter_f32(&model.midpoint_cols, &q32, &mut y);
+    kernels::scatter_f32(&model.midpoint_cols, &kernels::to_f32(&state.q), &mut y);
     y.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect()
 }
 

@@ -41,7 +41,7 @@
 //! explicit evaluation) uses them. Everything stays deterministic and bit-identical across SIMD
 //! widths (tested).
 
-use crate::dynamics::{modal_forces, Products};
+use crate::dynamics::{modal_forces, scatter_in, Products};
 use crate::kernels;
 use crate::model::MeatModel;
 use crate::state::{MeatState, MeatWorkspace};
@@ -221,8 +221,8 @@ pub fn implicit_velocity_increment<'w>(
     let n = model.n_modes();
     ws.tmp[..n].iter_mut().for_each(|x| *x = 0.0);
     // W⁻¹ F as a sum of W⁻¹'s columns weighted by F (column-major storage), in single precision
-    kernels::round_to_f32(&ws.acc[..n], &mut ws.tmp32[..n]);
-    kernels::scatter_f32(&ws.implicit[k].w_inv32, &ws.tmp32[..n], &mut ws.tmp[..n]);
+    let op = &ws.implicit[k];
+    scatter_in(Products::Single, &op.w_inv, &op.w_inv32, &ws.acc[..n], &mut ws.tmp32, &mut ws.tmp[..n]);
     for (a, t) in ws.acc.iter_mut().zip(&ws.tmp) {
         *a = h * t;
     }

@@ -142,6 +142,11 @@ fn scatter_f32_avx2(rows: &[f32], a: &[f32], y: &mut [f64]) {
     scatter_body(rows, a, y)
 }
 
+/// `x` rounded to the nearest f32, element by element (the single-precision copy of a matrix).
+pub(crate) fn to_f32(x: &[f64]) -> Vec<f32> {
+    x.iter().map(|&v| v as f32).collect()
+}
+
 /// `out[i] = x[i]` rounded to the nearest f32 (lengths as the shorter of the two).
 pub(crate) fn round_to_f32(x: &[f64], out: &mut [f32]) {
     for (o, v) in out.iter_mut().zip(x) {
