@@ -431,10 +431,8 @@ impl Cell {
             *q += h * *v;
         }
         // cutting at every internal step, on the knife tip's segment over the step (DESIGN §2)
-        let knife =
-            kinematics::forward(&self.cutter, &mut self.cutter_data, &s.cutter.q).translation;
-        self.cutter_kin_q = Some(s.cutter.q);
-        let now = [knife.x, knife.y, knife.z];
+        let now = self.knife();
+        let s = &mut self.state;
         let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife_prev, now, &self.cut);
         if n_cut > 0 && self.params.knife_drag > 0.0 {
             let d = Vector3::from(now) - Vector3::from(s.knife_prev);
@@ -496,7 +494,8 @@ impl Cell {
         None
     }
 
-    /// Knife tip, the cutter's tool point (m, world).
+    /// Knife tip, the cutter's tool point (m, world). Leaves the cutter's kinematics at the state's q
+    /// in `cutter_data` (the next substep's ABA reuses them).
     pub fn knife(&mut self) -> [f64; 3] {
         let p = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q)
             .translation;
@@ -538,7 +537,7 @@ impl Cell {
 
     /// The meat's link operators (`K_L` and the implicit update's `W⁻¹`, downdated at each cut, so
     /// history-dependent in their last bits; see [`meat::MeatWorkspace`]): an FMU state saves them
-    /// with [`Cell::state`] to resume bit-identically.
+    /// along with [`Cell::state`] to resume bit-identically.
     pub fn link_operators(&self) -> meat::LinkOperators {
         self.ws.link_operators()
     }
