@@ -339,39 +339,34 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
         let n = vrs.len().min(values.len());
-        if self.checked_set_list(&vrs[..n], BaseType::Real) {
-            // Every reference is a settable, unbounded Real: only the values are left to check.
-            for (vr, &x) in vrs.iter().zip(values) {
-                if x.is_nan() {
-                    return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(*vr)));
-                }
-                if let Err(e) = self.model.set_real(*vr, x) {
-                    return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(*vr)));
-                }
-            }
-            return fmi2OK;
-        }
+        // A remembered list is of settable, unbounded Reals: only the values are left to check.
+        let checked = self.checked_set_list(&vrs[..n], BaseType::Real);
         for (vr, &x) in vrs.iter().zip(values) {
-            let s = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
-                Ok(s) => s,
-                Err(st) => return st,
-            };
-            // NaN is never a meaningful value to set: refused here, once for every model.
-            if x.is_nan() {
-                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.var(s).name));
-            }
-            if s.bounded {
-                if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
-                    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                        return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
+            if !checked {
+                let s = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
+                    Ok(s) => s,
+                    Err(st) => return st,
+                };
+                // (a NaN passes the bounds, and is refused below)
+                if s.bounded {
+                    if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
+                        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                            return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
+                        }
                     }
                 }
             }
+            // NaN is never a meaningful value to set: refused here, once for every model.
+            if x.is_nan() {
+                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(*vr)));
+            }
             if let Err(e) = self.model.set_real(*vr, x) {
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.var(s).name));
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(*vr)));
             }
         }
-        self.remember_set_list(&vrs[..n], BaseType::Real);
+        if !checked {
+            self.remember_set_list(&vrs[..n], BaseType::Real);
+        }
         fmi2OK
     }
 
@@ -403,24 +398,20 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
         let n = vrs.len().min(values.len());
-        if self.checked_set_list(&vrs[..n], BaseType::Boolean) {
-            for (vr, &x) in vrs.iter().zip(values) {
-                if let Err(e) = self.model.set_boolean(*vr, x) {
-                    return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.name(*vr)));
+        let checked = self.checked_set_list(&vrs[..n], BaseType::Boolean);
+        for (vr, &x) in vrs.iter().zip(values) {
+            if !checked {
+                if let Err(s) = self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
+                    return s;
                 }
             }
-            return fmi2OK;
-        }
-        for (vr, &x) in vrs.iter().zip(values) {
-            let v = match self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
-                Ok(s) => self.var(s),
-                Err(s) => return s,
-            };
             if let Err(e) = self.model.set_boolean(*vr, x) {
-                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", v.name));
+                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.name(*vr)));
             }
         }
-        self.remember_set_list(&vrs[..n], BaseType::Boolean);
+        if !checked {
+            self.remember_set_list(&vrs[..n], BaseType::Boolean);
+        }
         fmi2OK
     }
 
