@@ -324,6 +324,20 @@ impl<T: SameValue> Inputs<T> {
     }
 }
 
+impl<T: SameValue> Inputs<T> {
+    /// Gathers (see [`Inputs::gather`]) and sets what is to be set with one call of `set`, if anything;
+    /// afterwards the values last set are known to be the FMU's exactly when the set succeeded.
+    fn write<E>(&mut self, bus: &[T], missing: T, all: bool, set: impl FnOnce(&[u32], &[T]) -> std::result::Result<(), E>) -> std::result::Result<(), E> {
+        if self.vrs.is_empty() {
+            return Ok(());
+        }
+        let (vrs, values) = self.gather(bus, missing, all);
+        let result = if vrs.is_empty() { Ok(()) } else { set(vrs, values) };
+        self.known = result.is_ok();
+        result
+    }
+}
+
 /// `dst[j]` = the bus value at `source + j`, `missing` where the bus has none.
 fn gather_each<T: Copy>(dst: &mut [T], source: usize, bus: &[T], missing: T) {
     for (j, v) in dst.iter_mut().enumerate() {
@@ -428,24 +442,9 @@ impl Node {
     /// comparison is against what was last *set* (`Inputs::values`), not against the bus, so the zero
     /// first step of `--first-step-inputs zero` is followed by a set of every input whose output is not 0.
     fn write_inputs(&mut self, bus: &Bus, all: bool) -> Result<()> {
-        if !self.in_real.vrs.is_empty() {
-            let (vrs, values) = self.in_real.gather(&bus.real, f64::NAN, all);
-            let set = if vrs.is_empty() { Ok(()) } else { self.instance.set_real(vrs, values) };
-            self.in_real.known = set.is_ok();
-            set?;
-        }
-        if !self.in_integer.vrs.is_empty() {
-            let (vrs, values) = self.in_integer.gather(&bus.integer, 0, all);
-            let set = if vrs.is_empty() { Ok(()) } else { self.instance.set_integer(vrs, values) };
-            self.in_integer.known = set.is_ok();
-            set?;
-        }
-        if !self.in_boolean.vrs.is_empty() {
-            let (vrs, values) = self.in_boolean.gather(&bus.boolean, false, all);
-            let set = if vrs.is_empty() { Ok(()) } else { self.instance.set_boolean(vrs, values) };
-            self.in_boolean.known = set.is_ok();
-            set?;
-        }
+        self.in_real.write(&bus.real, f64::NAN, all, |vrs, x| self.instance.set_real(vrs, x))?;
+        self.in_integer.write(&bus.integer, 0, all, |vrs, x| self.instance.set_integer(vrs, x))?;
+        self.in_boolean.write(&bus.boolean, false, all, |vrs, x| self.instance.set_boolean(vrs, x))?;
         if !self.in_string.vrs.is_empty() {
             // Strings allocate (the C API takes pointers), but only in a write where one changed.
             let inputs = &mut self.in_string;
