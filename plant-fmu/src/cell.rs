@@ -216,6 +216,47 @@ pub struct GraspForces {
     pub on_meat: [f64; 6],
 }
 
+/// The last [`Cell::grasp_forces`] and the state it was evaluated at. The FMU reads the force sensor
+/// after a step, and the next step starts from that same state: its evaluation (the puller's
+/// kinematics and tool velocity, the grasp patch motion) is this one's, bit for bit. The puller's
+/// frames in `puller_data` are then those of `q` too: every kinematics pass on `puller_data` is at
+/// the state's q, and the ABA reads frames without changing them.
+#[derive(Clone, Debug, Default)]
+struct GraspMemo {
+    forces: Option<GraspForces>,
+    q: [f64; 7],
+    qd: [f64; 7],
+    /// B's modal coordinates and velocities (the patch moves with B only).
+    meat_q: Vec<f64>,
+    meat_v: Vec<f64>,
+}
+
+/// `a` and `b` hold the same bits (so a memo never mistakes −0 for 0 or fails on a NaN).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+impl GraspMemo {
+    /// The memorized forces if `s` is the state they were evaluated at.
+    fn get(&self, s: &CellState, n_a: usize) -> Option<GraspForces> {
+        let hit = same_bits(&self.q, s.puller.q.as_slice())
+            && same_bits(&self.qd, s.puller.qd.as_slice())
+            && same_bits(&self.meat_q, &s.meat.q[n_a..])
+            && same_bits(&self.meat_v, &s.meat.v[n_a..]);
+        self.forces.filter(|_| hit)
+    }
+
+    fn set(&mut self, s: &CellState, n_a: usize, forces: GraspForces) {
+        self.q.copy_from_slice(s.puller.q.as_slice());
+        self.qd.copy_from_slice(s.puller.qd.as_slice());
+        self.meat_q.clear();
+        self.meat_q.extend_from_slice(&s.meat.q[n_a..]);
+        self.meat_v.clear();
+        self.meat_v.extend_from_slice(&s.meat.v[n_a..]);
+        self.forces = Some(forces);
+    }
+}
+
 /// Constant data of the grasp spring derived from the initial state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct GraspRest {
@@ -240,10 +281,13 @@ pub struct Cell {
     puller: Model,
     cutter_data: Data,
     /// The q of the cutter's last forward kinematics in `cutter_data` (frames and rotations are a
-    /// function of it): lets the next ABA skip them. `None`: `cutter_data` may hold rotations of
+    /// function of it) and the tool point it gave: lets the next ABA skip them, and the knife output
+    /// after a step reuse the step's last knife position. `None`: `cutter_data` may hold rotations of
     /// another q.
-    cutter_kin_q: Option<Vector7>,
+    cutter_kin: Option<(Vector7, [f64; 3])>,
     puller_data: Data,
+    /// The last grasp evaluation and the state it was made at (see [`GraspMemo`]).
+    grasp_memo: GraspMemo,
     meat: MeatModel,
     ws: MeatWorkspace,
     cut: CutParams,
@@ -321,8 +365,9 @@ impl Cell {
             cutter,
             puller,
             cutter_data,
-            cutter_kin_q: None,
+            cutter_kin: None,
             puller_data,
+            grasp_memo: GraspMemo::default(),
             meat,
             ws,
             cut,
@@ -354,8 +399,13 @@ impl Cell {
         &self.puller
     }
 
-    /// Grasp spring forces at the current state (updates the puller's kinematics workspace).
+    /// Grasp spring forces at the current state (leaves the puller's kinematics at its q in the
+    /// workspace; a second call at the same state returns the first one's result).
     pub fn grasp_forces(&mut self) -> GraspForces {
+        let na = self.meat.n_a;
+        if let Some(g) = self.grasp_memo.get(&self.state, na) {
+            return g;
+        }
         let s = &self.state;
         let p = &self.params;
         let twist = kinematics::tool_velocity(
@@ -379,10 +429,12 @@ impl Cell {
         let m = -(phi - th) * p.grasp_rot_stiffness - (w_tool - thd) * p.grasp_rot_damping;
         let fm = -f;
         let mm = -m + d0.cross(&fm);
-        GraspForces {
+        let forces = GraspForces {
             on_tool: Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z),
             on_meat: [fm.x, fm.y, fm.z, mm.x, mm.y, mm.z],
-        }
+        };
+        self.grasp_memo.set(&self.state, na, forces);
+        forces
     }
 
     /// The force sensor: the wrench the puller exerts on the meat at its tool point
@@ -396,7 +448,7 @@ impl Cell {
     fn substep(&mut self, h: f64) {
         let g = self.grasp_forces();
         let s = &mut self.state;
-        // grasp_forces just ran the puller's kinematics at s.puller.q: ABA reuses its frames
+        // grasp_forces left the puller's kinematics at s.puller.q: ABA reuses its frames
         let qdd_p = aba::aba_from_frames(
             &self.puller,
             &mut self.puller_data,
@@ -413,11 +465,11 @@ impl Cell {
         };
         // The knife FK at the end of the previous substep left the cutter's frames at this q,
         // unless the state was set since (restore, rollback): reuse them when q is that q, bit for bit.
-        let qdd_c = if self.cutter_kin_q == Some(s.cutter.q) {
+        let qdd_c = if self.cutter_kin.is_some_and(|(q, _)| same_bits(q.as_slice(), s.cutter.q.as_slice())) {
             aba::aba_from_frames(&self.cutter, &mut self.cutter_data, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
         } else {
             // without a wrench aba updates only the rotations: the frames no longer match them
-            self.cutter_kin_q = None;
+            self.cutter_kin = None;
             aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
         };
         let dv =
@@ -495,12 +547,17 @@ impl Cell {
     }
 
     /// Knife tip, the cutter's tool point (m, world). Leaves the cutter's kinematics at the state's q
-    /// in `cutter_data` (the next substep's ABA reuses them).
+    /// in `cutter_data` (the next substep's ABA reuses them); at the q of the last call, that call's
+    /// result (the knife output after a step is the step's last knife position).
     pub fn knife(&mut self) -> [f64; 3] {
-        let p = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q)
-            .translation;
-        self.cutter_kin_q = Some(self.state.cutter.q);
-        [p.x, p.y, p.z]
+        let q = self.state.cutter.q;
+        if let Some((_, p)) = self.cutter_kin.filter(|(k, _)| same_bits(k.as_slice(), q.as_slice())) {
+            return p;
+        }
+        let t = kinematics::forward(&self.cutter, &mut self.cutter_data, &q).translation;
+        let p = [t.x, t.y, t.z];
+        self.cutter_kin = Some((q, p));
+        p
     }
 
     /// Puller's tool point (m, world).
