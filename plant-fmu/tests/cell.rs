@@ -393,6 +393,43 @@ fn two_runs_are_bit_identical_and_a_restored_state_continues_bit_identically() {
     assert_eq!(a.1.map(f64::to_bits), r.1.map(f64::to_bits));
 }
 
+
+#[test]
+fn memorized_grasp_and_knife_evaluations_follow_every_change_of_the_state() {
+    // The cell memorizes its last grasp forces and knife position by the bits of the state they
+    // depend on. After any change of one of those variables it must give what a cell that never
+    // evaluated anything gives at that state, and not the memorized value.
+    let mut c = cell(CellParams::default());
+    let mp = c.puller_model().clone();
+    let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
+    for _ in 0..50 {
+        c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &h, 20.0);
+        c.advance(COMM).expect("finite");
+    }
+    let na = c.meat().n_a;
+    let last = c.state.meat.q.len() - 1;
+    let changes: [(&str, fn(&mut plant::cell::CellState, usize, usize)); 5] = [
+        ("puller.q", |s, _, _| s.puller.q[3] += 1e-6),
+        ("puller.qd", |s, _, _| s.puller.qd[2] += 1e-4),
+        ("B's modal coordinate", |s, na, _| s.meat.q[na + 4] += 1e-6),
+        ("B's modal velocity", |s, _, last| s.meat.v[last] += 1e-4),
+        ("cutter.q", |s, _, _| s.cutter.q[1] += 1e-6),
+    ];
+    for (what, change) in changes {
+        let (g0, k0) = (c.grasp_forces(), c.knife());
+        change(&mut c.state, na, last);
+        let mut fresh = cell(CellParams::default());
+        fresh.state = c.state.clone();
+        let (g, k) = (c.grasp_forces(), c.knife());
+        assert_eq!(g, fresh.grasp_forces(), "{what}: grasp forces");
+        assert_eq!(k.map(f64::to_bits), fresh.knife().map(f64::to_bits), "{what}: knife");
+        if what == "cutter.q" {
+            assert_ne!(k, k0, "{what}: the knife did not move");
+        } else {
+            assert_ne!(g, g0, "{what}: the grasp forces did not change");
+        }
+    }
+}
 #[test]
 fn a_non_finite_step_is_refused_and_the_state_restored() {
     let mut c = cell(CellParams::default());
