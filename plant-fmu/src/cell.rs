@@ -527,6 +527,15 @@ impl Cell {
     /// The first non-finite state variable, by its FMU (or descriptive) name.
     pub fn first_non_finite(&self) -> Option<String> {
         let s = &self.state;
+        // The common case, all finite, in one pass without early exits (it vectorizes); the search
+        // for the name only when something is not.
+        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        if [s.cutter.q.as_slice(), s.cutter.qd.as_slice(), s.puller.q.as_slice(), s.puller.qd.as_slice(), &s.meat.q, &s.meat.v]
+            .into_iter()
+            .all(finite)
+        {
+            return None;
+        }
         for (name, v) in [
             ("cutter.q", &s.cutter.q),
             ("cutter.qd", &s.cutter.qd),

@@ -430,6 +430,7 @@ fn memorized_grasp_and_knife_evaluations_follow_every_change_of_the_state() {
         }
     }
 }
+
 #[test]
 fn a_non_finite_step_is_refused_and_the_state_restored() {
     let mut c = cell(CellParams::default());
@@ -439,6 +440,18 @@ fn a_non_finite_step_is_refused_and_the_state_restored() {
     let e = c.advance(COMM).expect_err("the state overflows");
     assert!(e.message.contains("puller."), "{}", e.message);
     assert_eq!(c.state, before);
+    // every state variable is checked, and named
+    assert_eq!(c.first_non_finite(), None);
+    for (k, bad, name) in [(0, f64::NAN, "meat modal velocity 6"), (1, f64::NEG_INFINITY, "meat modal coordinate 123"), (2, f64::INFINITY, "cutter.qd[7]")] {
+        let mut s = before.clone();
+        match k {
+            0 => s.meat.v[5] = bad,
+            1 => *s.meat.q.last_mut().expect("modes") = bad,
+            _ => s.cutter.qd[6] = bad,
+        }
+        c.state = s;
+        assert!(c.first_non_finite().is_some_and(|n| n.starts_with(name)), "{name}: {:?}", c.first_non_finite());
+    }
 }
 
 #[test]
