@@ -135,11 +135,6 @@ fn put_short(dst: &mut [u8; SHORT], text: &[u8]) {
     }
 }
 
-/// Columns formatted before their texts are copied into the row: a text is loaded right after zmij's
-/// stores wrote it, wider than each of them, and the load waits for them to reach the cache (a failed
-/// store-to-load forwarding, measured as most of the copy's cost); formatting the next ones first hides it.
-const BATCH: usize = 8;
-
 /// Rows collected for the file: `buf[..used]`; the bytes after them are room into which a text is copied
 /// with fixed-size stores ([`put_short`]).
 struct Rows {
@@ -200,6 +195,7 @@ fn column_text<'a>(slot: Slot, bus: &Bus, number: &'a mut zmij::Buffer, integer:
             let n = 11 - rest.len();
             (integer.get(..n).unwrap_or_default(), x.map_or(f64::NAN, f64::from))
         }
+        // written with `Rows::put_long` instead (a field of any length)
         BaseType::String => (b"", f64::NAN),
     }
 }
@@ -236,26 +232,20 @@ impl CsvWriter {
     /// Appends the row of time `t`.
     pub fn write_row(&mut self, t: f64, bus: &Bus) -> Result<()> {
         let CsvWriter { rows_out: out, columns, ranges, .. } = self;
-        let mut time = zmij::Buffer::new();
-        out.put(false, number_text(&mut time, t).as_bytes());
-        for (batch, ranges) in columns.chunks(BATCH).zip(ranges.chunks_mut(BATCH)) {
-            let mut numbers: [zmij::Buffer; BATCH] = std::array::from_fn(|_| zmij::Buffer::new());
-            let mut integers = [[0u8; 11]; BATCH];
-            let mut texts: [&[u8]; BATCH] = [b""; BATCH];
-            for ((((&slot, range), text), number), integer) in batch.iter().zip(ranges).zip(&mut texts).zip(&mut numbers).zip(&mut integers) {
-                let v;
-                (*text, v) = column_text(slot, bus, number, integer);
-                if v.is_finite() {
-                    range.0 = range.0.min(v);
-                    range.1 = range.1.max(v);
-                }
-            }
-            for (slot, text) in batch.iter().zip(texts) {
-                if slot.kind == BaseType::String {
-                    out.put_long(csv_field(bus.string.get(slot.index).map_or("", String::as_str)).as_bytes());
-                } else {
-                    out.put(true, text);
-                }
+        let (mut number, mut integer) = (zmij::Buffer::new(), [0u8; 11]);
+        out.put(false, number_text(&mut number, t).as_bytes());
+        for (&slot, range) in columns.iter().zip(ranges.iter_mut()) {
+            let v = if slot.kind == BaseType::String {
+                out.put_long(csv_field(bus.string.get(slot.index).map_or("", String::as_str)).as_bytes());
+                f64::NAN
+            } else {
+                let (text, v) = column_text(slot, bus, &mut number, &mut integer);
+                out.put(true, text);
+                v
+            };
+            if v.is_finite() {
+                range.0 = range.0.min(v);
+                range.1 = range.1.max(v);
             }
         }
         out.put(false, b"\n");
