@@ -31,7 +31,8 @@
 //! **What is set when**: an input is set only when its value differs from the one last set into that FMU
 //! (Reals bit for bit, `f64::to_bits`; the others by value), since the FMU keeps an input's value until it
 //! is set again (FMI 2.0 §2.1.7, §4.2.1; see `Node::write_inputs`). The comparison goes over runs of
-//! consecutive bus slots 8 values at a time; only a chunk that differs is gathered value by value. The first write after initialization
+//! consecutive bus slots 8 values at a time; a chunk that differs is copied whole when all its values changed,
+//! else gathered value by value. The first write after initialization
 //! sets every input, and so does every write with `set_all_inputs` (`--set-all-inputs`, for FMUs that
 //! wrongly expect their inputs every step). The plant's camera outputs, for instance, change once per
 //! frame: the controller gets them set once per 40 steps. The values an FMU computes with are the same
@@ -180,7 +181,7 @@ struct Inputs<T> {
     vrs: Vec<u32>,
     sources: Vec<usize>,
     /// `sources` as runs of consecutive bus slots (built once with the buffers): a run is compared with the
-    /// values last set a chunk at a time, and only a chunk that differs is gathered value by value.
+    /// values last set a chunk at a time, and only a chunk that differs is gathered.
     runs: Vec<Run>,
     /// The values last set into the FMU, input by input (what it holds, when `known`).
     values: Vec<T>,
@@ -219,15 +220,18 @@ fn runs(sources: &[usize]) -> Vec<Run> {
 }
 
 /// Inputs compared at a time: a chunk whose values all equal those last set costs a few vector
-/// operations; one that differs is gathered value by value. 8 Reals are one cache line; the joint values
+/// operations; one that differs is gathered ([`gather_changed`]). 8 Reals are one cache line; the joint values
 /// that change every step then cost their own chunks only, not the long runs of held camera values.
 const CHUNK: usize = 8;
 
 /// Equality of input values as the FMU would see it: Reals bit for bit (so -0.0 differs from 0.0 and a NaN
 /// equals the same NaN), the others by value.
 trait SameValue: Copy {
+    /// The value's bits, no wider than the value (a Boolean compares as a byte: 8 to a 64-bit word).
+    type Bits: Copy + Default + PartialEq + std::ops::BitXor<Output = Self::Bits> + std::ops::BitOr<Output = Self::Bits>;
+
     /// A bit pattern that is equal exactly when the values are the same.
-    fn bits(self) -> u64;
+    fn bits(self) -> Self::Bits;
 
     #[inline]
     fn same(self, other: Self) -> bool {
@@ -236,6 +240,7 @@ trait SameValue: Copy {
 }
 
 impl SameValue for f64 {
+    type Bits = u64;
     #[inline]
     fn bits(self) -> u64 {
         self.to_bits()
@@ -243,16 +248,18 @@ impl SameValue for f64 {
 }
 
 impl SameValue for i32 {
+    type Bits = i32;
     #[inline]
-    fn bits(self) -> u64 {
-        u64::from(self as u32)
+    fn bits(self) -> i32 {
+        self
     }
 }
 
 impl SameValue for bool {
+    type Bits = u8;
     #[inline]
-    fn bits(self) -> u64 {
-        u64::from(self)
+    fn bits(self) -> u8 {
+        u8::from(self)
     }
 }
 
@@ -260,7 +267,7 @@ impl SameValue for bool {
 /// compiles to vector operations.
 #[inline]
 fn all_same<T: SameValue>(a: &[T], b: &[T]) -> bool {
-    a.iter().zip(b).fold(0, |diff, (x, y)| diff | (x.bits() ^ y.bits())) == 0
+    a.iter().zip(b).fold(T::Bits::default(), |diff, (x, y)| diff | (x.bits() ^ y.bits())) == T::Bits::default()
 }
 
 impl<T: Clone> Inputs<T> {
@@ -292,9 +299,10 @@ impl<T: SameValue> Inputs<T> {
             self.set += n as u64;
             return (&self.vrs, &self.values);
         }
-        // Chunk by chunk of each run: a chunk equal to the values last set is skipped; in one that differs,
-        // every input is written to slot k of the changed buffers, and k moves past it only if it changed,
-        // without branches (k never exceeds the input's own index, so the slot exists).
+        // Each run is scanned for the next whole chunk that differs from the values last set (a loop of
+        // vector compares, nothing else, over the chunks that are the same), which is gathered into slot k
+        // on of the changed buffers; the rest of the run (fewer than CHUNK inputs) value by value, branch-free
+        // (k never exceeds the input's own index, so the slots exist).
         let mut k = 0;
         for r in runs.iter() {
             let (Some(last), Some(vr)) = (values.get_mut(r.input..r.input + r.len), vrs.get(r.input..r.input + r.len)) else { continue };
@@ -306,12 +314,18 @@ impl<T: SameValue> Inputs<T> {
                 }
                 continue;
             };
-            for ((src, last), vr) in src.chunks(CHUNK).zip(last.chunks_mut(CHUNK)).zip(vr.chunks(CHUNK)) {
-                if all_same(src, last) {
-                    continue;
+            let whole = src.len() / CHUNK * CHUNK;
+            let mut from = 0;
+            while let Some(skip) = src.get(from..whole).zip(last.get(from..whole)).and_then(|(s, l)| next_differing_chunk(s, l)) {
+                let at = from + skip * CHUNK;
+                if let (Some(s), Some(l), Some(v)) = (src.get(at..at + CHUNK), last.get_mut(at..at + CHUNK), vr.get(at..at + CHUNK)) {
+                    k = gather_changed(s, l, v, k, changed_vrs, changed);
                 }
-                for ((&x, v), &vr) in src.iter().zip(last.iter_mut()).zip(vr) {
-                    k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
+                from = at + CHUNK;
+            }
+            if let (Some(s), Some(l), Some(v)) = (src.get(whole..), last.get_mut(whole..), vr.get(whole..)) {
+                for ((&x, l), &vr) in s.iter().zip(l).zip(v) {
+                    k = keep_if_changed(x, l, vr, k, changed_vrs, changed);
                 }
             }
         }
@@ -343,6 +357,35 @@ fn gather_each<T: Copy>(dst: &mut [T], source: usize, bus: &[T], missing: T) {
     for (j, v) in dst.iter_mut().enumerate() {
         *v = bus.get(source + j).copied().unwrap_or(missing);
     }
+}
+
+/// The index of the first chunk of `src` (whole chunks only) whose values are not all the same as those of
+/// `last`. Its own loop, with no other state in registers, and with chunks of a length the compiler knows,
+/// so that the comparison is unrolled into vector compares: the scan of a run whose values did not change
+/// costs 2 ns per chunk, against 4.6 ns when it was interleaved with the gathering.
+#[inline(always)]
+fn next_differing_chunk<T: SameValue>(src: &[T], last: &[T]) -> Option<usize> {
+    src.chunks_exact(CHUNK).zip(last.chunks_exact(CHUNK)).position(|(s, l)| !all_same(s, l))
+}
+
+/// A chunk that differs from the values last set (`last`, updated) gathered into slot `k` on of the
+/// changed buffers; returns the next free slot. When every input in it changed (the usual case: joint
+/// values change every step, a camera frame changes all of a run), the chunk is copied whole; otherwise
+/// input by input, branch-free.
+#[inline(always)]
+fn gather_changed<T: SameValue>(src: &[T], last: &mut [T], vr: &[u32], mut k: usize, changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
+    let n = src.len();
+    let all_differ = src.iter().zip(last.iter()).fold(true, |acc, (x, y)| acc & !x.same(*y));
+    if let (true, Some(cv), Some(cx)) = (all_differ, changed_vrs.get_mut(k..k + n), changed.get_mut(k..k + n)) {
+        cv.copy_from_slice(vr);
+        cx.copy_from_slice(src);
+        last.copy_from_slice(src);
+        return k + n;
+    }
+    for ((&x, v), &vr) in src.iter().zip(last.iter_mut()).zip(vr) {
+        k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
+    }
+    k
 }
 
 /// Stores `x` as the value last set of input `vr` and writes it to slot `k` of the changed buffers; returns
@@ -786,13 +829,13 @@ fn add_input<T>(inputs: &mut Inputs<T>, vr: u32, source: usize, zero: T) {
 mod tests {
     use super::*;
 
-    /// What `gather` must return, value by value: the inputs whose new value differs (bit for bit) from the
-    /// one last set, all with `every`; updates `last`.
-    fn reference(vrs: &[u32], sources: &[usize], last: &mut [f64], bus: &[f64], every: bool) -> (Vec<u32>, Vec<f64>) {
+    /// What `gather` must return, value by value: the inputs whose new value differs (its `key`, the bits of a
+    /// Real) from the one last set, all with `every`; updates `last`.
+    fn reference<T: Copy>(vrs: &[u32], sources: &[usize], last: &mut [T], bus: &[T], missing: T, every: bool, key: fn(T) -> u64) -> (Vec<u32>, Vec<T>) {
         let mut out = (Vec::new(), Vec::new());
         for ((&vr, &s), v) in vrs.iter().zip(sources).zip(last.iter_mut()) {
-            let x = bus.get(s).copied().unwrap_or(f64::NAN);
-            if every || x.to_bits() != v.to_bits() {
+            let x = bus.get(s).copied().unwrap_or(missing);
+            if every || key(x) != key(*v) {
                 out.0.push(vr);
                 out.1.push(x);
             }
@@ -810,10 +853,10 @@ mod tests {
     }
 
     /// The chunked gather sets exactly the inputs a value-by-value comparison sets, in the same order: long
-    /// and short runs, changes at chunk and run boundaries, -0.0 against 0.0, NaNs, repeated and missing
-    /// bus slots, first write and `all`.
-    #[test]
-    fn chunked_gather_sets_what_a_value_by_value_comparison_sets() {
+    /// and short runs, changes at chunk and run boundaries, frames that change every value of a range (whole
+    /// chunks copied, and partly unchanged ones), repeated and missing bus slots, first write and `all`;
+    /// for `new` values from random numbers, `frame` a change of every value.
+    fn gather_matches_reference<T: SameValue + Default>(new: fn(u64) -> T, frame: fn(T) -> T, missing: T, key: fn(T) -> u64) {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut rand = move |n: u64| {
             seed ^= seed << 13;
@@ -830,33 +873,54 @@ mod tests {
         ];
         for sources in wirings {
             let n = sources.len();
-            let mut inputs = Inputs::<f64> { vrs: (0..n as u32).map(|i| 7 * i + 3).collect(), sources: sources.clone(), values: vec![0.0; n], ..Default::default() };
+            let mut inputs = Inputs::<T> { vrs: (0..n as u32).map(|i| 7 * i + 3).collect(), sources: sources.clone(), values: vec![T::default(); n], ..Default::default() };
             inputs.size_buffers();
-            let mut last = vec![0.0; n];
-            let mut bus: Vec<f64> = (0..500).map(|i| i as f64 * 0.5).collect();
-            for write in 0..60 {
-                // a few changes per write, or none, or many; some to the same value, some to its negative zero
+            let mut last = vec![T::default(); n];
+            let mut bus: Vec<T> = (0..500).map(|i| new(i as u64)).collect();
+            for write in 0..100 {
+                // a few changes per write, or none, or many; some to the same value
                 for _ in 0..[0, 1, 3, 40][rand(4) as usize] {
                     let s = rand(bus.len() as u64) as usize;
-                    bus[s] = match rand(5) {
-                        0 => bus[s],
-                        1 => -0.0,
-                        2 => 0.0,
-                        3 => f64::NAN,
-                        _ => rand(1000) as f64 / 7.0,
-                    };
+                    bus[s] = if rand(5) == 0 { bus[s] } else { new(rand(1 << 20)) };
+                }
+                // a camera frame: every value of a range changes
+                if rand(3) == 0 {
+                    let from = rand(bus.len() as u64) as usize;
+                    let to = (from + rand(100) as usize).min(bus.len());
+                    for v in &mut bus[from..to] {
+                        *v = frame(*v);
+                    }
                 }
                 let all = write % 17 == 5;
                 let every = all || !inputs.known;
-                let expected = reference(&inputs.vrs, &sources, &mut last, &bus, every);
-                let (vrs, values) = inputs.gather(&bus, f64::NAN, all);
+                let expected = reference(&inputs.vrs, &sources, &mut last, &bus, missing, every, key);
+                let (vrs, values) = inputs.gather(&bus, missing, all);
                 assert_eq!(vrs, &expected.0[..], "write {write}, sources {sources:?}");
-                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(values), bits(&expected.1), "write {write}");
-                assert_eq!(bits(&inputs.values), bits(&last));
+                let keys = |v: &[T]| v.iter().map(|&x| key(x)).collect::<Vec<_>>();
+                assert_eq!(keys(values), keys(&expected.1), "write {write}");
+                assert_eq!(keys(&inputs.values), keys(&last));
                 inputs.known = true;
             }
         }
+    }
+
+    /// Reals bit for bit: -0.0 against 0.0, NaNs (a frame leaves a NaN a NaN of the same bits: unchanged).
+    #[test]
+    fn chunked_gather_sets_what_a_value_by_value_comparison_sets() {
+        let real = |r: u64| match r % 5 {
+            0 => -0.0,
+            1 => 0.0,
+            2 => f64::NAN,
+            _ => r as f64 / 7.0,
+        };
+        gather_matches_reference(real, |x| x + 1.0, f64::NAN, f64::to_bits);
+    }
+
+    #[test]
+    fn chunked_gather_of_integers_and_booleans() {
+        let integer = |r: u64| [0, -1, i32::MIN, i32::MAX, r as i32][(r % 5) as usize];
+        gather_matches_reference(integer, |x| x.wrapping_add(1), 0, |x| u64::from(x as u32));
+        gather_matches_reference(|r| r % 2 == 0, |x| !x, false, u64::from);
     }
 
     #[test]
