@@ -54,18 +54,36 @@ fn dev_profile() -> bool {
 }
 
 /// Builds the FMU crates' libraries (one cargo invocation for all), in release unless `FMU_PROFILE=dev`.
+///
+/// Under `FMU_PROFILE=dev` it builds the whole workspace as `cargo test --workspace` does (libraries,
+/// binaries, tests and examples, so with the dev-dependencies' features): cargo resolves features per
+/// invocation, and the FMU crates alone resolve some shared dependencies (num-traits, hence nalgebra,
+/// faer and everything above them) with fewer features than the workspace, which made the test suite
+/// compile them twice. The FMU libraries of that build are the ones packed.
 pub fn build(fmus: &[&FmuCrate]) -> Result<(), String> {
+    let mut cmd = cargo();
+    cmd.arg("build");
+    if dev_profile() {
+        cmd.args(["--workspace", "--lib", "--bins", "--tests", "--examples"]);
+    } else {
+        cmd.args(["--lib", "--release"]);
+        for f in fmus {
+            cmd.args(["-p", f.package]);
+        }
+    }
+    run_cargo(cmd, "cargo build")
+}
+
+fn cargo() -> Command {
     let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
-    cmd.current_dir(workspace_root()).args(["build", "--lib"]);
-    if !dev_profile() {
-        cmd.arg("--release");
-    }
-    for f in fmus {
-        cmd.args(["-p", f.package]);
-    }
+    cmd.current_dir(workspace_root());
+    cmd
+}
+
+fn run_cargo(mut cmd: Command, what: &str) -> Result<(), String> {
     let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err(format!("cargo build failed ({status})"));
+        return Err(format!("{what} failed ({status})"));
     }
     Ok(())
 }
@@ -135,20 +153,24 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     }
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let tmp = dir.join("meat.modes.tmp");
-    // Same profile as the FMUs: under FMU_PROFILE=dev (the tests) this reuses the dev build of meat and faer
-    // (dependencies at opt-level 3) instead of compiling them once more in release.
-    let mut cmd = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned()));
-    cmd.current_dir(workspace_root()).arg("run");
-    if !dev_profile() {
-        cmd.arg("--release");
-    }
-    let status = cmd
-        .args(["-p", "meat", "--bin", "reduce", "--", "--out"])
-        .arg(&tmp)
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!("the meat reduction failed ({status})"));
+    // Same profile as the FMUs. Under FMU_PROFILE=dev (the tests) the binary is the one the workspace
+    // build made (`cargo run -p meat` would resolve meat's features alone and compile meat and faer once
+    // more); in release, `cargo run --release` builds what it needs.
+    if dev_profile() {
+        build(&[])?;
+        let reduce = target_dir().join("debug").join("reduce");
+        let status = Command::new(&reduce)
+            .arg("--out")
+            .arg(&tmp)
+            .status()
+            .map_err(|e| format!("cannot run {}: {e}", reduce.display()))?;
+        if !status.success() {
+            return Err(format!("the meat reduction failed ({status})"));
+        }
+    } else {
+        let mut cmd = cargo();
+        cmd.args(["run", "--release", "-p", "meat", "--bin", "reduce", "--", "--out"]).arg(&tmp);
+        run_cargo(cmd, "the meat reduction")?;
     }
     std::fs::rename(&tmp, &file).map_err(|e| format!("{}: {e}", file.display()))?;
     Ok(dir)
