@@ -73,9 +73,9 @@ pub(crate) struct MdhRotation {
 }
 
 impl MdhRotation {
+    /// The rotation at θ, given `sq` = sin θ and `cq` = cos θ.
     #[inline]
-    pub fn new(g: &MdhGeometry, theta: f64) -> Self {
-        let (sq, cq) = theta.sin_cos();
+    pub fn new(g: &MdhGeometry, sq: f64, cq: f64) -> Self {
         Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq, twist: g.twist }
     }
 
@@ -210,8 +210,8 @@ mod tests {
         let m = Matrix3::new(1.0, 2.0, -3.0, 0.5, -0.4, 0.9, 2.2, -1.1, 0.6);
         let s = m + m.transpose();
         for g in geoms() {
-            for &q in &[0.0, 0.4, -2.1] {
-                let r = MdhRotation::new(&g, q);
+            for &q in &[0.0f64, 0.4, -2.1] {
+                let r = MdhRotation::new(&g, q.sin(), q.cos());
                 let dense = Matrix3::new(1.0, 0.0, 0.0, 0.0, g.ca, -g.sa, 0.0, g.sa, g.ca)
                     * nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), q).into_inner();
                 assert!((r.matrix() - dense).norm() < 1e-15);
@@ -233,8 +233,8 @@ mod tests {
         let s = m + m.transpose();
         let mut special = 0;
         for g in geoms() {
-            for &q in &[0.0, 0.4, -2.1] {
-                let r = MdhRotation::new(&g, q);
+            for &q in &[0.0f64, 0.4, -2.1] {
+                let r = MdhRotation::new(&g, q.sin(), q.cos());
                 special += usize::from(r.twist != Twist::General);
                 let general = MdhRotation { twist: Twist::General, ..r };
                 assert_eq!(r.apply(&v), general.apply(&v));
