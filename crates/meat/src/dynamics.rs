@@ -207,6 +207,11 @@ pub(crate) fn modal_forces(
 }
 
 /// Mechanical energy (J): modal kinetic + modal strain + link spring energy.
+///
+/// The modal terms are exact sums in f64; the link term `½ qᵀ K_L q` uses the single-precision copy of
+/// `K_L` the implicit step reads anyway (f64 accumulation, within ≈ 10⁻⁷ of the link energy; tested
+/// against the links' elongations). The f64 `K_L` (120 kB) would be read for this output alone, once
+/// per recorded point, and come from memory each time.
 pub fn energy(model: &MeatModel, state: &MeatState, ws: &mut MeatWorkspace) -> f64 {
     update_link_matrix(model, &state.intact, ws);
     let n = model.n_modes();
@@ -216,9 +221,9 @@ pub fn energy(model: &MeatModel, state: &MeatState, ws: &mut MeatWorkspace) -> f
             * (state.v[i] * state.v[i] / model.inv_mass[i]
                 + model.stiffness[i] * state.q[i] * state.q[i]);
     }
-    // ½ qᵀ K_L q with the vectorized column scatter (K_L q into `tmp`)
+    // K_L q into `tmp` (the column scatter), then ½ qᵀ (K_L q)
     ws.tmp[..n].iter_mut().for_each(|x| *x = 0.0);
-    kernels::scatter(&ws.link_matrix[..n * n], &state.q[..n], &mut ws.tmp[..n]);
+    scatter_in(Products::Single, &ws.link_matrix[..n * n], &ws.link_matrix32[..n * n], &state.q[..n], &mut ws.tmp32, &mut ws.tmp[..n]);
     e + 0.5 * kernels::dot(&ws.tmp[..n], &state.q[..n])
 }
 

@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use meat::cutting::{cut, instantaneous_cuts, swept_cuts, CutParams, CutTest};
 use meat::dynamics::{
-    energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
+    energy, grasp_patch_motion, link_end_displacements, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
 };
 use meat::error::ModalFileError;
 use meat::implicit::implicit_velocity_increment;
@@ -301,6 +301,32 @@ fn optimized_accelerations_match_reference_and_are_deterministic() {
             got.iter().map(|a| a.to_bits()).collect::<Vec<_>>(),
             again.iter().map(|a| a.to_bits()).collect::<Vec<_>>()
         );
+    }
+}
+
+#[test]
+fn energy_matches_the_modal_terms_and_the_links_elongations() {
+    // Independent of K_L: ½ Σ v²/m + ½ Σ ω² q² + ½ k Σ_intact |u_A − u_B|² (each link's relative
+    // displacement from the mated rest state, by its two ends' shape rows).
+    let c = coarse();
+    let model = MeatModel::new(c.data.clone()).expect("model");
+    let k = model.params.link_stiffness;
+    for (seed, cut) in [(2, 0.0), (5, 0.3), (9, 0.8)] {
+        let s = seeded_state(&model, seed, cut);
+        let mut ws = MeatWorkspace::new(&model);
+        let modal: f64 = (0..model.n_modes())
+            .map(|i| 0.5 * (s.v[i] * s.v[i] / model.inv_mass[i] + model.stiffness[i] * s.q[i] * s.q[i]))
+            .sum();
+        let links: f64 = (0..s.intact.len())
+            .filter(|&l| s.intact[l])
+            .map(|l| {
+                let (ua, ub) = link_end_displacements(&model, &s.q, l);
+                0.5 * k * (0..3).map(|c| (ua[c] - ub[c]).powi(2)).sum::<f64>()
+            })
+            .sum();
+        let e = energy(&model, &s, &mut ws);
+        assert!(links > 1e-3 * modal, "seed {seed}: the link term must matter ({links} vs {modal})");
+        assert!((e - (modal + links)).abs() <= 1e-6 * links, "seed {seed}: {e} vs {} (links {links})", modal + links);
     }
 }
 
