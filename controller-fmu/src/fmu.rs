@@ -216,6 +216,10 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     (t.build(), slots)
 }
 
+fn no_variable(vr: u32) -> String {
+    format!("no variable with value reference {vr}")
+}
+
 /// The FMU instance.
 pub struct ControllerFmu {
     controller: Controller,
@@ -243,11 +247,54 @@ pub struct Snapshot {
 
 impl ControllerFmu {
     fn slot(vr: u32) -> Result<Slot, String> {
-        table()
-            .1
-            .get(vr as usize)
-            .copied()
-            .ok_or_else(|| format!("no variable with value reference {vr}"))
+        table().1.get(vr as usize).copied().ok_or_else(|| no_variable(vr))
+    }
+
+    /// The value of a Real variable (parameter, input or output) behind `slot`.
+    #[inline(always)]
+    fn read_real(&mut self, slot: Slot, vr: u32) -> Result<f64, String> {
+        Ok(match slot {
+            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.controller.params),
+            Slot::CutterQ(i) => self.inputs.cutter_q[i],
+            Slot::CutterQd(i) => self.inputs.cutter_qd[i],
+            Slot::PullerQ(i) => self.inputs.puller_q[i],
+            Slot::PullerQd(i) => self.inputs.puller_qd[i],
+            Slot::Wrench(i) => self.inputs.puller_wrench[i],
+            Slot::LinkCoord(k, c) => self.inputs.links.get(k).map(|l| l.p[c]).unwrap_or(0.0),
+            Slot::CutterTau(i) => self.outputs().cutter_tau[i],
+            Slot::PullerTau(i) => self.outputs().puller_tau[i],
+            Slot::Target(i) => self.outputs().target[i],
+            Slot::Guide(i) => self.outputs().guide[i],
+            Slot::GuideDy => self.outputs().dy,
+            _ => return Err(format!("{vr} is not a Real")),
+        })
+    }
+
+    /// Sets the Real parameter or input behind `slot`; the caller marks the outputs stale.
+    #[inline(always)]
+    fn write_real(&mut self, slot: Slot, vr: u32, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err("value must be finite".to_owned());
+        }
+        match slot {
+            Slot::Param(i) => {
+                (REAL_PARAMS[i].set)(&mut self.controller.params, value);
+                // The robot models and the camera derive from the parameters.
+                self.controller.reset();
+            }
+            Slot::CutterQ(i) => self.inputs.cutter_q[i] = value,
+            Slot::CutterQd(i) => self.inputs.cutter_qd[i] = value,
+            Slot::PullerQ(i) => self.inputs.puller_q[i] = value,
+            Slot::PullerQd(i) => self.inputs.puller_qd[i] = value,
+            Slot::Wrench(i) => self.inputs.puller_wrench[i] = value,
+            Slot::LinkCoord(k, c) => {
+                if let Some(l) = self.inputs.links.get_mut(k) {
+                    l.p[c] = value;
+                }
+            }
+            _ => return Err(format!("{vr} is not a settable Real")),
+        }
+        Ok(())
     }
 
     fn outputs(&mut self) -> &Outputs {
@@ -374,47 +421,39 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        Ok(match Self::slot(vr)? {
-            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.controller.params),
-            Slot::CutterQ(i) => self.inputs.cutter_q[i],
-            Slot::CutterQd(i) => self.inputs.cutter_qd[i],
-            Slot::PullerQ(i) => self.inputs.puller_q[i],
-            Slot::PullerQd(i) => self.inputs.puller_qd[i],
-            Slot::Wrench(i) => self.inputs.puller_wrench[i],
-            Slot::LinkCoord(k, c) => self.inputs.links.get(k).map(|l| l.p[c]).unwrap_or(0.0),
-            Slot::CutterTau(i) => self.outputs().cutter_tau[i],
-            Slot::PullerTau(i) => self.outputs().puller_tau[i],
-            Slot::Target(i) => self.outputs().target[i],
-            Slot::Guide(i) => self.outputs().guide[i],
-            Slot::GuideDy => self.outputs().dy,
-            _ => return Err(format!("{vr} is not a Real")),
-        })
+        self.read_real(Self::slot(vr)?, vr)
+    }
+
+    /// The table once per batch, and one loop over the references (the outputs are computed at the first
+    /// one that is an output, as value by value).
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
+        let slots = &table().1;
+        for (i, (&vr, o)) in vrs.iter().zip(out.iter_mut()).enumerate() {
+            let slot = slots.get(vr as usize).copied().ok_or_else(|| (i, no_variable(vr)))?;
+            *o = self.read_real(slot, vr).map_err(|e| (i, e))?;
+        }
+        Ok(())
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err("value must be finite".to_owned());
-        }
-        match Self::slot(vr)? {
-            Slot::Param(i) => {
-                (REAL_PARAMS[i].set)(&mut self.controller.params, value);
-                // The robot models and the camera derive from the parameters.
-                self.controller.reset();
-            }
-            Slot::CutterQ(i) => self.inputs.cutter_q[i] = value,
-            Slot::CutterQd(i) => self.inputs.cutter_qd[i] = value,
-            Slot::PullerQ(i) => self.inputs.puller_q[i] = value,
-            Slot::PullerQd(i) => self.inputs.puller_qd[i] = value,
-            Slot::Wrench(i) => self.inputs.puller_wrench[i] = value,
-            Slot::LinkCoord(k, c) => {
-                if let Some(l) = self.inputs.links.get_mut(k) {
-                    l.p[c] = value;
-                }
-            }
-            _ => return Err(format!("{vr} is not a settable Real")),
-        }
+        self.write_real(Self::slot(vr)?, vr, value)?;
         self.dirty = true;
         Ok(())
+    }
+
+    /// The master sets ≈ 30 inputs every step and the camera's 390 coordinates at each frame: the table
+    /// once per batch and one loop, instead of a call and a table access per value.
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
+        let slots = &table().1;
+        let result = vrs.iter().zip(values).enumerate().try_for_each(|(i, (&vr, &x))| {
+            let slot = slots.get(vr as usize).copied().ok_or_else(|| (i, no_variable(vr)))?;
+            self.write_real(slot, vr, x).map_err(|e| (i, e))
+        });
+        // Stale outputs as soon as one value was set (value by value, each success marks them).
+        if !matches!(result, Err((0, _))) && !vrs.is_empty() {
+            self.dirty = true;
+        }
+        result
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
@@ -485,6 +524,48 @@ impl FmuModel for ControllerFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn instance() -> ControllerFmu {
+        let ctx = Context { instance_name: "c".to_owned(), resource_dir: None, visible: false };
+        ControllerFmu::instantiate(&ctx).expect("instantiates")
+    }
+
+    /// The batches give what value by value gives: the same inputs set, outputs marked stale only when a
+    /// value was set, the same values read (outputs computed on demand), the index and message of a failure.
+    #[test]
+    fn batches_equal_value_by_value() {
+        let (vars, _) = table();
+        let vr = |name: &str| vars.iter().find(|v| v.name == name).map(|v| v.value_reference).expect(name);
+        let inputs = ["cutter.q[2]", "puller.qd[7]", "puller.wrench[2]", "link[3].z", "link[130].x", "cutter.q[1]"];
+        let vrs: Vec<u32> = inputs.iter().map(|n| vr(n)).collect();
+        let values = [0.3, -0.1, 95.0, 0.31, 0.61, -0.2];
+        let (mut one, mut batch) = (instance(), instance());
+        one.outputs();
+        batch.outputs();
+        for (v, x) in vrs.iter().zip(&values) {
+            one.set_real(*v, *x).expect("settable");
+        }
+        assert!(!batch.dirty);
+        batch.set_reals(&vrs, &values).expect("settable");
+        assert!(batch.dirty);
+        assert_eq!(one.inputs, batch.inputs);
+        let outputs = ["cutter.tau[1]", "puller.tau[7]", "target.x", "guide.a2", "guide.dy", "link[3].z", "cutter.kp"];
+        let read: Vec<u32> = outputs.iter().map(|n| vr(n)).collect();
+        let each: Vec<f64> = read.iter().map(|v| one.get_real(*v).expect("a Real")).collect();
+        let mut all = vec![0.0; read.len()];
+        batch.get_reals(&read, &mut all).expect("Reals");
+        assert_eq!(each, all);
+        assert_eq!(all[5], 0.31);
+        // Failures: the index, the message of set_real, the values before it set, stale only if one was.
+        batch.outputs();
+        let bad = [vr("cutter.q[3]"), vr("cutter.tau[1]")];
+        assert_eq!(batch.set_reals(&bad, &[0.5, 1.0]), Err((1, format!("{} is not a settable Real", bad[1]))));
+        assert_eq!((batch.inputs.cutter_q[2], batch.dirty), (0.5, true));
+        batch.outputs();
+        assert_eq!(batch.set_reals(&[bad[0]], &[f64::INFINITY]), Err((0, "value must be finite".to_owned())));
+        assert!(!batch.dirty);
+        assert_eq!(batch.get_reals(&[bad[0], 9999], &mut all[..2]), Err((1, no_variable(9999))));
+    }
 
     #[test]
     fn table_and_slots_agree() {

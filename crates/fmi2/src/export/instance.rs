@@ -339,35 +339,64 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
         let n = vrs.len().min(values.len());
+        let (vrs, values) = (&vrs[..n], &values[..n]);
         // A remembered list is of settable, unbounded Reals: only the values are left to check.
-        let checked = self.checked_set_list(&vrs[..n], BaseType::Real);
-        for (vr, &x) in vrs.iter().zip(values) {
-            if !checked {
-                let s = match self.settable("fmi2SetReal", *vr, BaseType::Real) {
-                    Ok(s) => s,
-                    Err(st) => return st,
-                };
-                // (a NaN passes the bounds, and is refused below)
-                if s.bounded {
-                    if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
-                        if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                            return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
-                        }
-                    }
-                }
+        let checked = self.checked_set_list(vrs, BaseType::Real);
+        // The values before the first refused one go to the model in one batch, as setting them one by one
+        // would have set them; a model failure among them is what is reported (it came first), else the
+        // refusal.
+        let accepted = vrs.iter().zip(values).position(|(vr, &x)| !self.real_acceptable(checked, *vr, x)).unwrap_or(n);
+        if accepted > 0 {
+            if let Err((i, e)) = self.model.set_reals(&vrs[..accepted], &values[..accepted]) {
+                let (vr, x) = (vrs.get(i).copied().unwrap_or_default(), values.get(i).copied().unwrap_or(f64::NAN));
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(vr)));
             }
-            // NaN is never a meaningful value to set: refused here, once for every model.
-            if x.is_nan() {
-                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(*vr)));
-            }
-            if let Err(e) = self.model.set_real(*vr, x) {
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(*vr)));
-            }
+        }
+        if let (Some(&vr), Some(&x)) = (vrs.get(accepted), values.get(accepted)) {
+            return self.refuse_real(vr, x);
         }
         if !checked {
-            self.remember_set_list(&vrs[..n], BaseType::Real);
+            self.remember_set_list(vrs, BaseType::Real);
         }
         fmi2OK
+    }
+
+    /// Whether `x` may be set into `vr`: the checks [`Instance::refuse_real`] reports, without a message.
+    /// NaN is never a meaningful value to set: refused here, once for every model.
+    #[inline(always)]
+    fn real_acceptable(&self, checked: bool, vr: u32, x: f64) -> bool {
+        if x.is_nan() {
+            return false;
+        }
+        checked
+            || self.desc.slot(vr).is_some_and(|s| {
+                s.base == BaseType::Real && s.settable_in(self.set_phase()) && (!s.bounded || self.within_bounds(s, x))
+            })
+    }
+
+    /// Whether `x` is within the `min`/`max` of the Real behind `s` (a NaN is: it is refused on its own).
+    fn within_bounds(&self, s: Slot, x: f64) -> bool {
+        match &self.var(s).kind {
+            VariableKind::Real { min, max, .. } => !(min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m)),
+            _ => true,
+        }
+    }
+
+    /// Logs why `x` is not accepted for `vr` (in the order of the checks: type, settable now, bounds, NaN)
+    /// and returns the status.
+    #[cold]
+    #[inline(never)]
+    fn refuse_real(&self, vr: u32, x: f64) -> fmi2Status {
+        let s = match self.settable("fmi2SetReal", vr, BaseType::Real) {
+            Ok(s) => s,
+            Err(st) => return st,
+        };
+        if !self.within_bounds(s, x) {
+            if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
+                return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
+            }
+        }
+        self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(vr)))
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
@@ -632,9 +661,10 @@ mod tests {
     use std::sync::{Arc, Mutex};
 
     /// Outputs y[i] = 10·vr, inputs u[1..3] and a bounded input `b` that store what is set, a fixed parameter,
-    /// Boolean outputs; it records every value the exporter hands it.
+    /// Boolean outputs; it records every value the exporter hands it, and how many Reals each batch had.
     struct Probe {
         set: Vec<(u32, f64)>,
+        batches: Vec<usize>,
     }
 
     impl FmuModel for Probe {
@@ -658,7 +688,7 @@ mod tests {
             t.build()
         }
         fn instantiate(_: &Context) -> Result<Self, String> {
-            Ok(Probe { set: Vec::new() })
+            Ok(Probe { set: Vec::new(), batches: Vec::new() })
         }
         fn do_step(&mut self, _: f64, _: f64, _: &Log) -> Result<(), ModelError> {
             Ok(())
@@ -671,6 +701,13 @@ mod tests {
                 return Err("must be finite".to_owned());
             }
             self.set.push((vr, x));
+            Ok(())
+        }
+        fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
+            self.batches.push(vrs.len());
+            for (i, (vr, x)) in vrs.iter().zip(values).enumerate() {
+                self.set_real(*vr, *x).map_err(|e| (i, e))?;
+            }
             Ok(())
         }
         fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
@@ -686,7 +723,7 @@ mod tests {
         let messages = Arc::new(Mutex::new(Vec::new()));
         let logger = Logger::capture("probe", messages.clone());
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
-        let mut inst = Instance::new(desc, logger, ctx, Probe { set: Vec::new() });
+        let mut inst = Instance::new(desc, logger, ctx, Probe { set: Vec::new(), batches: Vec::new() });
         assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
         assert_eq!(inst.enter_initialization_mode(), fmi2OK);
         assert_eq!(inst.exit_initialization_mode(), fmi2OK);
@@ -766,6 +803,26 @@ mod tests {
         assert_eq!(last(&log), "fmi2SetReal: illegal call sequence: not allowed in state Terminated");
     }
 
+    /// `fmi2SetReal` hands the model the values before the first one it refuses in one batch (the model is
+    /// not called for an empty one), as setting them one by one would have set them; a model failure among
+    /// them is what is reported, once, not the later refusal.
+    #[test]
+    fn set_real_batches_the_values_before_a_refusal() {
+        let (mut inst, log) = probe();
+        assert_eq!(inst.set_real(&U, &[1.0, 2.0, 3.0]), fmi2OK);
+        assert_eq!(inst.set_real(&[4, 5, P, 6], &[4.0, 5.0, 0.0, 6.0]), fmi2Error);
+        assert!(last(&log).contains("`p` (causality Parameter"), "{}", last(&log));
+        assert_eq!(inst.model.batches, [3, 2]);
+        assert_eq!(inst.model.set[3..], [(4, 4.0), (5, 5.0)]);
+        let logged = log.lock().expect("log").len();
+        assert_eq!(inst.set_real(&[4, 5, 6], &[7.0, f64::INFINITY, f64::NAN]), fmi2Error);
+        assert_eq!(last(&log), "fmi2SetReal: `u[2]` = inf: must be finite");
+        assert_eq!(log.lock().expect("log").len(), logged + 1);
+        assert_eq!(inst.model.set.last(), Some(&(4, 7.0)));
+        assert_eq!(inst.set_real(&[0, 4], &[1.0, 1.0]), fmi2Error, "an output first");
+        assert_eq!(inst.model.batches.len(), 3, "no empty batch");
+    }
+
     /// A setter list is remembered in StepComplete only: one set in Instantiated (a fixed parameter and an
     /// input) is checked again in StepComplete, where the parameter cannot be set.
     #[test]
@@ -773,7 +830,7 @@ mod tests {
         let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
         let log = Arc::new(Mutex::new(Vec::new()));
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
-        let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new() });
+        let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new(), batches: Vec::new() });
         for _ in 0..2 {
             assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2OK);
         }

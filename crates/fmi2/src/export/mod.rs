@@ -153,6 +153,17 @@ pub trait FmuModel: Sized + 'static {
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
         batch(vrs, out, |vr| self.get_real(vr))
     }
+    /// Several Reals set in one call, in order: `vrs[i]` to `values[i]` (every reference already checked to
+    /// be a Real of this model that may be set now, no value NaN, `values.len() == vrs.len()`). The default
+    /// hands each to [`Self::set_real`]; a model that is set many inputs every step overrides it to do its
+    /// per-call work once per batch. On failure: the index of the reference and why (the values before it
+    /// are set).
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
+        for (i, (vr, x)) in vrs.iter().zip(values).enumerate() {
+            self.set_real(*vr, *x).map_err(|e| (i, e))?;
+        }
+        Ok(())
+    }
     /// Several Integers in one call; see [`Self::get_reals`].
     fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), (usize, String)> {
         batch(vrs, out, |vr| self.get_integer(vr))
