@@ -99,7 +99,12 @@ impl<'a> ArcFrom<'a> {
     }
 
     /// The x in [xa, xb] whose arc length from xa is `s`, given the total length `total` from xa to
-    /// xb. Safeguarded Newton (ds/dx = √(1+y'²) ≥ 1, so it converges in a few steps).
+    /// xb > xa. Safeguarded Newton (ds/dx = √(1+y'²) ≥ 1) from the cubic Hermite interpolant of x(s)
+    /// between the ends (values xa, xb and slopes dx/ds = 1/√(1+y'²) there; within ≈ 1e-5 m of the
+    /// root for the guide curves). Newton's error after a step is at most |a₂| times the step squared
+    /// (|d²s/dx²| = |y' y''|/√(1+y'²) ≤ 2|a₂|, ds/dx ≥ 1), so it stops once that bound is below
+    /// 1e-17 m: two evaluations of the arc length per sample, where a proportional start and waiting
+    /// for a step below 1e-15 took three, for the same root to an ulp.
     fn inverse(&self, xb: f64, total: f64, s: f64) -> f64 {
         let xa = self.xa;
         if !(s > 0.0) {
@@ -109,8 +114,14 @@ impl<'a> ArcFrom<'a> {
             return xb;
         }
         let (mut lo, mut hi) = (xa.min(xb), xa.max(xb));
-        // Initial guess: proportional.
-        let mut x = xa + (xb - xa) * s / total;
+        let rate = |x: f64| 1.0 / (1.0 + self.c.slope(x).powi(2)).sqrt();
+        let t = s / total;
+        let (t2, t3) = (t * t, t * t * t);
+        let guess = (2.0 * t3 - 3.0 * t2 + 1.0) * xa
+            + (t3 - 2.0 * t2 + t) * total * rate(xa)
+            + (3.0 * t2 - 2.0 * t3) * xb
+            + (t3 - t2) * total * rate(xb);
+        let mut x = guess.clamp(lo, hi);
         for _ in 0..50 {
             let (length, g) = self.at(x);
             let r = length - s;
@@ -119,11 +130,14 @@ impl<'a> ArcFrom<'a> {
             } else {
                 lo = lo.max(x);
             }
-            let mut next = x - r / g;
-            if !(next > lo && next < hi) {
+            let step = r / g;
+            let mut next = x - step;
+            // (At an exact root, r = 0, the step stays on the bracket's end: still a Newton step.)
+            let newton = next >= lo && next <= hi;
+            if !newton {
                 next = 0.5 * (lo + hi);
             }
-            if (next - x).abs() < 1e-15 {
+            if (newton && self.c.a2.abs() * step * step <= 1e-17) || (next - x).abs() < 1e-15 {
                 x = next;
                 break;
             }
@@ -221,18 +235,22 @@ pub struct CutTrajectory {
     pub duration: f64,
     /// Total arc length D (m).
     pub length: f64,
+    /// The start's term of the closed-form arc length (see [`ArcFrom`]), computed once in `new`.
+    start: f64,
 }
 
 impl CutTrajectory {
     pub fn new(curve: Quadratic, xa: f64, xb: f64, z: f64, duration: f64) -> Self {
         let xb = xb.max(xa);
+        let arc = ArcFrom::new(&curve, xa);
         Self {
             curve,
             xa,
             xb,
             z,
             duration,
-            length: arc_length(&curve, xa, xb),
+            length: arc.at(xb).0,
+            start: arc.start,
         }
     }
 
@@ -240,8 +258,8 @@ impl CutTrajectory {
     pub fn at(&self, t: f64) -> Desired {
         let c = &self.curve;
         let (s, sd, sdd) = quintic(self.length, self.duration, t);
-        // `length` is arc_length(xa, xb), computed once in `new`.
-        let x = ArcFrom::new(c, self.xa).inverse(self.xb, self.length, s);
+        // `length` is arc_length(xa, xb) and `start` the arc length's term at xa, both from `new`.
+        let x = ArcFrom { c, xa: self.xa, start: self.start }.inverse(self.xb, self.length, s);
         let yp = c.slope(x);
         let ypp = c.curvature_term();
         let g = (1.0 + yp * yp).sqrt(); // ds/dx (for x increasing)
@@ -358,6 +376,37 @@ mod tests {
                 assert!((arc_length(&c, 0.36, x2) - s2).abs() < 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn inverse_from_the_hermite_guess_finds_the_previous_root_to_rounding() {
+        // The previous inverse: Newton from the proportional guess until a step is below 1e-15.
+        let previous = |c: &Quadratic, s: f64| {
+            let arc = ArcFrom::new(c, 0.36);
+            let total = arc.at(0.64).0;
+            let mut x = 0.36 + 0.28 * s / total;
+            for _ in 0..50 {
+                let (length, g) = arc.at(x);
+                let next = x - (length - s) / g;
+                let done = (next - x).abs() < 1e-15;
+                x = next;
+                if done {
+                    break;
+                }
+            }
+            x
+        };
+        let mut worst: f64 = 0.0;
+        for c in [C, Quadratic { a0: 0.0, a1: 0.2, a2: -3.0 }, Quadratic { a0: 0.3, a1: -1.2, a2: 1.6 }] {
+            let total = arc_length(&c, 0.36, 0.64);
+            for i in 1..1000 {
+                let s = total * i as f64 / 1000.0;
+                let (x, reference) = (inverse_arc_length(&c, 0.36, 0.64, s), previous(&c, s));
+                worst = worst.max((x - reference).abs());
+            }
+        }
+        eprintln!("largest difference {worst:e} m");
+        assert!(worst <= 4e-16, "{worst:e}");
     }
 
     #[test]
