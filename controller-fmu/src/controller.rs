@@ -177,15 +177,14 @@ impl Controller {
         *self = Self::new(self.params.clone());
     }
 
+    /// Every joint's reading finite and within the slack of its limits. The tests are combined with `&`
+    /// rather than `&&`: 14 independent comparisons without a branch each (a NaN fails every comparison,
+    /// ±∞ the limits, so finiteness needs no test of its own).
     fn joints_plausible(&self, robot: &RobotModel, q: &[f64; 7], qd: &[f64; 7]) -> bool {
         let l = robot.model.limits();
-        finite(q)
-            && finite(qd)
-            && (0..7).all(|i| {
-                q[i] >= l.q_min[i] - Q_SLACK
-                    && q[i] <= l.q_max[i] + Q_SLACK
-                    && qd[i].abs() <= QD_FACTOR * l.qd_max[i]
-            })
+        (0..7).fold(true, |ok, i| {
+            ok & (q[i] >= l.q_min[i] - Q_SLACK) & (q[i] <= l.q_max[i] + Q_SLACK) & (qd[i].abs() <= QD_FACTOR * l.qd_max[i])
+        })
     }
 
     /// The commands at communication point `t` from the inputs at `t` (held over the step that follows).
@@ -467,6 +466,24 @@ mod tests {
             assert!(finite(&o.cutter_tau) && o.target[2] >= 0.45 - 1e-9);
         }
         assert!(log.iter().any(|m| m.warning && m.text.contains("vision")));
+    }
+
+    #[test]
+    fn implausible_joint_readings_are_non_finite_or_beyond_the_slack() {
+        let c = Controller::new(Params::default());
+        let (q, qd) = (Inputs::default().cutter_q, [0.1; 7]);
+        assert!(c.joints_plausible(&c.cutter, &q, &qd));
+        let l = *c.cutter.model.limits();
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, l.q_max[3] + Q_SLACK + 1e-9, l.q_min[3] - Q_SLACK - 1e-9] {
+            let mut b = q;
+            b[3] = bad;
+            assert!(!c.joints_plausible(&c.cutter, &b, &qd), "q = {bad}");
+        }
+        for bad in [f64::NAN, f64::INFINITY, -QD_FACTOR * l.qd_max[6] * 1.001] {
+            let mut b = qd;
+            b[6] = bad;
+            assert!(!c.joints_plausible(&c.cutter, &q, &b), "qd = {bad}");
+        }
     }
 
     #[test]
