@@ -24,9 +24,11 @@ pub fn ensure_packed(ids: &[&str]) -> Result<Vec<PathBuf>> {
         let fmu = xtask::fmu_path(f);
         let lib = xtask::library(f);
         let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+        // Stale: missing, older than the library, or packed from another build (the test suite packs its
+        // dev-profile libraries to the same place; a run must not time those as the release ones).
         let stale = match (modified(&fmu), modified(&lib)) {
             (None, _) => true,
-            (Some(a), Some(b)) => b > a,
+            (Some(a), Some(b)) => b > a || !fmi2::pack::holds_library(&fmu, f.id, &lib),
             (Some(_), None) => false,
         };
         if stale {

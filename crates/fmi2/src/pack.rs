@@ -43,6 +43,21 @@ pub fn write_fmu(out: &Path, model_identifier: &str, model_description: &str, li
     Ok(())
 }
 
+/// Whether the FMU archive `fmu` carries exactly the shared library `library` as its
+/// `binaries/linux64/<model_identifier>.so` (false when either cannot be read). A modification time says
+/// only which file is newer; this also tells a release FMU from one packed from another build of the same
+/// sources (the test suite packs dev-profile builds to the same place).
+pub fn holds_library(fmu: &Path, model_identifier: &str, library: &Path) -> bool {
+    let (Ok(file), Ok(lib)) = (File::open(fmu), std::fs::read(library)) else { return false };
+    let Ok(mut zip) = zip::ZipArchive::new(file) else { return false };
+    let Ok(mut entry) = zip.by_name(&format!("binaries/linux64/{model_identifier}.so")) else { return false };
+    if entry.size() != lib.len() as u64 {
+        return false;
+    }
+    let mut packed = Vec::with_capacity(lib.len());
+    entry.read_to_end(&mut packed).is_ok() && packed == lib
+}
+
 fn add_dir(zip: &mut zip::ZipWriter<File>, dir: &Path, prefix: &str, opts: SimpleFileOptions, out: &Path) -> Result<(), PackError> {
     let zerr = |source| PackError::Zip { path: out.display().to_string(), source };
     zip.add_directory(format!("{prefix}/"), opts).map_err(zerr)?;
@@ -80,4 +95,32 @@ pub fn model_description_from_library(library: &Path) -> Result<String, String> 
     // SAFETY: non-NULL and NUL-terminated; copied before the library is unloaded.
     let s = unsafe { std::ffi::CStr::from_ptr(p) }.to_string_lossy().into_owned();
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_archive_holds_the_library_it_was_packed_from_and_no_other() {
+        let dir = std::env::temp_dir().join(format!("fmi2-pack-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let (lib, fmu) = (dir.join("libm.so"), dir.join("m.fmu"));
+        let bytes: Vec<u8> = (0..70_000u32).map(|i| (i * 7 % 251) as u8).collect();
+        std::fs::write(&lib, &bytes).expect("library");
+        write_fmu(&fmu, "m", "<fmiModelDescription/>", &lib, None).expect("packed");
+        assert!(holds_library(&fmu, "m", &lib));
+        // another identifier, one byte changed, one byte more, no archive: not that library
+        assert!(!holds_library(&fmu, "other", &lib));
+        let mut changed = bytes.clone();
+        changed[40_000] ^= 1;
+        std::fs::write(&lib, &changed).expect("library");
+        assert!(!holds_library(&fmu, "m", &lib));
+        changed = bytes.clone();
+        changed.push(0);
+        std::fs::write(&lib, &changed).expect("library");
+        assert!(!holds_library(&fmu, "m", &lib));
+        assert!(!holds_library(&dir.join("missing.fmu"), "m", &lib));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
