@@ -651,11 +651,9 @@ mod tests {
         p.setup_experiment(0.0, None, None);
         p.rebuild().expect("valid parameters");
         let h = 1e-3;
+        let logger = fmi2::export::logger::Logger::new(None, std::ptr::null_mut(), "test", false);
         for n in 0..25 {
-            // do_step without a logger: what it does, in its order
-            p.stale();
-            p.cell.advance(h).expect("a step");
-            p.camera.after_step((n + 1) as f64 * h, &p.cell);
+            p.do_step(n as f64 * h, h, &Log::new(&logger)).expect("a step");
         }
         p
     }

@@ -143,7 +143,9 @@ pub struct Log<'a> {
 }
 
 impl<'a> Log<'a> {
-    pub(crate) fn new(logger: &'a Logger) -> Self {
+    /// A handle on `logger`: the exporter makes one per call; a model's own tests can make one on a logger
+    /// without callback (`Logger::new(None, null_mut(), name, false)`) to call the model's methods directly.
+    pub fn new(logger: &'a Logger) -> Self {
         Self { logger, worst: Cell::new(fmi2Status::fmi2OK) }
     }
 
