@@ -58,7 +58,7 @@ impl Samples {
 
     /// Offers one row; `value(col)` gives the numeric value of a CSV column.
     pub fn offer(&mut self, t: f64, value: impl Fn(usize) -> f64) {
-        let take = self.seen % self.stride == 0;
+        let take = self.seen.is_multiple_of(self.stride);
         self.seen += 1;
         if !take {
             return;

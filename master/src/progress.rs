@@ -31,7 +31,7 @@ impl Progress {
     /// Called after each step; cheap unless a redraw is due.
     #[inline]
     pub fn update(&mut self, n: u64, t: f64) {
-        if n % 64 != 0 {
+        if !n.is_multiple_of(64) {
             return;
         }
         let now = Instant::now();

@@ -408,7 +408,8 @@ fn memorized_grasp_and_knife_evaluations_follow_every_change_of_the_state() {
     }
     let na = c.meat().n_a;
     let last = c.state.meat.q.len() - 1;
-    let changes: [(&str, fn(&mut plant::cell::CellState, usize, usize)); 5] = [
+    type Change = fn(&mut plant::cell::CellState, usize, usize);
+    let changes: [(&str, Change); 5] = [
         ("puller.q", |s, _, _| s.puller.q[3] += 1e-6),
         ("puller.qd", |s, _, _| s.puller.qd[2] += 1e-4),
         ("B's modal coordinate", |s, na, _| s.meat.q[na + 4] += 1e-6),
