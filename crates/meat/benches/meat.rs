@@ -146,5 +146,21 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+/// The single-precision scatter alone, `y += Σ_r a_r row_r` with rows of 123 (the modes), by the number of
+/// rows: 32 rows (15 kB, in L1) to 500 (240 kB, in L2). The per-step products are ≈ 43.5 k multiply-adds;
+/// this rate bounds their cost (docs/results.md, "Speed"). Throughput is reported in multiply-adds.
+fn kernel_rate(c: &mut Criterion) {
+    let n = 123;
+    let mut g = c.benchmark_group("scatter_f32");
+    for rows in [32usize, 123, 246, 500] {
+        let m: Vec<f32> = (0..rows * n).map(|i| (i as f32 * 0.37).sin()).collect();
+        let a: Vec<f32> = (0..rows).map(|i| (i as f32 * 0.11).cos()).collect();
+        let mut y = vec![0.0f64; n];
+        g.throughput(criterion::Throughput::Elements((rows * n) as u64));
+        g.bench_function(format!("{rows}x{n}"), |b| b.iter(|| meat::kernels::scatter_f32(black_box(&m), black_box(&a), &mut y)));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, kernel_rate);
 criterion_main!(benches);

@@ -124,7 +124,7 @@ where
 /// half the memory, for the two dense per-step products of the implicit meat update (see
 /// [`crate::implicit`] for the accuracy this keeps). No FMA, one order of operations fixed in the
 /// source: the AVX2 build gives the baseline's bits, like [`scatter`].
-pub(crate) fn scatter_f32(rows: &[f32], a: &[f32], y: &mut [f64]) {
+pub fn scatter_f32(rows: &[f32], a: &[f32], y: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         #[allow(unsafe_code)]

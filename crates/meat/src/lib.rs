@@ -70,7 +70,9 @@ pub mod error;
 pub mod geometry;
 pub mod grasp;
 pub mod implicit;
-mod kernels;
+// Public only for the benches (`benches/meat.rs` measures the scatter's rate by matrix size).
+#[doc(hidden)]
+pub mod kernels;
 pub mod links;
 pub mod material;
 pub mod mesh;
