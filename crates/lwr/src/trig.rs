@@ -56,6 +56,8 @@ pub fn sin_cos_8(theta: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
         all_exact &= exact;
     }
     if !all_exact {
+        // The lanes' flags are recomputed here, in the rare path, rather than kept from the loop above:
+        // keeping eight of them cost that loop ≈ 3 % of an ABA.
         for i in 0..8 {
             if !reduce(theta[i]).3 {
                 (s[i], c[i]) = sin_cos_far(theta[i]);
@@ -70,16 +72,31 @@ pub fn sin_cos_8(theta: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
 /// that is the reduction fdlibm takes (false: a second piece is needed, or θ is too large or not finite).
 #[inline(always)]
 fn reduce(theta: f64) -> (u64, f64, f64, bool) {
-    let shifted = theta * INV_PIO2 + TO_INT;
-    let f_n = shifted - TO_INT;
-    let r = theta - f_n * PIO2_1; // exact: n has ≤ 20 bits, PIO2_1 33
-    let w = f_n * PIO2_1T;
-    let y = r - w;
+    let FirstPiece { shifted, r, w, y, .. } = first_piece(theta);
     // fdlibm's test, exponent(θ) − exponent(y) ≤ 16, as a comparison of doubles (which vectorizes where
     // 64-bit integer comparisons do not): 2^exponent(θ) · 2⁻¹⁶ ≤ |y|, exact for every finite θ.
     let power = f64::from_bits(theta.to_bits() & EXPONENT_MASK);
     let exact = theta.abs() < MEDIUM && power * TWO_M16 <= y.abs();
     (shifted.to_bits(), y, (r - y) - w, exact)
+}
+
+/// θ less n times the first piece of π/2: `shifted` = θ·2/π + 1.5·2⁵² (its low bits are n), n as a double,
+/// r = θ − n·PIO2_1 (exact: n has ≤ 20 bits, PIO2_1 33), w = n·PIO2_1T and y = r − w.
+struct FirstPiece {
+    shifted: f64,
+    f_n: f64,
+    r: f64,
+    w: f64,
+    y: f64,
+}
+
+#[inline(always)]
+fn first_piece(theta: f64) -> FirstPiece {
+    let shifted = theta * INV_PIO2 + TO_INT;
+    let f_n = shifted - TO_INT;
+    let r = theta - f_n * PIO2_1;
+    let w = f_n * PIO2_1T;
+    FirstPiece { shifted, f_n, r, w, y: r - w }
 }
 
 /// The biased exponent of x.
@@ -105,10 +122,7 @@ fn sin_cos_far(theta: f64) -> (f64, f64) {
     if theta.is_nan() || theta.abs() >= MEDIUM {
         return theta.sin_cos();
     }
-    let shifted = theta * INV_PIO2 + TO_INT;
-    let f_n = shifted - TO_INT;
-    let (mut r, mut w) = (theta - f_n * PIO2_1, f_n * PIO2_1T);
-    let mut y = r - w;
+    let FirstPiece { shifted, f_n, mut r, mut w, mut y } = first_piece(theta);
     // The next piece of π/2 off r, its tail's product corrected by what that subtraction rounded off.
     let next_piece = |r: f64, piece: f64, tail: f64| {
         let w = f_n * piece;
