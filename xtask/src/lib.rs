@@ -71,7 +71,7 @@ pub fn build(fmus: &[&FmuCrate]) -> Result<(), String> {
             cmd.args(["-p", f.package]);
         }
     }
-    run_cargo(cmd, "cargo build")
+    run(cmd, "cargo build")
 }
 
 fn cargo() -> Command {
@@ -80,8 +80,9 @@ fn cargo() -> Command {
     cmd
 }
 
-fn run_cargo(mut cmd: Command, what: &str) -> Result<(), String> {
-    let status = cmd.status().map_err(|e| format!("cannot run cargo: {e}"))?;
+/// Runs `cmd` to completion; `what` names it in the error.
+fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+    let status = cmd.status().map_err(|e| format!("cannot run {:?} ({what}): {e}", cmd.get_program()))?;
     if !status.success() {
         return Err(format!("{what} failed ({status})"));
     }
@@ -156,22 +157,17 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     // Same profile as the FMUs. Under FMU_PROFILE=dev (the tests) the binary is the one the workspace
     // build made (`cargo run -p meat` would resolve meat's features alone and compile meat and faer once
     // more); in release, `cargo run --release` builds what it needs.
-    if dev_profile() {
+    let cmd = if dev_profile() {
         build(&[])?;
-        let reduce = target_dir().join("debug").join("reduce");
-        let status = Command::new(&reduce)
-            .arg("--out")
-            .arg(&tmp)
-            .status()
-            .map_err(|e| format!("cannot run {}: {e}", reduce.display()))?;
-        if !status.success() {
-            return Err(format!("the meat reduction failed ({status})"));
-        }
+        let mut cmd = Command::new(target_dir().join("debug").join("reduce"));
+        cmd.arg("--out").arg(&tmp);
+        cmd
     } else {
         let mut cmd = cargo();
         cmd.args(["run", "--release", "-p", "meat", "--bin", "reduce", "--", "--out"]).arg(&tmp);
-        run_cargo(cmd, "the meat reduction")?;
-    }
+        cmd
+    };
+    run(cmd, "the meat reduction")?;
     std::fs::rename(&tmp, &file).map_err(|e| format!("{}: {e}", file.display()))?;
     Ok(dir)
 }
