@@ -527,21 +527,14 @@ impl Cell {
     /// The first non-finite state variable, by its FMU (or descriptive) name.
     pub fn first_non_finite(&self) -> Option<String> {
         let s = &self.state;
+        let arms = [("cutter.q", &s.cutter.q), ("cutter.qd", &s.cutter.qd), ("puller.q", &s.puller.q), ("puller.qd", &s.puller.qd)];
         // The common case, all finite, in one pass without early exits (it vectorizes); the search
         // for the name only when something is not.
         let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
-        if [s.cutter.q.as_slice(), s.cutter.qd.as_slice(), s.puller.q.as_slice(), s.puller.qd.as_slice(), &s.meat.q, &s.meat.v]
-            .into_iter()
-            .all(finite)
-        {
+        if arms.iter().all(|(_, v)| finite(v.as_slice())) && finite(&s.meat.q) && finite(&s.meat.v) {
             return None;
         }
-        for (name, v) in [
-            ("cutter.q", &s.cutter.q),
-            ("cutter.qd", &s.cutter.qd),
-            ("puller.q", &s.puller.q),
-            ("puller.qd", &s.puller.qd),
-        ] {
+        for (name, v) in arms {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Some(format!("{name}[{}]", i + 1));
             }
