@@ -11,9 +11,8 @@ use crate::vision::{Camera, CameraEvent, LinkObservation};
 use lwr::{Matrix3, Robot, Vector3, Vector6, Vector7};
 use serde::{Deserialize, Serialize};
 
-/// Number of aponeurosis links (DESIGN §2: 13 columns × 10 layers) and layers per column.
-pub const LINKS: usize = 130;
-pub const LAYERS: usize = 10;
+/// Number of aponeurosis links and layers per column (the cell's grid).
+pub use cell_interface::grid::{LAYERS, LINKS};
 
 /// Every gain, duration and depth (SI units; see the FMU's parameter descriptions).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

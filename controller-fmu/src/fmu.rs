@@ -12,6 +12,8 @@ use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable}
 use fmi2::model_description::{
     Causality, DefaultExperiment, ScalarVariable, Variability, VariableKind,
 };
+use cell_interface::names::{self, Joint, Robot};
+use cell_interface::Phase;
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -31,16 +33,16 @@ const REAL_PARAMS: &[RealParam<Params>] = fmi2::real_params![Params;
     "puller.kn", "1/s", "Pulling robot: null-space damping k_n", |p| p.pulling.kn;
     "pull_force", "N", "Pull set point along +y (the wrench the robot exerts on the meat)", |p| p.pull_force;
     "pull_ramp", "s", "Time over which the pull ramps (quintic) from 0 to pull_force", |p| p.pull_ramp;
-    "duration.move", "s", "Approach move to above the start extremity", |p| p.sequence.t_move;
-    "duration.descend", "s", "Descent to the passage depth", |p| p.sequence.t_descend;
-    "duration.cut", "s", "Cut along the guide curve", |p| p.sequence.t_cut;
-    "duration.rise", "s", "Rise above the meat after the cut", |p| p.sequence.t_rise;
-    "duration.return", "s", "Return to home", |p| p.sequence.t_return;
-    "depth[1]", "m", "Knife-tip height of passage 1 (Table II)", |p| p.sequence.depths[0];
-    "depth[2]", "m", "Knife-tip height of passage 2 (Table II)", |p| p.sequence.depths[1];
-    "depth[3]", "m", "Knife-tip height of passage 3 (Table II)", |p| p.sequence.depths[2];
-    "depth[4]", "m", "Knife-tip height of passage 4 (Table II)", |p| p.sequence.depths[3];
-    "depth[5]", "m", "Knife-tip height of passage 5 (Table II)", |p| p.sequence.depths[4];
+    names::DURATIONS[0], "s", "Approach move to above the start extremity", |p| p.sequence.t_move;
+    names::DURATIONS[1], "s", "Descent to the passage depth", |p| p.sequence.t_descend;
+    names::DURATIONS[2], "s", "Cut along the guide curve", |p| p.sequence.t_cut;
+    names::DURATIONS[3], "s", "Rise above the meat after the cut", |p| p.sequence.t_rise;
+    names::DURATIONS[4], "s", "Return to home", |p| p.sequence.t_return;
+    names::DEPTHS[0], "m", "Knife-tip height of passage 1 (Table II)", |p| p.sequence.depths[0];
+    names::DEPTHS[1], "m", "Knife-tip height of passage 2 (Table II)", |p| p.sequence.depths[1];
+    names::DEPTHS[2], "m", "Knife-tip height of passage 3 (Table II)", |p| p.sequence.depths[2];
+    names::DEPTHS[3], "m", "Knife-tip height of passage 4 (Table II)", |p| p.sequence.depths[3];
+    names::DEPTHS[4], "m", "Knife-tip height of passage 5 (Table II)", |p| p.sequence.depths[4];
     "block.x_start", "m", "Low-x extremity of the block", |p| p.sequence.x_start;
     "block.x_end", "m", "High-x extremity of the block", |p| p.sequence.x_end;
     "approach_margin", "m", "The cut runs from x_start - margin to x_end + margin", |p| p.sequence.margin;
@@ -90,79 +92,43 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
         t.real_parameter(p.name, (p.get)(&defaults), p.unit, p.description);
         slots.push(Slot::Param(i));
     }
-    t.boolean_parameter("local_update", false, "Experiment 2 (online local update of the desired y, eqs. 18-19) when true; Experiment 1 (guide fitted once per passage) when false");
+    t.boolean_parameter(names::LOCAL_UPDATE, false, "Experiment 2 (online local update of the desired y, eqs. 18-19) when true; Experiment 1 (guide fitted once per passage) when false");
     slots.push(Slot::LocalUpdate);
     t.integer_parameter(
-        "passages",
-        5,
+        names::PASSAGES,
+        cell_interface::passages::PASSAGES as i32,
         "Number of passages to run (1..5, the first ones of Table II)",
     );
     slots.push(Slot::Passages);
-    type JointArray<'a> = (&'a str, &'a str, &'a str, [f64; 7], fn(usize) -> Slot);
+    type JointArray = (Robot, Joint, &'static str, [f64; 7], fn(usize) -> Slot);
     let arrays: [JointArray; 4] = [
-        (
-            "cutter.q",
-            "rad",
-            "Cutting robot joint position",
-            inputs.cutter_q,
-            Slot::CutterQ,
-        ),
-        (
-            "cutter.qd",
-            "rad/s",
-            "Cutting robot joint velocity",
-            inputs.cutter_qd,
-            Slot::CutterQd,
-        ),
-        (
-            "puller.q",
-            "rad",
-            "Pulling robot joint position",
-            inputs.puller_q,
-            Slot::PullerQ,
-        ),
-        (
-            "puller.qd",
-            "rad/s",
-            "Pulling robot joint velocity",
-            inputs.puller_qd,
-            Slot::PullerQd,
-        ),
+        (Robot::Cutter, Joint::Q, "Cutting robot joint position", inputs.cutter_q, Slot::CutterQ),
+        (Robot::Cutter, Joint::Qd, "Cutting robot joint velocity", inputs.cutter_qd, Slot::CutterQd),
+        (Robot::Puller, Joint::Q, "Pulling robot joint position", inputs.puller_q, Slot::PullerQ),
+        (Robot::Puller, Joint::Qd, "Pulling robot joint velocity", inputs.puller_qd, Slot::PullerQd),
     ];
-    for (name, unit, desc, start, slot) in arrays {
+    for (robot, j, desc, start, slot) in arrays {
         for (i, s) in start.iter().enumerate() {
-            t.real_input(
-                &format!("{name}[{}]", i + 1),
-                *s,
-                unit,
-                &format!("{desc}, joint {}", i + 1),
-            );
+            t.real_input(&names::joint(robot, j, i), *s, j.unit(), &format!("{desc}, joint {}", i + 1));
             slots.push(slot(i));
         }
     }
-    let wrench = ["fx", "fy", "fz", "mx", "my", "mz"];
-    for (i, w) in wrench.iter().enumerate() {
-        let unit = if i < 3 { "N" } else { "N.m" };
+    for (i, w) in names::WRENCH_COMPONENTS.iter().enumerate() {
         t.real_input(
-            &format!("puller.wrench[{}]", i + 1),
+            &names::wrench(i),
             0.0,
-            unit,
+            names::wrench_unit(i),
             &format!("{w} the puller exerts on the meat (world axes, moment about the tool point)"),
         );
         slots.push(Slot::Wrench(i));
     }
     for (k, l) in inputs.links.iter().enumerate() {
-        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-            t.real_input(
-                &format!("link[{}].{axis}", k + 1),
-                l.p[c],
-                "m",
-                &format!("Midpoint of aponeurosis link {} (world {axis})", k + 1),
-            );
+        for (c, axis) in names::AXES.iter().enumerate() {
+            t.real_input(&names::link_coord(k, c), l.p[c], "m", &format!("Midpoint of aponeurosis link {} (world {axis})", k + 1));
             slots.push(Slot::LinkCoord(k, c));
         }
         t.push(
-            &format!("link[{}].intact", k + 1),
+            &names::link_intact(k),
             Causality::Input,
             Variability::Discrete,
             None,
@@ -171,45 +137,26 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
         );
         slots.push(Slot::LinkIntact(k));
     }
-    for i in 0..7 {
-        t.real_output(
-            &format!("cutter.tau[{}]", i + 1),
-            "N.m",
-            &format!("Cutting robot joint torque {} (eq. 17)", i + 1),
-        );
-        slots.push(Slot::CutterTau(i));
+    for (robot, slot, eq) in [(Robot::Cutter, Slot::CutterTau as fn(usize) -> Slot, "17"), (Robot::Puller, Slot::PullerTau, "20")] {
+        let who = if robot == Robot::Cutter { "Cutting" } else { "Pulling" };
+        for i in 0..names::JOINTS {
+            t.real_output(&names::joint(robot, Joint::Tau, i), Joint::Tau.unit(), &format!("{who} robot joint torque {} (eq. {eq})", i + 1));
+            slots.push(slot(i));
+        }
     }
-    for i in 0..7 {
-        t.real_output(
-            &format!("puller.tau[{}]", i + 1),
-            "N.m",
-            &format!("Pulling robot joint torque {} (eq. 20)", i + 1),
-        );
-        slots.push(Slot::PullerTau(i));
-    }
-    for (i, a) in ["x", "y", "z"].iter().enumerate() {
-        t.real_output(
-            &format!("target.{a}"),
-            "m",
-            &format!("Desired knife-tip position {a}"),
-        );
+    for (i, (name, a)) in names::TARGET.iter().zip(names::AXES).enumerate() {
+        t.real_output(name, "m", &format!("Desired knife-tip position {a}"));
         slots.push(Slot::Target(i));
     }
-    for i in 0..3 {
-        t.real_output(&format!("guide.a{i}"), "", &format!("Coefficient a{i} of the latest camera guide line y = a2 x^2 + a1 x + a0 (eq. 7; units m^(1-{i}))"));
+    for (i, name) in names::GUIDE.iter().enumerate() {
+        t.real_output(name, "", &format!("Coefficient a{i} of the latest camera guide line y = a2 x^2 + a1 x + a0 (eq. 7; units m^(1-{i}))"));
         slots.push(Slot::Guide(i));
     }
-    t.real_output("guide.dy", "m", "Filtered local update dy added to the desired y during the cut (eqs. 18-19; 0 in Experiment 1)");
+    t.real_output(names::GUIDE_DY, "m", "Filtered local update dy added to the desired y during the cut (eqs. 18-19; 0 in Experiment 1)");
     slots.push(Slot::GuideDy);
-    t.integer_output(
-        "passage",
-        "Current passage, 1-based (0 before the first guide line, passages+1 when done)",
-    );
+    t.integer_output(names::PASSAGE, "Current passage, 1-based (0 before the first guide line, passages+1 when done)");
     slots.push(Slot::Passage);
-    t.integer_output(
-        "phase",
-        "Phase: 0 hold/retract, 1 approach, 2 descend, 3 cut, 4 rise, 5 return, 6 done",
-    );
+    t.integer_output(names::PHASE, &format!("Phase: {}", Phase::legend()));
     slots.push(Slot::Phase);
     debug_assert_eq!(t.len(), slots.len());
     debug_assert_eq!(LINKS, inputs.links.len());

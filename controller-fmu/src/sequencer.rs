@@ -7,19 +7,8 @@
 use crate::trajectory::{CutTrajectory, Desired, Move, Quadratic};
 use serde::{Deserialize, Serialize};
 
-/// The phase of the sequence (the `phase` output: its integer value).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    /// No usable guide line at the start of a passage: retract to the safe height and wait.
-    Hold = 0,
-    Approach = 1,
-    Descend = 2,
-    Cut = 3,
-    Rise = 4,
-    Return = 5,
-    /// All passages done: hold home.
-    Done = 6,
-}
+/// The phase of the sequence; its number is the `phase` output.
+pub use cell_interface::Phase;
 
 /// The geometry and timing of the sequence (all SI).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -45,7 +34,7 @@ pub struct SequenceConfig {
 impl Default for SequenceConfig {
     fn default() -> Self {
         Self {
-            depths: vec![0.35, 0.33, 0.31, 0.29, 0.27],
+            depths: cell_interface::passages::DEPTHS.to_vec(),
             x_start: 0.38,
             x_end: 0.62,
             margin: 0.02,

@@ -517,21 +517,16 @@ impl Camera {
     }
 }
 
-/// The cell's nominal aponeurosis grid (DESIGN §2), for defaults and tests: 13 columns x = 0.38…0.62,
-/// 10 layers z = 0.365…0.275 (top first), on y_s(x, z) = 0.22 + 0.8(x − 0.5)² + 0.15(z − 0.32).
+/// The cell's nominal aponeurosis grid (`cell_interface::grid`), for defaults and tests, on
+/// y_s(x, z) = 0.22 + 0.8(x − 0.5)² + 0.15(z − 0.32).
 pub fn nominal_links() -> Vec<LinkObservation> {
-    let mut v = Vec::with_capacity(130);
-    for c in 0..13 {
-        for l in 0..10 {
-            let x = 0.38 + 0.02 * c as f64;
-            let z = 0.365 - 0.01 * l as f64;
-            v.push(LinkObservation {
-                p: [x, nominal_surface(x, z), z],
-                intact: true,
-            });
-        }
-    }
-    v
+    use cell_interface::grid;
+    (0..grid::LINKS)
+        .map(|k| {
+            let (x, z) = (grid::column_x(grid::column(k)), grid::layer_z(grid::layer(k)));
+            LinkObservation { p: [x, nominal_surface(x, z), z], intact: true }
+        })
+        .collect()
 }
 
 /// y_s(x, z) of DESIGN §2 (m).

@@ -175,10 +175,10 @@ pub fn load_system(args: &SystemArgs) -> Result<(System, Option<ConnectionsFile>
     let mut system = System::default();
     let mut notes = Vec::new();
     if let Some(p) = &args.plant {
-        system.add(Some("plant"), p)?;
+        system.add(Some(cell_interface::names::PLANT), p)?;
     }
     if let Some(p) = &args.controller {
-        system.add(Some("controller"), p)?;
+        system.add(Some(cell_interface::names::CONTROLLER), p)?;
     }
     for arg in &args.fmus {
         let (name, path) = split_named_path(arg);
@@ -346,8 +346,8 @@ fn run_inner(args: &RunArgs, out: &Path, summary: &mut serde_json::Value, starte
             "exp2" => true,
             other => return Err(Error::config(format!("--experiment {other}: known experiments are exp1 and exp2"))),
         };
-        let ci = system.index("controller").ok_or_else(|| Error::config(format!("--experiment {exp} needs --controller")))?;
-        let r = system.find_in(ci, "local_update").map_err(|e| Error::config(format!("--experiment {exp}: {e}")))?;
+        let ci = system.index(cell_interface::names::CONTROLLER).ok_or_else(|| Error::config(format!("--experiment {exp} needs --controller")))?;
+        let r = system.find_in(ci, cell_interface::names::LOCAL_UPDATE).map_err(|e| Error::config(format!("--experiment {exp}: {e}")))?;
         settings.push(crate::system::Setting { target: r, value: crate::system::Value::Boolean(local_update) });
     }
     let (start, stop, step) = default_experiment(&system, args);

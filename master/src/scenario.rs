@@ -16,28 +16,26 @@ pub mod metrics;
 
 use crate::cli::{run, RunArgs, SystemArgs};
 use crate::error::{Error, Result};
+use cell_interface::names::{self, CAMERA_PERIOD};
 use fmi2::model_description::{ModelDescription, VariableKind};
 use std::path::{Path, PathBuf};
 
 /// Seconds simulated after the controller's last phase ends (B slides into the puller's dead zone).
 pub const STOP_MARGIN: f64 = 1.0;
 
-/// What is recorded (patterns of `--record`).
-pub const RECORD: &[&str] = &[
-    "plant.knife.*",
-    "plant.puller.wrench[*",
-    "plant.puller.q[*",
-    "plant.links_intact",
-    "plant.opening",
-    "plant.meat.energy",
-    "plant.link[*].x",
-    "plant.link[*].y",
-    "plant.link[*].intact",
-    "controller.target.*",
-    "controller.guide.*",
-    "controller.passage",
-    "controller.phase",
-];
+/// What is recorded (patterns of `--record`): knife, target, guide, passage/phase, the puller's wrench and
+/// joints, links intact, opening, the meat's energy, and every link midpoint's x, y and intact flag.
+pub fn record() -> Vec<String> {
+    use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
+    let plant = names::KNIFE
+        .into_iter()
+        .map(str::to_owned)
+        .chain([names::every_wrench(), names::every_joint(Robot::Puller, Joint::Q)])
+        .chain([names::LINKS_INTACT, names::OPENING, names::MEAT_ENERGY].map(str::to_owned))
+        .chain(["x", "y", names::INTACT].map(names::every_link));
+    let controller = names::TARGET.into_iter().chain(names::GUIDE).chain([names::GUIDE_DY, names::PASSAGE, names::PHASE]);
+    plant.map(|n| format!("{PLANT}.{n}")).chain(controller.map(|n| format!("{CONTROLLER}.{n}"))).collect()
+}
 
 /// One experiment of the paper.
 #[derive(Debug, Clone)]
@@ -92,16 +90,16 @@ impl Sequence {
                 _ => Err(Error::config(format!("controller {}: no Real parameter `{name}` with a start value", md.model_name))),
             }
         };
-        let passages = match md.variable("passages").map(|v| &v.kind) {
+        let passages = match md.variable(names::PASSAGES).map(|v| &v.kind) {
             Some(VariableKind::Integer { start: Some(s), .. }) if *s > 0 => *s as u32,
             _ => return Err(Error::config(format!("controller {}: no Integer parameter `passages` with a start value", md.model_name))),
         };
         Ok(Sequence {
-            t_move: real("duration.move")?,
-            t_descend: real("duration.descend")?,
-            t_cut: real("duration.cut")?,
-            t_rise: real("duration.rise")?,
-            t_return: real("duration.return")?,
+            t_move: real(names::DURATIONS[0])?,
+            t_descend: real(names::DURATIONS[1])?,
+            t_cut: real(names::DURATIONS[2])?,
+            t_rise: real(names::DURATIONS[3])?,
+            t_return: real(names::DURATIONS[4])?,
             passages,
         })
     }
@@ -112,8 +110,6 @@ impl Sequence {
     }
 }
 
-/// The plant's camera frame period parameter (plant-fmu's `camera`).
-const CAMERA_PERIOD: &str = "camera_period";
 
 /// Whether the FMU has a variable of that name.
 fn has_variable(fmu: &Path, name: &str) -> Result<bool> {
@@ -136,11 +132,11 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
         seq.passages = p;
     }
     let stop = seq.duration() + STOP_MARGIN;
-    let mut set: Vec<String> = s.passages.iter().map(|p| format!("controller.passages={p}")).collect();
+    let mut set: Vec<String> = s.passages.iter().map(|p| format!("{}.{}={p}", names::CONTROLLER, names::PASSAGES)).collect();
     // The metrics measure the surface from the recorded link midpoints: have the plant's camera
     // take a frame at every recorded point (the controller's 40 ms samples are among them).
     if has_variable(&s.plant, CAMERA_PERIOD)? {
-        set.push(format!("plant.{CAMERA_PERIOD}={}", s.step * s.record_every as f64));
+        set.push(format!("{}.{CAMERA_PERIOD}={}", names::PLANT, s.step * s.record_every as f64));
     }
     set.extend(s.set.iter().cloned());
     let system = SystemArgs { plant: Some(s.plant.clone()), controller: Some(s.controller.clone()), set, ..Default::default() };
@@ -148,7 +144,7 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.experiment = Some(s.experiment.clone());
     args.stop = Some(stop);
     args.step = Some(s.step);
-    args.record = RECORD.iter().map(|p| (*p).to_owned()).collect();
+    args.record = record();
     args.record_every = s.record_every;
     args.flush_every = 100;
     args.no_plots = true;

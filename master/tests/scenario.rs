@@ -2,7 +2,7 @@
 //! (scripts/test.sh packs them before `cargo test`): experiment 2 with passage 1 only (the controller's
 //! `passages` = 1, 9 s + the margin), and both experiments in full.
 
-use master::scenario::{metrics, run_experiment, Scenario};
+use master::scenario::{run_experiment, Scenario};
 use std::path::PathBuf;
 
 fn packed(id: &str) -> PathBuf {
@@ -29,9 +29,9 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("header").split(',').collect();
     let last: Vec<&str> = lines.rfind(|l| !l.is_empty()).expect("rows").split(',').collect();
-    for c in 0..metrics::COLUMNS {
-        for l in 0..metrics::LAYERS {
-            let k = c * metrics::LAYERS + l + 1;
+    for c in 0..cell_interface::grid::COLUMNS {
+        for l in 0..cell_interface::grid::LAYERS {
+            let k = cell_interface::grid::link(c, l) + 1;
             let col = header.iter().position(|h| *h == format!("plant.link[{k}].intact")).expect("intact column");
             let intact = last[col] == "1";
             assert_eq!(intact, l >= 2, "link {k} (column {c}, layer {l}): intact = {intact}");

@@ -31,6 +31,7 @@
 //! linearized `p_att`). The force sensor reads `[−f; −m]`: the wrench the robot exerts on the meat
 //! at the tool point, world axes.
 
+use cell_interface::names::{self, Joint, Robot as Arm};
 use lwr::math::log3;
 use lwr::{aba, kinematics, Data, Matrix3, Model, Robot, Vector3, Vector6, Vector7};
 use meat::modal_file::ModalData;
@@ -134,7 +135,7 @@ impl CellParams {
             ("modal_damping", self.modal_damping),
             ("cut_tolerance", self.cut_tolerance),
             ("knife_drag", self.knife_drag),
-            ("camera_period", self.camera_period),
+            (names::CAMERA_PERIOD, self.camera_period),
         ];
         for (name, v) in nonneg {
             if !(v >= 0.0 && v.is_finite()) {
@@ -153,12 +154,9 @@ impl CellParams {
                 self.internal_step
             ));
         }
-        for (name, q) in [
-            ("cutter.q0", &self.cutter_q0),
-            ("puller.q0", &self.puller_q0),
-        ] {
+        for (robot, q) in [(Arm::Cutter, &self.cutter_q0), (Arm::Puller, &self.puller_q0)] {
             if let Some(i) = q.iter().position(|x| !x.is_finite()) {
-                return Err(format!("{name}[{}] must be finite", i + 1));
+                return Err(format!("{} must be finite", names::joint(robot, Joint::Q0, i)));
             }
         }
         Ok(())
@@ -527,16 +525,21 @@ impl Cell {
     /// The first non-finite state variable, by its FMU (or descriptive) name.
     pub fn first_non_finite(&self) -> Option<String> {
         let s = &self.state;
-        let arms = [("cutter.q", &s.cutter.q), ("cutter.qd", &s.cutter.qd), ("puller.q", &s.puller.q), ("puller.qd", &s.puller.qd)];
+        let arms = [
+            ((Arm::Cutter, Joint::Q), &s.cutter.q),
+            ((Arm::Cutter, Joint::Qd), &s.cutter.qd),
+            ((Arm::Puller, Joint::Q), &s.puller.q),
+            ((Arm::Puller, Joint::Qd), &s.puller.qd),
+        ];
         // The common case, all finite, in one pass without early exits (it vectorizes); the search
         // for the name only when something is not.
         let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
         if arms.iter().all(|(_, v)| finite(v.as_slice())) && finite(&s.meat.q) && finite(&s.meat.v) {
             return None;
         }
-        for (name, v) in arms {
+        for ((robot, j), v) in arms {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-                return Some(format!("{name}[{}]", i + 1));
+                return Some(names::joint(robot, j, i));
             }
         }
         if let Some(i) = s.meat.q.iter().position(|x| !x.is_finite()) {

@@ -12,13 +12,15 @@ use fmi2::export::variables::RealParam;
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
+use cell_interface::grid;
+use cell_interface::names::{self, Joint, Robot};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
 pub const MODAL_FILE: &str = "meat.modes";
-/// Number of aponeurosis links the variable table exposes (DESIGN §2 grid, 13 × 10).
-pub const LINKS: usize = 130;
+/// Number of aponeurosis links the variable table exposes (the cell's grid, 13 × 10).
+pub const LINKS: usize = grid::LINKS;
 
 const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
@@ -34,7 +36,7 @@ const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "cut_tolerance", "m", "Cut tolerance d: distance in the xy plane between the knife tip and a link that cuts it", |p| p.cut_tolerance;
     "internal_step", "s", "Fixed internal integration step (semi-implicit Euler); the last sub-step of a communication step is shortened", |p| p.internal_step;
     "knife_drag", "N.s", "Impulse on the knife tip per link cut, opposite to its motion (0: the knife is not slowed)", |p| p.knife_drag;
-    "camera_period", "s", "Frame period of the simulated camera: link[k].x/y/z/intact are taken at start + k*period and held (0: at every communication point)", |p| p.camera_period;
+    names::CAMERA_PERIOD, "s", "Frame period of the simulated camera: link[k].x/y/z/intact are taken at start + k*period and held (0: at every communication point)", |p| p.camera_period;
 ];
 
 /// What a value reference points at.
@@ -92,18 +94,15 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     let mut slots = vec![];
     let d = CellParams::default();
     for (robot, q0, slot) in [
-        ("cutter", d.cutter_q0, Slot::CutterQ0 as SlotOf),
-        ("puller", d.puller_q0, Slot::PullerQ0 as SlotOf),
+        (Robot::Cutter, d.cutter_q0, Slot::CutterQ0 as SlotOf),
+        (Robot::Puller, d.puller_q0, Slot::PullerQ0 as SlotOf),
     ] {
         for (i, q) in q0.iter().enumerate() {
             t.real_parameter(
-                &format!("{robot}.q0[{}]", i + 1),
+                &names::joint(robot, Joint::Q0, i),
                 *q,
-                "rad",
-                &format!(
-                    "Initial position of joint {} of the {robot} robot (at rest)",
-                    i + 1
-                ),
+                Joint::Q0.unit(),
+                &format!("Initial position of joint {} of the {} robot (at rest)", i + 1, robot.name()),
             );
             slots.push(slot(i));
         }
@@ -126,92 +125,52 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
     slots.push(Slot::CutTest);
     for (robot, slot) in [
-        ("cutter", Slot::CutterTau as SlotOf),
-        ("puller", Slot::PullerTau as SlotOf),
+        (Robot::Cutter, Slot::CutterTau as SlotOf),
+        (Robot::Puller, Slot::PullerTau as SlotOf),
     ] {
-        for i in 0..7 {
+        for i in 0..names::JOINTS {
             t.real_input(
-                &format!("{robot}.tau[{}]", i + 1),
+                &names::joint(robot, Joint::Tau, i),
                 0.0,
-                "N.m",
-                &format!("Joint torque of joint {} of the {robot} robot", i + 1),
+                Joint::Tau.unit(),
+                &format!("Joint torque of joint {} of the {} robot", i + 1, robot.name()),
             );
             slots.push(slot(i));
         }
     }
-    let arrays: [(&str, &str, &str, SlotOf); 4] = [
-        (
-            "cutter.q",
-            "rad",
-            "Cutting robot joint position",
-            Slot::CutterQ,
-        ),
-        (
-            "cutter.qd",
-            "rad/s",
-            "Cutting robot joint velocity",
-            Slot::CutterQd,
-        ),
-        (
-            "puller.q",
-            "rad",
-            "Pulling robot joint position",
-            Slot::PullerQ,
-        ),
-        (
-            "puller.qd",
-            "rad/s",
-            "Pulling robot joint velocity",
-            Slot::PullerQd,
-        ),
+    let arrays: [(Robot, Joint, &str, SlotOf); 4] = [
+        (Robot::Cutter, Joint::Q, "Cutting robot joint position", Slot::CutterQ),
+        (Robot::Cutter, Joint::Qd, "Cutting robot joint velocity", Slot::CutterQd),
+        (Robot::Puller, Joint::Q, "Pulling robot joint position", Slot::PullerQ),
+        (Robot::Puller, Joint::Qd, "Pulling robot joint velocity", Slot::PullerQd),
     ];
-    for (name, unit, desc, slot) in arrays {
-        for i in 0..7 {
-            t.real_output(
-                &format!("{name}[{}]", i + 1),
-                unit,
-                &format!("{desc}, joint {}", i + 1),
-            );
+    for (robot, j, desc, slot) in arrays {
+        for i in 0..names::JOINTS {
+            t.real_output(&names::joint(robot, j, i), j.unit(), &format!("{desc}, joint {}", i + 1));
             slots.push(slot(i));
         }
     }
-    for (i, w) in ["fx", "fy", "fz", "mx", "my", "mz"].iter().enumerate() {
-        let unit = if i < 3 { "N" } else { "N.m" };
-        t.real_output(&format!("puller.wrench[{}]", i + 1), unit, &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"));
+    for (i, w) in names::WRENCH_COMPONENTS.iter().enumerate() {
+        t.real_output(&names::wrench(i), names::wrench_unit(i), &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"));
         slots.push(Slot::Wrench(i));
     }
     for k in 0..LINKS {
-        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-            t.real_output(&format!("link[{}].{axis}", k + 1), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
+        for (c, axis) in names::AXES.iter().enumerate() {
+            t.real_output(&names::link_coord(k, c), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
             slots.push(Slot::LinkCoord(k, c));
         }
-        t.boolean_output(
-            &format!("link[{}].intact", k + 1),
-            &format!("Whether aponeurosis link {} is intact (not cut)", k + 1),
-        );
+        t.boolean_output(&names::link_intact(k), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
         slots.push(Slot::LinkIntact(k));
     }
-    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-        t.real_output(
-            &format!("knife.{axis}"),
-            "m",
-            &format!("Knife tip (the cutter's tool point), world {axis}"),
-        );
+    for (i, (name, axis)) in names::KNIFE.iter().zip(names::AXES).enumerate() {
+        t.real_output(name, "m", &format!("Knife tip (the cutter's tool point), world {axis}"));
         slots.push(Slot::Knife(i));
     }
-    t.integer_output("links_intact", "Number of intact aponeurosis links");
+    t.integer_output(names::LINKS_INTACT, "Number of intact aponeurosis links");
     slots.push(Slot::LinksIntact);
-    t.real_output(
-        "opening",
-        "m",
-        "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer",
-    );
+    t.real_output(names::OPENING, "m", "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer");
     slots.push(Slot::Opening);
-    t.real_output(
-        "meat.energy",
-        "J",
-        "Meat mechanical energy: modal kinetic + strain + link springs",
-    );
+    t.real_output(names::MEAT_ENERGY, "J", "Meat mechanical energy: modal kinetic + strain + link springs");
     slots.push(Slot::Energy);
     debug_assert_eq!(t.len(), slots.len());
     (t.build(), slots)

@@ -2,6 +2,7 @@
 //! FMUs it needs are missing or stale).
 #![deny(unsafe_code)]
 
+pub mod source;
 pub mod ssp;
 
 use std::path::{Path, PathBuf};
@@ -54,22 +55,16 @@ fn dev_profile() -> bool {
 }
 
 /// Builds the FMU crates' libraries (one cargo invocation for all), in release unless `FMU_PROFILE=dev`.
-///
-/// Under `FMU_PROFILE=dev` it builds the whole workspace as `cargo test --workspace` does (libraries,
-/// binaries, tests and examples, so with the dev-dependencies' features): cargo resolves features per
-/// invocation, and the FMU crates alone resolve some shared dependencies (num-traits, hence nalgebra,
-/// faer and everything above them) with fewer features than the workspace, which made the test suite
-/// compile them twice. The FMU libraries of that build are the ones packed.
+/// The workspace's features are unified (`crates/workspace-hack`), so this reuses every crate that an
+/// earlier build (the master's, or `cargo test`'s) compiled.
 pub fn build(fmus: &[&FmuCrate]) -> Result<(), String> {
     let mut cmd = cargo();
-    cmd.arg("build");
-    if dev_profile() {
-        cmd.args(["--workspace", "--lib", "--bins", "--tests", "--examples"]);
-    } else {
-        cmd.args(["--lib", "--release"]);
-        for f in fmus {
-            cmd.args(["-p", f.package]);
-        }
+    cmd.args(["build", "--lib"]);
+    if !dev_profile() {
+        cmd.arg("--release");
+    }
+    for f in fmus {
+        cmd.args(["-p", f.package]);
     }
     run(cmd, "cargo build")
 }
@@ -89,13 +84,22 @@ fn run(mut cmd: Command, what: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// The cargo profile's output folder name.
+fn profile_dir() -> &'static str {
+    if dev_profile() {
+        "debug"
+    } else {
+        "release"
+    }
+}
+
 fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| workspace_root().join("target"))
 }
 
 /// The built library of an FMU crate.
 pub fn library(f: &FmuCrate) -> PathBuf {
-    target_dir().join(if dev_profile() { "debug" } else { "release" }).join(format!("lib{}.so", f.lib))
+    target_dir().join(profile_dir()).join(format!("lib{}.so", f.lib))
 }
 
 /// Where the packed FMU goes.
@@ -121,6 +125,24 @@ pub fn pack(f: &FmuCrate) -> Result<PathBuf, String> {
     Ok(out)
 }
 
+/// Packs an already built FMU crate unless `target/fmu/<id>.fmu` already holds its library (and, for the
+/// plant, its resources are not newer); returns the FMU's path and whether it was packed. An archive
+/// packed from another build of the same sources (the test suite packs dev-profile libraries to the same
+/// place) does not hold the library, so a release run never times those.
+pub fn pack_if_stale(f: &FmuCrate) -> Result<(PathBuf, bool), String> {
+    let fmu = fmu_path(f);
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let resources = match f.generate_resources {
+        Some(generate) => Some(generate()?),
+        None => f.resources.map(|r| workspace_root().join(r)),
+    };
+    let inputs_newer = resources.as_deref().and_then(newest_mtime).max(modified(&library(f))) > modified(&fmu);
+    if modified(&fmu).is_some() && !inputs_newer && fmi2::pack::holds_library(&fmu, f.id, &library(f)) {
+        return Ok((fmu, false));
+    }
+    Ok((pack(f)?, true))
+}
+
 /// Writes the generated description of a built FMU crate to `modelDescription/<id>.xml`.
 pub fn write_description(f: &FmuCrate) -> Result<PathBuf, String> {
     let xml = fmi2::pack::model_description_from_library(&library(f))?;
@@ -141,7 +163,7 @@ fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
 }
 
 /// The plant's resources: `<target>/resources/plant/meat.modes`, the meat's modal file with the default
-/// mesh and mode counts, written by `cargo run [--release] -p meat --bin reduce` when it is missing or older
+/// mesh and mode counts, written by `meat`'s `reduce` binary when it is missing or older
 /// than the meat crate's sources. The reduction is deterministic, so a regenerated file is identical.
 pub fn plant_resources() -> Result<PathBuf, String> {
     let dir = target_dir().join("resources").join("plant");
@@ -154,19 +176,15 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     }
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let tmp = dir.join("meat.modes.tmp");
-    // Same profile as the FMUs. Under FMU_PROFILE=dev (the tests) the binary is the one the workspace
-    // build made (`cargo run -p meat` would resolve meat's features alone and compile meat and faer once
-    // more); in release, `cargo run --release` builds what it needs.
-    let cmd = if dev_profile() {
-        build(&[])?;
-        let mut cmd = Command::new(target_dir().join("debug").join("reduce"));
-        cmd.arg("--out").arg(&tmp);
-        cmd
-    } else {
-        let mut cmd = cargo();
-        cmd.args(["run", "--release", "-p", "meat", "--bin", "reduce", "--", "--out"]).arg(&tmp);
-        cmd
-    };
+    // Built in the FMUs' profile; with the features unified this compiles nothing an earlier build made.
+    let mut build = cargo();
+    build.args(["build", "-p", "meat", "--bin", "reduce"]);
+    if !dev_profile() {
+        build.arg("--release");
+    }
+    run(build, "cargo build of the meat reducer")?;
+    let mut cmd = Command::new(target_dir().join(profile_dir()).join("reduce"));
+    cmd.arg("--out").arg(&tmp);
     run(cmd, "the meat reduction")?;
     std::fs::rename(&tmp, &file).map_err(|e| format!("{}: {e}", file.display()))?;
     Ok(dir)

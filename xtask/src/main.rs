@@ -13,8 +13,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Build the FMU crates in release mode and write target/fmu/<id>.fmu (all FMUs if none named).
-    Pack { ids: Vec<String> },
+    /// Build the FMU crates in release mode (dev under FMU_PROFILE=dev) and write target/fmu/<id>.fmu (all
+    /// FMUs if none named).
+    Pack {
+        ids: Vec<String>,
+        /// Pack only the FMUs whose archive does not hold the library just built.
+        #[arg(long)]
+        if_stale: bool,
+    },
     /// Build the FMU crates and write their generated modelDescription.xml to modelDescription/<id>.xml.
     Descriptions { ids: Vec<String> },
     /// Write ssp/cell.ssd (SSP 1.0 SystemStructure.ssd of plant + controller, connected by equal names) from
@@ -31,11 +37,16 @@ fn select(ids: &[String]) -> Result<Vec<&'static FmuCrate>, String> {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Cmd::Pack { ids } => {
+        Cmd::Pack { ids, if_stale } => {
             let fmus = select(&ids)?;
             xtask::build(&fmus)?;
             for f in fmus {
-                println!("packed {}", xtask::pack(f)?.display());
+                if if_stale {
+                    let (path, packed) = xtask::pack_if_stale(f)?;
+                    println!("{} {}", if packed { "packed" } else { "up to date:" }, path.display());
+                } else {
+                    println!("packed {}", xtask::pack(f)?.display());
+                }
             }
         }
         Cmd::Descriptions { ids } => {

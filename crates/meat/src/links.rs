@@ -1,4 +1,4 @@
-//! Aponeurosis links (DESIGN §2): the default 13 × 10 grid of point pairs facing each other
+//! Aponeurosis links (DESIGN §2): the default grid (the cell's 13 × 10, `cell_interface::grid`) of point pairs facing each other
 //! across the layer, and their attachment to each muscle's layer face by the face's bilinear
 //! shape functions (the face of the hexahedra is bilinear in (x, z) on the structured mesh).
 //!
@@ -25,8 +25,8 @@ pub struct LinkGrid {
 
 impl Default for LinkGrid {
     fn default() -> Self {
-        // DESIGN §2: x = 0.38 … 0.62 step 0.02; z = 0.365, 0.355, …, 0.275.
-        Self { x_first: 0.38, x_step: 0.02, n_columns: 13, z_top: 0.365, z_step: 0.01, n_layers: 10 }
+        use cell_interface::grid;
+        Self { x_first: grid::X_FIRST, x_step: grid::X_STEP, n_columns: grid::COLUMNS, z_top: grid::Z_TOP, z_step: grid::Z_STEP, n_layers: grid::LAYERS }
     }
 }
 

@@ -206,7 +206,7 @@ fn draw_experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> std::result:
             "time (s)",
             "links intact",
             &[
-                line("links_intact", KNIFE, 2, d.t.iter().copied().zip(d.links_intact.iter().copied()).collect()),
+                line(cell_interface::names::LINKS_INTACT, KNIFE, 2, d.t.iter().copied().zip(d.links_intact.iter().copied()).collect()),
                 line("controller passage × 20", PLANNED, 1, d.t.iter().zip(&d.passage).map(|(&t, &p)| (t, 20.0 * p)).collect()),
             ],
         )?;
@@ -230,7 +230,7 @@ fn bars(area: &Area, title: &str, y_desc: &str, groups: &[(String, Vec<f64>)]) -
         .x_label_area_size(36)
         .y_label_area_size(60)
         .build_cartesian_2d(0.5..(n as f64 + 0.5), 0.0..top)?;
-    c.configure_mesh().x_desc("passage").y_desc(y_desc).x_labels(n.max(1)).x_label_formatter(&|x| format!("{x:.0}")).disable_x_mesh().draw()?;
+    c.configure_mesh().x_desc(cell_interface::names::PASSAGE).y_desc(y_desc).x_labels(n.max(1)).x_label_formatter(&|x| format!("{x:.0}")).disable_x_mesh().draw()?;
     let w = 0.8 / groups.len().max(1) as f64;
     for (g, (name, vals)) in groups.iter().enumerate() {
         let color = [KNIFE, INITIAL, CURRENT][g % 3];

@@ -11,22 +11,19 @@
 //! (the links' x range) count.
 
 use crate::error::{Error, Result};
+use cell_interface::grid::{self, layer_z, COLUMNS, LAYERS, LINKS};
+use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
+use cell_interface::Phase;
 use std::path::Path;
 
-pub const COLUMNS: usize = 13;
-pub const LAYERS: usize = 10;
-pub const LINKS: usize = COLUMNS * LAYERS;
-/// Depth of the top layer (m) and the spacing of the layers.
-pub const TOP_LAYER_Z: f64 = 0.365;
-pub const LAYER_DZ: f64 = 0.01;
 /// The design's ∂y_s/∂z (DESIGN §2), used only below the bottom layer.
 pub const DESIGN_DYDZ: f64 = 0.15;
 /// Half the aponeurosis thickness plus the cutting tolerance, g/2 + d (m).
 pub const LAYER_HALF_WIDTH: f64 = 0.002 + 0.002;
 /// The pulling force set point (N).
 pub const PULL: f64 = 100.0;
-/// The controller's `phase` value while cutting.
-pub const PHASE_CUT: f64 = 3.0;
+/// The controller's recorded `phase` while cutting.
+pub const PHASE_CUT: f64 = Phase::Cut.number() as f64;
 
 /// The recorded columns the metrics and figures need.
 #[derive(Debug, Default)]
@@ -66,7 +63,7 @@ impl Data {
         &self.link_intact[row * LINKS..(row + 1) * LINKS]
     }
 
-    /// Reads the columns from a `results.csv` written with [`super::RECORD`].
+    /// Reads the columns from a `results.csv` written with [`super::record`].
     pub fn read(path: &Path) -> Result<Data> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let mut lines = text.lines();
@@ -75,19 +72,22 @@ impl Data {
             header.iter().position(|h| *h == name).ok_or_else(|| Error::config(format!("{}: no column `{name}`", path.display())))
         };
         let c_t = col("time")?;
-        let c_k = [col("plant.knife.x")?, col("plant.knife.y")?, col("plant.knife.z")?];
-        let c_tg = [col("controller.target.x")?, col("controller.target.y")?, col("controller.target.z")?];
-        let c_g = [col("controller.guide.a0")?, col("controller.guide.a1")?, col("controller.guide.a2")?];
-        let c_dy = col("controller.guide.dy")?;
-        let c_pa = col("controller.passage")?;
-        let c_ph = col("controller.phase")?;
-        let c_fy = col("plant.puller.wrench[2]")?;
-        let c_nl = col("plant.links_intact")?;
-        let c_op = col("plant.opening")?;
-        let c_q: Vec<usize> = (1..=7).map(|i| col(&format!("plant.puller.q[{i}]"))).collect::<Result<_>>()?;
-        let c_lx: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].x"))).collect::<Result<_>>()?;
-        let c_ly: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].y"))).collect::<Result<_>>()?;
-        let c_li: Vec<usize> = (1..=LINKS).map(|k| col(&format!("plant.link[{k}].intact"))).collect::<Result<_>>()?;
+        let plant = |name: &str| col(&format!("{PLANT}.{name}"));
+        let controller = |name: &str| col(&format!("{CONTROLLER}.{name}"));
+        let three = |f: &dyn Fn(&str) -> Result<usize>, names: [&str; 3]| -> Result<[usize; 3]> { Ok([f(names[0])?, f(names[1])?, f(names[2])?]) };
+        let c_k = three(&plant, names::KNIFE)?;
+        let c_tg = three(&controller, names::TARGET)?;
+        let c_g = three(&controller, names::GUIDE)?;
+        let c_dy = controller(names::GUIDE_DY)?;
+        let c_pa = controller(names::PASSAGE)?;
+        let c_ph = controller(names::PHASE)?;
+        let c_fy = plant(&names::wrench(1))?;
+        let c_nl = plant(names::LINKS_INTACT)?;
+        let c_op = plant(names::OPENING)?;
+        let c_q: Vec<usize> = (0..names::JOINTS).map(|i| plant(&names::joint(Robot::Puller, Joint::Q, i))).collect::<Result<_>>()?;
+        let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 0))).collect::<Result<_>>()?;
+        let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 1))).collect::<Result<_>>()?;
+        let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_intact(k))).collect::<Result<_>>()?;
         let mut d = Data::default();
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
@@ -134,11 +134,6 @@ impl Data {
     }
 }
 
-/// Depth of layer `l` (0 = top).
-pub fn layer_z(l: usize) -> f64 {
-    TOP_LAYER_Z - LAYER_DZ * l as f64
-}
-
 /// y and ∂y/∂x of layer `l` at `x`, piecewise linear over its 13 columns; `None` outside them.
 fn layer_y(xs: &[f64], ys: &[f64], l: usize, x: f64) -> Option<(f64, f64)> {
     for c in 0..COLUMNS - 1 {
@@ -161,8 +156,8 @@ pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
     if z <= layer_z(bottom) {
         return layer_y(xs, ys, bottom, x).map(|(y, s)| (y + DESIGN_DYDZ * (z - layer_z(bottom)), s));
     }
-    let l = (((TOP_LAYER_Z - z) / LAYER_DZ).floor() as usize).min(bottom - 1);
-    let w = (layer_z(l) - z) / LAYER_DZ;
+    let l = (((grid::Z_TOP - z) / grid::Z_STEP).floor() as usize).min(bottom - 1);
+    let w = (layer_z(l) - z) / grid::Z_STEP;
     let (ya, sa) = layer_y(xs, ys, l, x)?;
     let (yb, sb) = layer_y(xs, ys, l + 1, x)?;
     Some(((1.0 - w) * ya + w * yb, (1.0 - w) * sa + w * sb))

@@ -12,6 +12,7 @@
 
 #![deny(unsafe_code)]
 
+use cell_interface::names::{self, Joint, Robot};
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use serde::{Deserialize, Serialize};
@@ -20,7 +21,7 @@ use serde::{Deserialize, Serialize};
 pub const JOINTS: usize = 7;
 /// Both arms' joints: cutter 0..7, puller 7..14.
 const ALL: usize = 2 * JOINTS;
-const ARMS: [&str; 2] = ["cutter", "puller"];
+const ARMS: [Robot; 2] = Robot::ALL;
 
 /// Value references, in the order [`Arm::variables`] assigns them.
 mod vr {
@@ -112,20 +113,20 @@ impl FmuModel for Arm {
         t.real_parameter("fault_time", 0.0, "s", "With fault > 0, the first step ending after this time fails");
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_parameter(&format!("{arm}.q0[{i}]"), 0.0, "rad", "Initial joint position");
+                t.real_parameter(&names::joint(arm, Joint::Q0, i - 1), 0.0, Joint::Q0.unit(), "Initial joint position");
             }
         }
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_input(&format!("{arm}.tau[{i}]"), 0.0, "N.m", "Joint torque");
+                t.real_input(&names::joint(arm, Joint::Tau, i - 1), 0.0, Joint::Tau.unit(), "Joint torque");
             }
         }
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_output(&format!("{arm}.q[{i}]"), "rad", "Joint position");
+                t.real_output(&names::joint(arm, Joint::Q, i - 1), Joint::Q.unit(), "Joint position");
             }
             for i in 1..=JOINTS {
-                t.real_output(&format!("{arm}.qd[{i}]"), "rad/s", "Joint velocity");
+                t.real_output(&names::joint(arm, Joint::Qd, i - 1), Joint::Qd.unit(), "Joint velocity");
             }
         }
         debug_assert_eq!(t.len() as u32, vr::END);

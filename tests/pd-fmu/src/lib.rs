@@ -9,6 +9,7 @@
 
 #![deny(unsafe_code)]
 
+use cell_interface::names::{self, Joint, Robot};
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::ScalarVariable;
 use serde::{Deserialize, Serialize};
@@ -16,7 +17,7 @@ use serde::{Deserialize, Serialize};
 /// Joints per arm.
 pub const JOINTS: usize = 7;
 const ALL: usize = 2 * JOINTS;
-const ARMS: [&str; 2] = ["cutter", "puller"];
+const ARMS: [Robot; 2] = Robot::ALL;
 
 /// Value references, in the order [`Pd::variables`] assigns them.
 mod vr {
@@ -79,20 +80,20 @@ impl FmuModel for Pd {
         t.real_parameter("kd", 10.0, "N.m.s/rad", "Derivative gain");
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_parameter(&format!("{arm}.q_ref[{i}]"), 0.1 * i as f64, "rad", "Joint position set point");
+                t.real_parameter(&format!("{}.q_ref[{i}]", arm.name()), 0.1 * i as f64, "rad", "Joint position set point");
             }
         }
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_input(&format!("{arm}.q[{i}]"), 0.0, "rad", "Measured joint position");
+                t.real_input(&names::joint(arm, Joint::Q, i - 1), 0.0, Joint::Q.unit(), "Measured joint position");
             }
             for i in 1..=JOINTS {
-                t.real_input(&format!("{arm}.qd[{i}]"), 0.0, "rad/s", "Measured joint velocity");
+                t.real_input(&names::joint(arm, Joint::Qd, i - 1), 0.0, Joint::Qd.unit(), "Measured joint velocity");
             }
         }
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_output(&format!("{arm}.tau[{i}]"), "N.m", "Joint torque command");
+                t.real_output(&names::joint(arm, Joint::Tau, i - 1), Joint::Tau.unit(), "Joint torque command");
             }
         }
         debug_assert_eq!(t.len() as u32, vr::END);

@@ -172,7 +172,7 @@ pub struct RealParam<P> {
 /// Builds a `&'static [RealParam<P>]` from lines `"name", "unit", "description", |p| p.field;`.
 #[macro_export]
 macro_rules! real_params {
-    ($params:ty; $( $name:literal, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
+    ($params:ty; $( $name:expr, $unit:literal, $desc:literal, |$p:ident| $field:expr ;)*) => {
         &[$( $crate::export::variables::RealParam::<$params> {
             name: $name,
             unit: $unit,

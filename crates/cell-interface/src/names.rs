@@ -1,0 +1,187 @@
+//! The names of the FMUs' variables (docs/design.md §4) that more than one crate relies on: the plant's
+//! inputs and outputs, the controller's logged outputs, and the parameters the master sets or reads.
+//! The master connects an output to the input of the same name, so these strings are the interface a
+//! third-party controller implements.
+//!
+//! Array variables are 1-based in their names (`cutter.tau[1..7]`, `link[1..130].x`), as FMI tools
+//! write them; the functions here take the 0-based Rust index and add one.
+
+use std::fmt::Display;
+
+/// The model identifier of the plant FMU, and the master's name for its instance (`plant.knife.x`).
+pub const PLANT: &str = "plant";
+/// The model identifier of the controller FMU, and the master's name for its instance.
+pub const CONTROLLER: &str = "controller";
+
+/// Joints per robot arm (KUKA LWR4+).
+pub const JOINTS: usize = 7;
+
+/// The two arms of the cell: the cutting robot at the world origin, the pulling robot at [0, 0.4, 0].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Robot {
+    Cutter,
+    Puller,
+}
+
+impl Robot {
+    pub const ALL: [Robot; 2] = [Robot::Cutter, Robot::Puller];
+
+    /// The prefix of the robot's variables.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Robot::Cutter => "cutter",
+            Robot::Puller => "puller",
+        }
+    }
+}
+
+/// A per-joint quantity of an arm and its unit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Joint {
+    /// Joint position `q` (rad), a plant output.
+    Q,
+    /// Joint velocity `q̇` (rad/s), a plant output.
+    Qd,
+    /// Joint torque `τ` (N·m), the controller's output and the plant's input.
+    Tau,
+    /// Initial joint position (rad), a plant parameter.
+    Q0,
+}
+
+impl Joint {
+    const fn field(self) -> &'static str {
+        match self {
+            Joint::Q => "q",
+            Joint::Qd => "qd",
+            Joint::Tau => "tau",
+            Joint::Q0 => "q0",
+        }
+    }
+
+    /// The unit of the quantity, as the model descriptions write it.
+    pub const fn unit(self) -> &'static str {
+        match self {
+            Joint::Q | Joint::Q0 => "rad",
+            Joint::Qd => "rad/s",
+            Joint::Tau => "N.m",
+        }
+    }
+}
+
+/// `cutter.q[i+1]`, `puller.tau[i+1]`, …: quantity `j` of joint `i` (0-based) of `robot`.
+pub fn joint(robot: Robot, j: Joint, i: usize) -> String {
+    indexed(&format!("{}.{}", robot.name(), j.field()), i + 1)
+}
+
+/// The pattern of every joint's quantity `j` of `robot` (`puller.q[*]`), for `--record`.
+pub fn every_joint(robot: Robot, j: Joint) -> String {
+    indexed(&format!("{}.{}", robot.name(), j.field()), "*")
+}
+
+/// The components of the pulling robot's force sensor, in the order of `puller.wrench[1..6]`.
+pub const WRENCH_COMPONENTS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
+
+/// `puller.wrench[i+1]`: component `i` (0-based, [`WRENCH_COMPONENTS`]) of the wrench the puller exerts
+/// on the meat, world axes, moment about the tool point.
+pub fn wrench(i: usize) -> String {
+    indexed(WRENCH, i + 1)
+}
+
+/// The pattern of every wrench component (`puller.wrench[*]`).
+pub fn every_wrench() -> String {
+    indexed(WRENCH, "*")
+}
+
+/// The unit of wrench component `i` (0-based): N for the forces, N·m for the moments.
+pub const fn wrench_unit(i: usize) -> &'static str {
+    if i < 3 {
+        "N"
+    } else {
+        "N.m"
+    }
+}
+
+const WRENCH: &str = "puller.wrench";
+
+/// The Cartesian axes, in the order of the `.x`, `.y`, `.z` variables.
+pub const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// `link[k+1].x` … `.z`: coordinate `axis` (0-based, [`AXES`]) of the midpoint of link `k` (0-based,
+/// [`crate::grid`] order), m.
+pub fn link_coord(k: usize, axis: usize) -> String {
+    link(k + 1, AXES.get(axis).copied().unwrap_or("?"))
+}
+
+/// `link[k+1].intact`: whether link `k` (0-based) is intact (Boolean).
+pub fn link_intact(k: usize) -> String {
+    link(k + 1, INTACT)
+}
+
+/// The pattern of one field of every link (`link[*].x`, `link[*].intact`): `field` is one of [`AXES`] or
+/// `"intact"`.
+pub fn every_link(field: &str) -> String {
+    link("*", field)
+}
+
+/// The field of `link[k].intact`.
+pub const INTACT: &str = "intact";
+
+fn link(k: impl Display, field: &str) -> String {
+    format!("{}.{field}", indexed("link", k))
+}
+
+fn indexed(array: &str, i: impl Display) -> String {
+    format!("{array}[{i}]")
+}
+
+/// The knife tip (the cutter's tool point), world frame (m): `knife.x`, `knife.y`, `knife.z`.
+pub const KNIFE: [&str; 3] = ["knife.x", "knife.y", "knife.z"];
+/// Number of intact links (Integer).
+pub const LINKS_INTACT: &str = "links_intact";
+/// Mean layer opening (m).
+pub const OPENING: &str = "opening";
+/// The meat's mechanical energy (J).
+pub const MEAT_ENERGY: &str = "meat.energy";
+
+/// The desired knife tip of the controller (m): `target.x`, `target.y`, `target.z`.
+pub const TARGET: [&str; 3] = ["target.x", "target.y", "target.z"];
+/// Coefficients a0, a1, a2 of the controller's latest guide line y = a2 x² + a1 x + a0 (eq. 7).
+pub const GUIDE: [&str; 3] = ["guide.a0", "guide.a1", "guide.a2"];
+/// The filtered local update Δy of eqs. (18)–(19) (m).
+pub const GUIDE_DY: &str = "guide.dy";
+/// The current passage, 1-based (Integer).
+pub const PASSAGE: &str = "passage";
+/// The current phase, [`crate::Phase::number`] (Integer).
+pub const PHASE: &str = "phase";
+
+/// Controller parameter: experiment 2 (online local update, eqs. 18–19) when true.
+pub const LOCAL_UPDATE: &str = "local_update";
+/// Controller parameter: the number of passages to run.
+pub const PASSAGES: &str = "passages";
+/// Controller parameters: the durations of a passage's phases (s), in the order approach move,
+/// descend, cut, rise, return.
+pub const DURATIONS: [&str; 5] = ["duration.move", "duration.descend", "duration.cut", "duration.rise", "duration.return"];
+/// Controller parameters `depth[1..5]`: the knife-tip height of each passage (m), Table II.
+pub const DEPTHS: [&str; 5] = ["depth[1]", "depth[2]", "depth[3]", "depth[4]", "depth[5]"];
+/// Plant parameter: the simulated camera's frame period (s).
+pub const CAMERA_PERIOD: &str = "camera_period";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_one_based_and_patterns_cover_them() {
+        assert_eq!(joint(Robot::Cutter, Joint::Tau, 0), "cutter.tau[1]");
+        assert_eq!(joint(Robot::Puller, Joint::Qd, 6), "puller.qd[7]");
+        assert_eq!(every_joint(Robot::Puller, Joint::Q), "puller.q[*]");
+        assert_eq!(wrench(1), "puller.wrench[2]");
+        assert_eq!(link_coord(129, 2), "link[130].z");
+        assert_eq!(link_intact(0), "link[1].intact");
+        assert_eq!(every_link(INTACT), "link[*].intact");
+        assert_eq!(DEPTHS.len(), crate::passages::PASSAGES);
+        for (i, d) in DEPTHS.iter().enumerate() {
+            assert_eq!(*d, indexed("depth", i + 1));
+        }
+    }
+}
