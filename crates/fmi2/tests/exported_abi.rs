@@ -1,7 +1,8 @@
-//! The exported C ABI called directly from Rust, as a host would, including the calls a careless host
-//! makes: every one must return a status (or NULL), never crash. (The log messages these produce are
-//! checked by tests/python/test_oscillator_abi.py, which can give the FMU a variadic C logger; stable Rust
-//! cannot define one, so these tests pass no logger, which the exporter allows.)
+//! The exported C ABI (`export_fmu!`, on the small oscillator FMU of `tests/oscillator-fmu`) called
+//! directly from Rust, as a host would, including the calls a careless host makes: every one must
+//! return a status (or NULL), never crash. (The log messages these produce are checked by
+//! tests/python/test_oscillator_abi.py, which can give the FMU a variadic C logger; stable Rust cannot
+//! define one, so these tests pass no logger, which the exporter allows.)
 
 use fmi2::sys::{fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Status};
 use oscillator::__fmi2_exports::*;

@@ -1,0 +1,105 @@
+//! Rules of the workspace's sources that the compiler does not check.
+//!
+//! - `unsafe` lives only in `crates/fmi2`, the FMI layer: the physics, the control and the master are
+//!   safe Rust (every file of the workspace, tests and benches included).
+//! - The cell's interface has one home, `crates/cell-interface`: no `src/` file elsewhere spells one of
+//!   its variable names in a string literal (a crate that wrote `"cutter.tau[{}]"` itself would keep the
+//!   old name when the interface changes). Tests (`tests/`, `benches/`, the `#[cfg(test)]` module that
+//!   ends a file) may spell names: they check the interface from outside.
+
+use std::path::{Path, PathBuf};
+use xtask::source::{lines_with_word, pieces, Piece};
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        let (p, name) = (e.path(), e.file_name().to_string_lossy().into_owned());
+        if p.is_dir() {
+            if !name.starts_with('.') && name != "target" {
+                rust_files(&p, out);
+            }
+        } else if name.ends_with(".rs") {
+            out.push(p);
+        }
+    }
+}
+
+fn workspace_files() -> (PathBuf, Vec<PathBuf>) {
+    let root = xtask::workspace_root();
+    let mut files = Vec::new();
+    rust_files(&root, &mut files);
+    assert!(files.len() > 100, "found only {} source files under {}", files.len(), root.display());
+    (root, files)
+}
+
+#[test]
+fn unsafe_code_is_only_in_the_fmi_layer() {
+    let (root, files) = workspace_files();
+    let mut found = Vec::new();
+    for f in files.iter().filter(|f| !f.starts_with(root.join("crates/fmi2"))) {
+        for line in lines_with_word(&std::fs::read_to_string(f).unwrap_or_default(), "unsafe") {
+            found.push(format!("{}:{line}", f.strip_prefix(&root).unwrap_or(f).display()));
+        }
+    }
+    assert!(found.is_empty(), "`unsafe` outside crates/fmi2:\n{}", found.join("\n"));
+}
+
+/// Pieces that only a name of the interface contains.
+const PIECES: &[&str] =
+    &[".tau[", ".q[", ".qd[", ".q0[", "wrench[", "link[", "depth[", "knife.", "target.", "guide.", "duration.", "meat.energy"];
+/// Names that are whole literals (optionally after `plant.` or `controller.`).
+const NAMES: &[&str] = &[
+    "links_intact",
+    "local_update",
+    "camera_period",
+    "cutter.q",
+    "cutter.qd",
+    "cutter.tau",
+    "cutter.q0",
+    "puller.q",
+    "puller.qd",
+    "puller.tau",
+    "puller.q0",
+    "puller.wrench",
+];
+/// Names that are common words (JSON keys, labels): flagged only after `plant.` or `controller.`.
+const WORD_NAMES: &[&str] = &["opening", "passage", "phase", "passages"];
+
+/// A literal that spells a name: no whitespace (descriptions and messages may mention names in prose)
+/// and a piece or a whole name of the interface.
+fn spells_a_name(lit: &str) -> bool {
+    let unprefixed = lit.strip_prefix("plant.").or_else(|| lit.strip_prefix("controller."));
+    let word = unprefixed.unwrap_or(lit);
+    !lit.contains(char::is_whitespace)
+        && (PIECES.iter().any(|p| lit.contains(p)) || NAMES.contains(&word) || unprefixed.is_some_and(|w| WORD_NAMES.contains(&w)))
+}
+
+#[test]
+fn the_cells_variable_names_are_spelled_only_in_the_interface_crate() {
+    let (root, files) = workspace_files();
+    let interface = root.join("crates/cell-interface");
+    let mut found = Vec::new();
+    for f in files.iter().filter(|f| !f.starts_with(&interface) && f.components().any(|c| c.as_os_str() == "src")) {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        // a file's unit tests (its `#[cfg(test)]` module, at the end) are tests too
+        let code = text.split("\n#[cfg(test)]").next().unwrap_or_default();
+        for p in pieces(code) {
+            if let Piece::Str(line, lit) = p {
+                if spells_a_name(&lit) {
+                    found.push(format!("{}:{line}: {lit:?}", f.strip_prefix(&root).unwrap_or(f).display()));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "names of the cell's interface spelled outside crates/cell-interface (use cell_interface::names):\n{}", found.join("\n"));
+}
+
+#[test]
+fn the_name_rule_tells_names_from_prose() {
+    for name in ["{robot}.tau[{}]", "plant.link[{k}].x", "controller.phase", "links_intact", "plant.puller.wrench[*]", "cutter.q0"] {
+        assert!(spells_a_name(name), "{name}");
+    }
+    for prose in ["the opening of the layer", "link[k].x/y/z are held (0: every point)", "phase_cut", "guide", "passage", "phase"] {
+        assert!(!spells_a_name(prose), "{prose}");
+    }
+}
