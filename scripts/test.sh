@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite, on a fresh machine: creates .venv with the pinned Python tools, builds and packs
-# the FMUs into target/fmu/, runs the Rust tests of every crate, then the Python (fmpy, ctypes) tests.
+# The whole test suite, on a fresh machine: creates .venv with the pinned Python tools, checks the
+# formatting, builds and packs the FMUs into target/fmu/, runs the Rust tests of every crate, the lints
+# (clippy, warnings are errors), then the Python (fmpy, ctypes) tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,8 +10,12 @@ if [ ! -x .venv/bin/python ]; then
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
 
+echo "== cargo fmt --check (${SECONDS} s)"
+cargo fmt --all --check
+
 # FMUs (and the plant's modal file) are built in the dev profile: cargo test builds the same libraries
-# anyway, so the workspace is compiled once. Tests that pack a missing FMU inherit this too.
+# anyway, and the workspace's features are unified (crates/workspace-hack), so each crate is compiled
+# once. Tests that pack a missing FMU inherit this too.
 export FMU_PROFILE=dev
 
 echo "== build and pack the FMUs (${SECONDS} s)"
@@ -20,6 +25,9 @@ echo "== cargo test (${SECONDS} s)"
 # The importer tests skip when a test FMU is missing (for a bare `cargo test`); here it was just packed, so a missing one is a failure.
 export FMI2_REQUIRE_TEST_FMUS=1
 cargo test --workspace --quiet
+
+echo "== cargo clippy (${SECONDS} s)"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 echo "== pytest (${SECONDS} s)"
 .venv/bin/python -m pytest tests/python -q
