@@ -7,7 +7,7 @@
 
 use crate::connections::{ConnectionSpec, Connections, ConnectionsFile};
 use crate::error::{Error, Result};
-use crate::results::LogHub;
+use crate::fmu_log::LogHub;
 use crate::stepping::{FirstInputs, Order, Schedule, SimOptions, Simulation};
 use crate::system::System;
 use std::path::Path;

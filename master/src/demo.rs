@@ -7,7 +7,8 @@
 //! The FMUs it needs are built and packed through `xtask` when missing or older than their library
 //! (cargo does nothing when they are up to date).
 
-use crate::cli::{run, RunArgs, SystemArgs};
+use crate::args::{RunArgs, SystemArgs};
+use crate::run::run;
 use crate::error::{Error, Result};
 use std::path::PathBuf;
 

@@ -1,7 +1,7 @@
 //! `master info FMU` (variables, capabilities, model structure) and `master validate` (load, static checks,
 //! instantiate, initialize, one step, and the connections between the FMUs given).
 
-use crate::cli::{load_system, SystemArgs};
+use crate::args::{load_system, SystemArgs};
 use crate::connections::Connections;
 use crate::error::{Error, Result};
 use crate::system::{parse_setting, Component};

@@ -2,20 +2,24 @@
 //! communication step, the metrics of DESIGN §6 in `summary.json` under `"scenario"`, and the figures of
 //! the paper's Figs. 7–9.
 //!
-//! A run goes through [`crate::cli::run`] (the ordinary `master run`) with `--record` patterns that keep
-//! `results.csv` small (about 25 MB for the full 46 s at a 10 ms record interval: knife, target, guide,
-//! passage/phase, the puller's wrench and joints, links intact, opening, and every link midpoint's x, y
-//! and intact flag); the metrics and figures are then computed from that file ([`metrics`], [`figures`]),
-//! so the master's stepping loop is untouched and allocates nothing per step.
+//! A run goes through [`crate::run::run`] (the ordinary `master run`) with `--record` patterns that keep
+//! `results.csv` to what the metrics and figures need (knife, target, guide, passage/phase, the puller's
+//! wrench and joints, links intact, opening, and every link midpoint's x, y and intact flag); the metrics
+//! and figures are then computed from that file ([`metrics`], [`figures`]), so the stepping loop is the
+//! ordinary one and allocates nothing per step.
 //!
 //! The stop time is the controller's sequence duration, read from the start values of its `duration.*`
 //! and `passages` parameters in its model description, plus [`STOP_MARGIN`].
 
 pub mod figures;
 pub mod metrics;
+pub mod summary;
 
-use crate::cli::{run, RunArgs, SystemArgs};
+use crate::args::{RunArgs, SystemArgs};
 use crate::error::{Error, Result};
+use crate::run::run;
+use serde::Serialize;
+use summary::{MetricsSummary, ScenarioSummary, WithScenario};
 use fmi2::model_description::{ModelDescription, VariableKind};
 use std::path::{Path, PathBuf};
 
@@ -64,13 +68,18 @@ impl Scenario {
     }
 }
 
-/// The timing of the controller's sequence, from its model description.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The timing of the controller's sequence (s), from its model description.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Sequence {
+    #[serde(rename = "move")]
     pub t_move: f64,
+    #[serde(rename = "descend")]
     pub t_descend: f64,
+    #[serde(rename = "cut")]
     pub t_cut: f64,
+    #[serde(rename = "rise")]
     pub t_rise: f64,
+    #[serde(rename = "return")]
     pub t_return: f64,
     pub passages: u32,
 }
@@ -121,12 +130,12 @@ fn has_variable(fmu: &Path, name: &str) -> Result<bool> {
     Ok(fmu.model_description().variable(name).is_some())
 }
 
-/// A finished experiment: its `"scenario"` metrics and where they are.
+/// A finished experiment: its metrics, what its summary says of them, and where they are.
 #[derive(Debug)]
 pub struct Outcome {
     pub out: PathBuf,
     pub metrics: metrics::Metrics,
-    pub json: serde_json::Value,
+    pub summary: ScenarioSummary,
 }
 
 /// Runs one experiment, then computes its metrics and figures, and adds `"scenario"` to its summary.
@@ -154,26 +163,20 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.no_plots = true;
     args.quiet = s.quiet;
     let report = run(&args)?;
-    let data = metrics::Data::read(&s.out.join("results.csv"))?;
+    let csv = s.out.join("results.csv");
+    let data = metrics::Data::read(&csv)?;
     let m = metrics::compute(&data, &seq, report.wall, report.final_time);
     let files = figures::experiment(&s.out, &s.experiment, &data, &m)?;
-    let mut json = m.to_json();
-    if let serde_json::Value::Object(o) = &mut json {
-        o.insert("experiment".into(), s.experiment.clone().into());
-        o.insert("stop".into(), stop.into());
-        o.insert("sequence".into(), serde_json::json!({"move": seq.t_move, "descend": seq.t_descend, "cut": seq.t_cut,
-            "rise": seq.t_rise, "return": seq.t_return, "passages": seq.passages}));
-        o.insert("figures".into(), files.iter().map(|p| serde_json::Value::from(p.display().to_string())).collect());
-        o.insert("csv_bytes".into(), std::fs::metadata(s.out.join("results.csv")).map(|m| m.len()).unwrap_or(0).into());
-    }
-    let path = s.out.join("summary.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| Error::io(&path, e))?;
-    let mut summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::config(format!("{}: {e}", path.display())))?;
-    if let serde_json::Value::Object(o) = &mut summary {
-        o.insert("scenario".into(), json.clone());
-    }
-    crate::results::write_json(&path, &summary)?;
-    Ok(Outcome { out: s.out.clone(), metrics: m, json })
+    let summary = ScenarioSummary {
+        metrics: MetricsSummary::from(&m),
+        experiment: s.experiment.clone(),
+        stop,
+        sequence: seq,
+        figures: files.iter().map(|p| p.display().to_string()).collect(),
+        csv_bytes: std::fs::metadata(&csv).map(|m| m.len()).unwrap_or(0),
+    };
+    crate::summary::write(&s.out.join("summary.json"), &WithScenario { run: &report.summary, scenario: &summary })?;
+    Ok(Outcome { out: s.out.clone(), metrics: m, summary })
 }
 
 /// Both experiments into `root/exp1`, `root/exp2`, and the comparison figure `root/comparison.svg`.
@@ -206,7 +209,7 @@ pub fn run_paper(plant: &Path, controller: &Path, root: &Path, quiet: bool) -> R
         outcomes.push(o);
     }
     let files = figures::comparison(root, &outcomes)?;
-    let table = metrics::markdown_table(&outcomes.iter().map(|o| (o.json["experiment"].as_str().unwrap_or("?").to_owned(), &o.metrics)).collect::<Vec<_>>());
+    let table = metrics::markdown_table(&outcomes.iter().map(|o| (o.summary.experiment.clone(), &o.metrics)).collect::<Vec<_>>());
     let path = root.join("metrics.md");
     std::fs::write(&path, &table).map_err(|e| Error::io(&path, e))?;
     eprintln!("master: comparison: {} and {}", files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "), path.display());

@@ -51,9 +51,10 @@
 //! function, the variables and the time. The instance then is only freed (after Error) or left alone
 //! (after Fatal); the other FMUs are terminated and freed normally.
 
+use crate::bus::{Bus, Slot};
 use crate::connections::Connections;
 use crate::error::{Error, Result};
-use crate::results::LogHub;
+use crate::fmu_log::LogHub;
 use crate::system::{Setting, System, Value, VarRef};
 use fmi2::import::{Instance, StepOutcome};
 use fmi2::model_description::BaseType;
@@ -133,44 +134,6 @@ impl Schedule {
     /// Whether the last step is shorter than the others.
     pub fn has_short_last_step(&self) -> bool {
         self.steps > 0 && (self.time(self.steps) - self.time(self.steps - 1) - self.step).abs() > 1e-9 * self.step
-    }
-}
-
-/// Where a variable's current value lives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Slot {
-    pub kind: BaseType,
-    pub index: usize,
-}
-
-/// The current value of every read variable, by base type.
-#[derive(Debug, Default)]
-pub struct Bus {
-    pub real: Vec<f64>,
-    pub integer: Vec<i32>,
-    pub boolean: Vec<bool>,
-    pub string: Vec<String>,
-}
-
-impl Bus {
-    /// A bus of the same shape holding 0, 0, false and "".
-    fn zeros(&self) -> Bus {
-        Bus {
-            real: vec![0.0; self.real.len()],
-            integer: vec![0; self.integer.len()],
-            boolean: vec![false; self.boolean.len()],
-            string: vec![String::new(); self.string.len()],
-        }
-    }
-
-    /// The value at `slot` as a number (Boolean 0/1; a String reads as NaN), for statistics and plots.
-    pub fn number(&self, slot: Slot) -> f64 {
-        match slot.kind {
-            BaseType::Real => self.real.get(slot.index).copied().unwrap_or(f64::NAN),
-            BaseType::Integer => self.integer.get(slot.index).map_or(f64::NAN, |&v| f64::from(v)),
-            BaseType::Boolean => self.boolean.get(slot.index).map_or(f64::NAN, |&v| f64::from(u8::from(v))),
-            BaseType::String => f64::NAN,
-        }
     }
 }
 
@@ -544,8 +507,8 @@ impl Node {
     }
 }
 
-/// Why a run ended early without an error.
-#[derive(Debug, Clone, PartialEq)]
+/// Why a run ended early without an error: the instance that asked to terminate, at which time (s).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Terminated {
     pub instance: String,
     pub time: f64,

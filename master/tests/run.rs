@@ -495,7 +495,7 @@ fn the_plan_reads_connection_sources_every_step_and_record_only_variables_for_ro
         set_all_inputs: false,
         debug_logging: false,
     };
-    let logs = master::results::LogHub::new(None, true).expect("logs");
+    let logs = master::fmu_log::LogHub::new(None, true).expect("logs");
     let mut sim = Simulation::new(&system, &connections, &record, options, &logs).expect("instantiated");
     for (name, reading) in [
         ("osc.x", Some(Reading::EveryStep)),

@@ -250,7 +250,7 @@ fn draw_comparison(path: &Path, outcomes: &[Outcome]) -> std::result::Result<(),
     root.fill(&WHITE)?;
     let root = root.titled("Experiment 1 vs 2 per passage: knife tip to the current guide line and to the surface at its depth; links left", ("sans-serif", 20))?;
     let panels = root.split_evenly((1, 4));
-    let name = |o: &Outcome| o.json["experiment"].as_str().unwrap_or("?").to_owned();
+    let name = |o: &Outcome| o.summary.experiment.clone();
     let rms: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.rms())).collect())).collect();
     let max: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.max)).collect())).collect();
     let links: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| p.links_intact_after).collect())).collect();

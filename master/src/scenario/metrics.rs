@@ -252,10 +252,6 @@ impl Dist {
     pub fn rms(&self) -> f64 {
         if self.n == 0 { f64::NAN } else { (self.sum_sq / self.n as f64).sqrt() }
     }
-
-    fn json(&self) -> serde_json::Value {
-        serde_json::json!({"rms_mm": num(self.rms() * 1e3), "max_mm": num(if self.n == 0 { f64::NAN } else { self.max * 1e3 }), "samples": self.n})
-    }
 }
 
 /// Mean and largest |f − 100 N| of the pull.
@@ -281,11 +277,6 @@ impl Force {
 
     pub fn mean(&self) -> f64 {
         if self.n == 0 { f64::NAN } else { self.sum / self.n as f64 }
-    }
-
-    fn json(&self) -> serde_json::Value {
-        serde_json::json!({"mean_n": num(self.mean()), "max_deviation_n": num(if self.n == 0 { f64::NAN } else { self.max_dev }),
-            "max_deviation_pct": num(if self.n == 0 { f64::NAN } else { self.max_dev / PULL * 100.0 }), "samples": self.n})
     }
 }
 
@@ -395,59 +386,7 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
     m
 }
 
-fn num(v: f64) -> serde_json::Value {
-    crate::results::json_number(v)
-}
-
 impl Metrics {
-    pub fn to_json(&self) -> serde_json::Value {
-        let mm = |v: f64| num(v * 1e3);
-        serde_json::json!({
-            "links_intact_initial": num(self.links_intact_initial),
-            "links_intact_after_passage": self.passages.iter().map(|p| num(p.links_intact_after)).collect::<Vec<_>>(),
-            "links_intact_final": num(self.links_intact_final),
-            "final_opening_mm": mm(self.final_opening),
-            "puller_y_initial_m": num(self.puller_y_initial),
-            "puller_y_final_m": num(self.puller_y_final),
-            "wall_time_s": num(self.wall_time),
-            "real_time_factor": num(self.real_time_factor),
-            "cut": {
-                "distance_to_guide_line": self.to_guide.json(),
-                "distance_to_surface_at_knife_depth": self.to_surface.json(),
-                "distance_to_controller_guide": self.to_controller.json(),
-                "pull_force": self.force.json(),
-                "pull_force_passages_before_last": self.force_before_last.json(),
-                "max_excursion_mm": mm(self.max_excursion),
-                "layer_half_width_mm": mm(LAYER_HALF_WIDTH),
-                "within_layer": self.within_layer,
-                "open_layer_margin_mm": mm(self.open_layer_margin),
-                "within_open_layer": self.within_open_layer,
-            },
-            "passages": self.passages.iter().map(|p| serde_json::json!({
-                "passage": p.passage,
-                "links_intact_after": num(p.links_intact_after),
-                "puller_y_after_m": num(p.puller_y_after),
-                "cut_start_s": num(p.cut_start),
-                "cut_end_s": num(p.cut_end),
-                "cut_samples": p.cut_samples,
-                "distance_to_guide_line": p.to_guide.json(),
-                "distance_to_surface_at_knife_depth": p.to_surface.json(),
-                "distance_to_controller_guide": p.to_controller.json(),
-                "pull_force": p.force.json(),
-                "open_layer_margin_mm": mm(p.open_layer_margin),
-            })).collect::<Vec<_>>(),
-            "definitions": {
-                "distance_to_guide_line": "perpendicular xy distance from the knife tip to the current guide line defined from the plant alone (DESIGN §3): per column the midpoint of the top intact link, piecewise linear in x, at the knife's x",
-                "distance_to_surface_at_knife_depth": "perpendicular xy distance to the aponeurosis surface y(x, z) interpolated on all 130 link midpoints at the knife's x and z",
-                "distance_to_controller_guide": "perpendicular xy distance to the controller's latest camera fit y = a2 x² + a1 x + a0 (guide.a*)",
-                "samples": "phase 3 (cut) rows of results.csv with the knife inside the links' x range",
-                "pull_force": "plant.puller.wrench[2] during the cuts",
-                "max_excursion_mm": "largest distance_to_surface_at_knife_depth, against g/2 + d = layer_half_width_mm (closed layer)",
-                "open_layer_margin_mm": "largest distance_to_surface_at_knife_depth − (g/2 + opening/2 + d): the layer widens by the opening as it is cut; ≤ 0 means within it",
-            },
-        })
-    }
-
     pub fn one_line(&self) -> String {
         format!(
             "links {} -> {:?}; to guide line rms {:.2} mm, max {:.2} mm; to surface at depth rms {:.2}, max {:.2} mm; pull {:.2} N (max dev {:.2} N; before the last passage {:.2} N); opening {:.1} mm; {:.1} s wall, RTF {:.2}",

@@ -1,87 +1,13 @@
-//! What a run leaves on disk: `results.csv` (streaming, flushed every `flush_every` rows and whenever the
-//! run ends, also by an error, so a crash keeps what was written), `summary.json`, and `fmu.log` (every
-//! message of every FMU, prefixed by its instance name; also echoed on stderr).
+//! `results.csv`: one row per recorded communication point, `time` and the recorded variables. Streaming:
+//! rows are collected up to [`WRITE_BYTES`] and written, and flushed every `flush_every` rows and whenever
+//! the run ends (also by an error), so a crash keeps what was written.
 
+use crate::bus::{Bus, Slot};
 use crate::error::{Error, Result};
-use crate::stepping::{Bus, Slot};
-use fmi2::import::LogRecord;
 use fmi2::model_description::BaseType;
-use fmi2::sys::fmi2Status;
-use indicatif::ProgressBar;
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex, PoisonError};
-
-/// Collects the FMUs' log messages: to `fmu.log`, and to stderr without tearing the progress bar.
-#[derive(Default)]
-pub struct LogHub {
-    inner: Mutex<LogInner>,
-}
-
-#[derive(Default)]
-struct LogInner {
-    file: Option<BufWriter<File>>,
-    bar: Option<ProgressBar>,
-    /// Messages per status (OK, Warning, Discard, Error, Fatal, Pending).
-    counts: [u64; 6],
-    quiet: bool,
-}
-
-impl LogHub {
-    /// A hub writing to `path` (if given); `quiet` keeps OK-status messages off stderr.
-    pub fn new(path: Option<&Path>, quiet: bool) -> Result<Arc<LogHub>> {
-        let file = match path {
-            Some(p) => Some(BufWriter::new(File::create(p).map_err(|e| Error::io(p, e))?)),
-            None => None,
-        };
-        Ok(Arc::new(LogHub { inner: Mutex::new(LogInner { file, bar: None, counts: [0; 6], quiet }) }))
-    }
-
-    /// Shows stderr messages above this bar.
-    pub fn set_bar(&self, bar: ProgressBar) {
-        self.inner.lock().unwrap_or_else(PoisonError::into_inner).bar = Some(bar);
-    }
-
-    /// The log sink for the instance `component`.
-    pub fn sink(self: &Arc<Self>, component: &str) -> impl Fn(LogRecord) + Send + 'static {
-        let hub = Arc::clone(self);
-        let component = component.to_owned();
-        move |r: LogRecord| hub.log(&component, &r)
-    }
-
-    fn log(&self, component: &str, r: &LogRecord) {
-        let mut inner = self.inner.lock().unwrap_or_else(PoisonError::into_inner);
-        let k = r.status as usize;
-        if let Some(c) = inner.counts.get_mut(k) {
-            *c += 1;
-        }
-        let category = r.category.as_deref().unwrap_or("-");
-        let line = if r.instance == component {
-            format!("{component}: [{}] {category}: {}", r.status.name(), r.message)
-        } else {
-            format!("{component} (FMU calls itself `{}`): [{}] {category}: {}", r.instance, r.status.name(), r.message)
-        };
-        if let Some(f) = inner.file.as_mut() {
-            let _ = writeln!(f, "{line}");
-            let _ = f.flush();
-        }
-        if inner.quiet && r.status == fmi2Status::fmi2OK {
-            return;
-        }
-        match &inner.bar {
-            Some(bar) => bar.suspend(|| eprintln!("{line}")),
-            None => eprintln!("{line}"),
-        }
-    }
-
-    /// Messages counted per status name.
-    pub fn counts(&self) -> serde_json::Value {
-        let inner = self.inner.lock().unwrap_or_else(PoisonError::into_inner);
-        let names = ["ok", "warning", "discard", "error", "fatal", "pending"];
-        serde_json::Value::Object(names.iter().zip(inner.counts).map(|(n, c)| ((*n).to_owned(), c.into())).collect())
-    }
-}
 
 /// The text of a number that reads back bit for bit: the shortest round-trip decimal (zmij, into `buffer`),
 /// in exponent form when very small or large; `NaN`, `inf`, `-inf` as Rust writes them.
@@ -276,17 +202,6 @@ impl Drop for CsvWriter {
     fn drop(&mut self) {
         let _ = self.write_out();
     }
-}
-
-/// Writes `value` as pretty JSON to `path`.
-pub fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| Error::config(format!("serializing {}: {e}", path.display())))?;
-    std::fs::write(path, text + "\n").map_err(|e| Error::io(path, e))
-}
-
-/// A JSON number, or null for NaN and infinities (JSON has none).
-pub fn json_number(v: f64) -> serde_json::Value {
-    serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, serde_json::Value::Number)
 }
 
 #[cfg(test)]
