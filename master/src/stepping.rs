@@ -23,19 +23,16 @@
 //! `fmpy.ssp.simulate_ssp`, whose connectors start at 0.0 and are first filled after the first step; from
 //! the second step on the two are the same.
 //!
-//! **Exchange.** All read variables live on one bus per base type; each component reads its outputs with
-//! one `fmi2Get*` call per type into a contiguous range of the bus and sets its inputs with one `fmi2Set*`
-//! call per type from a preallocated buffer gathered from bus slots. No allocation per step (except for
-//! String inputs that changed, which the C API passes as pointers).
+//! **Exchange.** All read variables live on one bus per base type ([`crate::bus`]); each component reads
+//! its outputs with one `fmi2Get*` call per type into a contiguous range of the bus and sets its inputs
+//! with one `fmi2Set*` call per type, gathered from bus slots into buffers kept between steps.
 //!
 //! **What is set when**: an input is set only when its value differs from the one last set into that FMU
 //! (Reals bit for bit, `f64::to_bits`; the others by value), since the FMU keeps an input's value until it
-//! is set again (FMI 2.0 §2.1.7, §4.2.1; see `Node::write_inputs`). The comparison goes over runs of
-//! consecutive bus slots 8 values at a time; a chunk that differs is copied whole when all its values changed,
-//! else gathered value by value. The first write after initialization
+//! is set again (FMI 2.0 §2.1.7, §4.2.1; see `Node::write_inputs`). The first write after initialization
 //! sets every input, and so does every write with `set_all_inputs` (`--set-all-inputs`, for FMUs that
 //! wrongly expect their inputs every step). The plant's camera outputs, for instance, change once per
-//! frame: the controller gets them set once per 40 steps. The values an FMU computes with are the same
+//! frame: the controller gets them set once per frame. The values an FMU computes with are the same
 //! either way, so are the results.
 //!
 //! **What is read when** ([`Reading`]): the sources of connections are read after every step (the inputs
@@ -138,13 +135,13 @@ impl Schedule {
 }
 
 /// The inputs of one type of one component: value references, the bus slots feeding them, the values last
-/// set into the FMU, and buffers for the subset that changed since (sized once, at the number of inputs).
+/// set into the FMU, and buffers for the subset to set in a write (one slot per input, so a write never
+/// allocates).
 #[derive(Debug, Default)]
 struct Inputs<T> {
     vrs: Vec<u32>,
     sources: Vec<usize>,
-    /// `sources` as runs of consecutive bus slots (built once with the buffers): a run is compared with the
-    /// values last set a chunk at a time, and only a chunk that differs is gathered.
+    /// `sources` cut into runs of consecutive bus slots, for [`changed_inputs`].
     runs: Vec<Run>,
     /// The values last set into the FMU, input by input (what it holds, when `known`).
     values: Vec<T>,
@@ -153,7 +150,7 @@ struct Inputs<T> {
     /// `fmi2SetFMUstate` would also have to clear it (the restored state has its own inputs, FMI 2.0
     /// §2.1.8), but this master calls neither: it does not roll back or restart an instance.
     known: bool,
-    /// The value references and values of the inputs that changed, for one `fmi2Set*` call.
+    /// The value references and values of the inputs to set, for one `fmi2Set*` call.
     changed_vrs: Vec<u32>,
     changed: Vec<T>,
     /// Values offered (inputs × writes) and values passed to `fmi2Set*`, for summary.json.
@@ -169,34 +166,15 @@ struct Run {
     len: usize,
 }
 
-/// `sources` cut into maximal runs of consecutive slots (the usual wiring, an FMU's outputs read in
-/// variable order into one bus range and connected to inputs in the same order, is a few long runs).
-fn runs(sources: &[usize]) -> Vec<Run> {
-    let mut runs: Vec<Run> = Vec::new();
-    for (input, &source) in sources.iter().enumerate() {
-        match runs.last_mut() {
-            Some(r) if r.source.checked_add(r.len) == Some(source) => r.len += 1,
-            _ => runs.push(Run { input, source, len: 1 }),
-        }
-    }
-    runs
-}
-
-/// Inputs compared at a time: a chunk whose values all equal those last set costs a few vector
-/// operations; one that differs is gathered ([`gather_changed`]). 8 Reals are one cache line; the joint values
-/// that change every step then cost their own chunks only, not the long runs of held camera values.
-const CHUNK: usize = 8;
-
 /// Equality of input values as the FMU would see it: Reals bit for bit (so -0.0 differs from 0.0 and a NaN
 /// equals the same NaN), the others by value.
 trait SameValue: Copy {
-    /// The value's bits, no wider than the value (a Boolean compares as a byte: 8 to a 64-bit word).
+    /// The value's bits, no wider than the value.
     type Bits: Copy + Default + PartialEq + std::ops::BitXor<Output = Self::Bits> + std::ops::BitOr<Output = Self::Bits>;
 
     /// A bit pattern that is equal exactly when the values are the same.
     fn bits(self) -> Self::Bits;
 
-    #[inline]
     fn same(self, other: Self) -> bool {
         self.bits() == other.bits()
     }
@@ -204,7 +182,6 @@ trait SameValue: Copy {
 
 impl SameValue for f64 {
     type Bits = u64;
-    #[inline]
     fn bits(self) -> u64 {
         self.to_bits()
     }
@@ -212,7 +189,6 @@ impl SameValue for f64 {
 
 impl SameValue for i32 {
     type Bits = i32;
-    #[inline]
     fn bits(self) -> i32 {
         self
     }
@@ -220,88 +196,46 @@ impl SameValue for i32 {
 
 impl SameValue for bool {
     type Bits = u8;
-    #[inline]
     fn bits(self) -> u8 {
         u8::from(self)
     }
 }
 
-/// Whether every value of `a` is the same as the one of `b` at its index: without an early exit, so that it
-/// compiles to vector operations.
-#[inline]
-fn all_same<T: SameValue>(a: &[T], b: &[T]) -> bool {
-    a.iter().zip(b).fold(T::Bits::default(), |diff, (x, y)| diff | (x.bits() ^ y.bits())) == T::Bits::default()
-}
-
 impl<T: Clone> Inputs<T> {
-    /// Sizes the buffers of the changed subset once, one slot per input (gathering into them never
-    /// allocates), and cuts the sources into runs.
-    fn size_buffers(&mut self) {
-        self.changed_vrs.clone_from(&self.vrs);
-        self.changed.clone_from(&self.values);
-        self.runs = runs(&self.sources);
+    /// An input `vr` fed by bus slot `source`; `zero` stands for its value until the first set.
+    fn add(&mut self, vr: u32, source: usize, zero: T) {
+        let input = self.vrs.len();
+        self.vrs.push(vr);
+        self.sources.push(source);
+        self.values.push(zero.clone());
+        self.changed_vrs.push(vr);
+        self.changed.push(zero);
+        match self.runs.last_mut() {
+            Some(r) if r.source.checked_add(r.len) == Some(source) => r.len += 1,
+            _ => self.runs.push(Run { input, source, len: 1 }),
+        }
     }
 }
 
 impl<T: SameValue> Inputs<T> {
-    /// Gathers the inputs from `bus` (`missing` for a slot it lacks) into `values`, and returns the value
-    /// references and values to set: all of them with `all` or when nothing is known to be set yet, else
-    /// those that changed since the last set (maybe none). No allocation: the buffers hold every input.
+    /// Takes the inputs' values from `bus` (`missing` for a slot it lacks) into `values`, and returns the
+    /// value references and values to set: all of them with `all` or when nothing is known to be set yet,
+    /// else those that differ from the value last set (maybe none).
     fn gather(&mut self, bus: &[T], missing: T, all: bool) -> (&[u32], &[T]) {
         let n = self.vrs.len();
         self.offered += n as u64;
-        let Inputs { vrs, runs, values, changed_vrs, changed, .. } = self;
         if all || !self.known {
-            for r in runs.iter() {
-                let (Some(dst), src) = (values.get_mut(r.input..r.input + r.len), bus.get(r.source..r.source + r.len)) else { continue };
-                match src {
-                    Some(src) => dst.copy_from_slice(src),
-                    None => gather_each(dst, r.source, bus, missing),
-                }
+            for (last, &source) in self.values.iter_mut().zip(&self.sources) {
+                *last = bus.get(source).copied().unwrap_or(missing);
             }
             self.set += n as u64;
             return (&self.vrs, &self.values);
         }
-        // Each run is scanned for the next whole chunk that differs from the values last set (a loop of
-        // vector compares, nothing else, over the chunks that are the same), which is gathered into slot k
-        // on of the changed buffers; the rest of the run (fewer than CHUNK inputs) value by value, branch-free
-        // (k never exceeds the input's own index, so the slots exist).
-        let mut k = 0;
-        for r in runs.iter() {
-            let (Some(last), Some(vr)) = (values.get_mut(r.input..r.input + r.len), vrs.get(r.input..r.input + r.len)) else { continue };
-            let Some(src) = bus.get(r.source..r.source + r.len) else {
-                // A slot the bus lacks (not in a plan this master builds): value by value with `missing`.
-                for (j, (v, &vr)) in last.iter_mut().zip(vr).enumerate() {
-                    let x = bus.get(r.source + j).copied().unwrap_or(missing);
-                    k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
-                }
-                continue;
-            };
-            let whole = src.len() / CHUNK * CHUNK;
-            let mut from = 0;
-            while let Some(skip) = src.get(from..whole).zip(last.get(from..whole)).and_then(|(s, l)| next_differing_chunk(s, l)) {
-                let at = from + skip * CHUNK;
-                if let (Some(s), Some(l), Some(v)) = (src.get(at..at + CHUNK), last.get_mut(at..at + CHUNK), vr.get(at..at + CHUNK)) {
-                    k = gather_changed(s, l, v, k, changed_vrs, changed);
-                }
-                from = at + CHUNK;
-            }
-            if let (Some(s), Some(l), Some(v)) = (src.get(whole..), last.get_mut(whole..), vr.get(whole..)) {
-                for ((&x, l), &vr) in s.iter().zip(l).zip(v) {
-                    k = keep_if_changed(x, l, vr, k, changed_vrs, changed);
-                }
-            }
-        }
+        let k = changed_inputs(&self.runs, bus, missing, &self.vrs, &mut self.values, &mut self.changed_vrs, &mut self.changed);
         self.set += k as u64;
-        if k == n {
-            (&self.vrs, &self.values)
-        } else {
-            (self.changed_vrs.get(..k).unwrap_or_default(), self.changed.get(..k).unwrap_or_default())
-        }
+        (self.changed_vrs.get(..k).unwrap_or_default(), self.changed.get(..k).unwrap_or_default())
     }
-}
 
-impl<T: SameValue> Inputs<T> {
     /// Gathers (see [`Inputs::gather`]) and sets what is to be set with one call of `set`, if anything;
     /// afterwards the values last set are known to be the FMU's exactly when the set succeeded.
     fn write<E>(&mut self, bus: &[T], missing: T, all: bool, set: impl FnOnce(&[u32], &[T]) -> std::result::Result<(), E>) -> std::result::Result<(), E> {
@@ -315,40 +249,55 @@ impl<T: SameValue> Inputs<T> {
     }
 }
 
-/// `dst[j]` = the bus value at `source + j`, `missing` where the bus has none.
-fn gather_each<T: Copy>(dst: &mut [T], source: usize, bus: &[T], missing: T) {
-    for (j, v) in dst.iter_mut().enumerate() {
-        *v = bus.get(source + j).copied().unwrap_or(missing);
-    }
-}
+/// Inputs compared at a time by [`changed_inputs`]: 8 Reals are one cache line, and the joint values that
+/// change every step then cost their own chunks only, not the runs of held camera values around them.
+const CHUNK: usize = 8;
 
-/// The index of the first chunk of `src` (whole chunks only) whose values are not all the same as those of
-/// `last`. Its own loop, with no other state in registers, and with chunks of a length the compiler knows,
-/// so that the comparison is unrolled into vector compares: the scan of a run whose values did not change
-/// costs 2 ns per chunk, against 4.6 ns when it was interleaved with the gathering.
-#[inline(always)]
-fn next_differing_chunk<T: SameValue>(src: &[T], last: &[T]) -> Option<usize> {
-    src.chunks_exact(CHUNK).zip(last.chunks_exact(CHUNK)).position(|(s, l)| !all_same(s, l))
-}
-
-/// A chunk that differs from the values last set (`last`, updated) gathered into slot `k` on of the
-/// changed buffers; returns the next free slot. When every input in it changed (the usual case: joint
-/// values change every step, a camera frame changes all of a run), the chunk is copied whole; otherwise
-/// input by input, branch-free.
-#[inline(always)]
-fn gather_changed<T: SameValue>(src: &[T], last: &mut [T], vr: &[u32], mut k: usize, changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
-    let n = src.len();
-    let all_differ = src.iter().zip(last.iter()).fold(true, |acc, (x, y)| acc & !x.same(*y));
-    if let (true, Some(cv), Some(cx)) = (all_differ, changed_vrs.get_mut(k..k + n), changed.get_mut(k..k + n)) {
-        cv.copy_from_slice(vr);
-        cx.copy_from_slice(src);
-        last.copy_from_slice(src);
-        return k + n;
-    }
-    for ((&x, v), &vr) in src.iter().zip(last.iter_mut()).zip(vr) {
-        k = keep_if_changed(x, v, vr, k, changed_vrs, changed);
+/// The inputs whose bus value differs from the one last set (`last`, updated), written to the start of
+/// `changed_vrs` and `changed` (a slot per input); their number. What it saves over comparing value by
+/// value: the compare and branch per input over the inputs that hold their value (the camera's between
+/// frames). Each run of consecutive bus slots is scanned a chunk at a time by a loop of vector compares
+/// alone ([`next_differing_chunk`]); only a chunk that differs is gathered, value by value.
+fn changed_inputs<T: SameValue>(runs: &[Run], bus: &[T], missing: T, vrs: &[u32], last: &mut [T], changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
+    let mut k = 0;
+    let mut keep = |x: T, last: &mut T, vr: u32| k = keep_if_changed(x, last, vr, k, changed_vrs, changed);
+    for r in runs {
+        let inputs = r.input..r.input + r.len;
+        let (Some(last), Some(vrs)) = (last.get_mut(inputs.clone()), vrs.get(inputs)) else { continue };
+        let Some(now) = bus.get(r.source..r.source + r.len) else {
+            // A slot the bus lacks (not in a plan this master builds): value by value with `missing`.
+            for ((l, &vr), source) in last.iter_mut().zip(vrs).zip(r.source..) {
+                keep(bus.get(source).copied().unwrap_or(missing), l, vr);
+            }
+            continue;
+        };
+        let whole = now.len() / CHUNK * CHUNK;
+        let mut from = 0;
+        while let Some(skip) = now.get(from..whole).zip(last.get(from..whole)).and_then(|(n, l)| next_differing_chunk(n, l)) {
+            let chunk = from + skip * CHUNK..from + skip * CHUNK + CHUNK;
+            from = chunk.end;
+            if let (Some(n), Some(l), Some(v)) = (now.get(chunk.clone()), last.get_mut(chunk.clone()), vrs.get(chunk)) {
+                for ((&x, l), &vr) in n.iter().zip(l).zip(v) {
+                    keep(x, l, vr);
+                }
+            }
+        }
+        if let (Some(n), Some(l), Some(v)) = (now.get(whole..), last.get_mut(whole..), vrs.get(whole..)) {
+            for ((&x, l), &vr) in n.iter().zip(l).zip(v) {
+                keep(x, l, vr);
+            }
+        }
     }
     k
+}
+
+/// The index of the first chunk of `now` (whole chunks only) whose values are not all the same as those of
+/// `last`: a loop of its own over chunks of a length the compiler knows, the bits' differences or-ed
+/// without an early exit, so that it compiles to vector compares.
+#[inline(always)]
+fn next_differing_chunk<T: SameValue>(now: &[T], last: &[T]) -> Option<usize> {
+    let differ = |(n, l): (&[T], &[T])| n.iter().zip(l).fold(T::Bits::default(), |d, (x, y)| d | (x.bits() ^ y.bits())) != T::Bits::default();
+    now.chunks_exact(CHUNK).zip(last.chunks_exact(CHUNK)).position(differ)
 }
 
 /// Stores `x` as the value last set of input `vr` and writes it to slot `k` of the changed buffers; returns
@@ -451,28 +400,35 @@ impl Node {
         self.in_real.write(&bus.real, f64::NAN, all, |vrs, x| self.instance.set_real(vrs, x))?;
         self.in_integer.write(&bus.integer, 0, all, |vrs, x| self.instance.set_integer(vrs, x))?;
         self.in_boolean.write(&bus.boolean, false, all, |vrs, x| self.instance.set_boolean(vrs, x))?;
-        if !self.in_string.vrs.is_empty() {
-            // Strings allocate (the C API takes pointers), but only in a write where one changed.
-            let inputs = &mut self.in_string;
-            let every = all || !inputs.known;
-            let mut changed = Vec::new();
-            for (i, (v, &s)) in inputs.values.iter_mut().zip(&inputs.sources).enumerate() {
-                let x = bus.string.get(s).map_or("", String::as_str);
-                if every || v != x {
-                    x.clone_into(v);
-                    changed.push(i);
-                }
-            }
-            inputs.offered += inputs.vrs.len() as u64;
-            inputs.set += changed.len() as u64;
-            if !changed.is_empty() {
-                let vrs: Vec<u32> = changed.iter().filter_map(|&i| inputs.vrs.get(i).copied()).collect();
-                let values: Vec<&str> = changed.iter().filter_map(|&i| inputs.values.get(i).map(String::as_str)).collect();
-                let set = self.instance.set_string(&vrs, &values);
-                inputs.known = set.is_ok();
-                set?;
+        self.write_string_inputs(bus, all)
+    }
+
+    /// The String inputs, compared value by value (the C API takes pointers: a write where one changed
+    /// allocates the list of them).
+    fn write_string_inputs(&mut self, bus: &Bus, all: bool) -> Result<()> {
+        let inputs = &mut self.in_string;
+        if inputs.vrs.is_empty() {
+            return Ok(());
+        }
+        let every = all || !inputs.known;
+        let mut changed = Vec::new();
+        for (i, (v, &s)) in inputs.values.iter_mut().zip(&inputs.sources).enumerate() {
+            let x = bus.string.get(s).map_or("", String::as_str);
+            if every || v != x {
+                x.clone_into(v);
+                changed.push(i);
             }
         }
+        inputs.offered += inputs.vrs.len() as u64;
+        inputs.set += changed.len() as u64;
+        if changed.is_empty() {
+            return Ok(());
+        }
+        let vrs: Vec<u32> = changed.iter().filter_map(|&i| inputs.vrs.get(i).copied()).collect();
+        let values: Vec<&str> = changed.iter().filter_map(|&i| inputs.values.get(i).map(String::as_str)).collect();
+        let set = self.instance.set_string(&vrs, &values);
+        inputs.known = set.is_ok();
+        set?;
         Ok(())
     }
 
@@ -605,15 +561,12 @@ impl Simulation {
                 };
                 let vr = v.value_reference;
                 match slot.kind {
-                    BaseType::Real => add_input(&mut node.in_real, vr, slot.index, 0.0),
-                    BaseType::Integer => add_input(&mut node.in_integer, vr, slot.index, 0),
-                    BaseType::Boolean => add_input(&mut node.in_boolean, vr, slot.index, false),
-                    BaseType::String => add_input(&mut node.in_string, vr, slot.index, String::new()),
+                    BaseType::Real => node.in_real.add(vr, slot.index, 0.0),
+                    BaseType::Integer => node.in_integer.add(vr, slot.index, 0),
+                    BaseType::Boolean => node.in_boolean.add(vr, slot.index, false),
+                    BaseType::String => node.in_string.add(vr, slot.index, String::new()),
                 }
             }
-            node.in_real.size_buffers();
-            node.in_integer.size_buffers();
-            node.in_boolean.size_buffers();
             nodes.push(node);
         }
         Ok(Simulation { nodes, bus, slots, options, steps_done: 0, initialized: false })
@@ -782,12 +735,6 @@ fn push<T>(v: &mut Vec<T>, x: T) -> usize {
     v.len() - 1
 }
 
-fn add_input<T>(inputs: &mut Inputs<T>, vr: u32, source: usize, zero: T) {
-    inputs.vrs.push(vr);
-    inputs.sources.push(source);
-    inputs.values.push(zero);
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -809,16 +756,23 @@ mod tests {
 
     #[test]
     fn sources_are_cut_into_runs_of_consecutive_slots() {
+        let runs = |sources: &[usize]| {
+            let mut inputs = Inputs::<f64>::default();
+            for (i, &s) in sources.iter().enumerate() {
+                inputs.add(i as u32, s, 0.0);
+            }
+            inputs.runs
+        };
         let r = |input, source, len| Run { input, source, len };
         assert_eq!(runs(&[]), vec![]);
         assert_eq!(runs(&[4, 5, 6, 9, 10, 3, 3, 7]), vec![r(0, 4, 3), r(3, 9, 2), r(5, 3, 1), r(6, 3, 1), r(7, 7, 1)]);
         assert_eq!(runs(&[0, 1, 2, 3]), vec![r(0, 0, 4)]);
     }
 
-    /// The chunked gather sets exactly the inputs a value-by-value comparison sets, in the same order: long
-    /// and short runs, changes at chunk and run boundaries, frames that change every value of a range (whole
-    /// chunks copied, and partly unchanged ones), repeated and missing bus slots, first write and `all`;
-    /// for `new` values from random numbers, `frame` a change of every value.
+    /// The chunked comparison sets exactly the inputs a value-by-value comparison sets, in the same order:
+    /// long and short runs, changes at chunk and run boundaries, frames that change every value of a range,
+    /// repeated and missing bus slots, first write and `all`; for `new` values from random numbers, `frame`
+    /// a change of every value.
     fn gather_matches_reference<T: SameValue + Default>(new: fn(u64) -> T, frame: fn(T) -> T, missing: T, key: fn(T) -> u64) {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut rand = move |n: u64| {
@@ -836,8 +790,10 @@ mod tests {
         ];
         for sources in wirings {
             let n = sources.len();
-            let mut inputs = Inputs::<T> { vrs: (0..n as u32).map(|i| 7 * i + 3).collect(), sources: sources.clone(), values: vec![T::default(); n], ..Default::default() };
-            inputs.size_buffers();
+            let mut inputs = Inputs::<T>::default();
+            for (i, &s) in sources.iter().enumerate() {
+                inputs.add(7 * i as u32 + 3, s, T::default());
+            }
             let mut last = vec![T::default(); n];
             let mut bus: Vec<T> = (0..500).map(|i| new(i as u64)).collect();
             for write in 0..100 {
