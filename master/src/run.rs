@@ -11,7 +11,7 @@ use crate::fmu_log::LogHub;
 use crate::plot::{self, Figure, Samples};
 use crate::progress::{self, Progress};
 use crate::stepping::{FirstInputs, Schedule, SimOptions, Simulation, Terminated};
-use crate::summary::{self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, Outcome, Status, Summary, Value, VariableSummary};
+use crate::summary::{self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, MessageCounts, Outcome, Status, Summary, Value, VariableSummary};
 use crate::system::{parse_setting, Setting, System, VarRef};
 use fmi2::model_description::{BaseType, Causality};
 use std::collections::BTreeMap;
@@ -70,56 +70,31 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     summary.fmus = Some(fmu_summaries(&system));
     let connections = Connections::build(&system, file.as_ref())?;
     eprintln!("master: {}", connections.report(&system));
-    summary.connections = Some(ConnectionsSummary {
-        count: connections.connections.len(),
-        unconnected_inputs: connections.unconnected_inputs.iter().map(|r| system.qualified(*r)).collect(),
-        warnings: connections.warnings.clone(),
-    });
+    summary.connections = Some(connections_summary(&system, &connections));
     let settings = settings(args, &system)?;
     let schedule = schedule(&system, args)?;
     let experiment = experiment_summary(args, schedule);
     announce(&system, &experiment);
     summary.experiment = Some(experiment);
     let record = recorded(&system, &args.record)?;
-    let options = SimOptions {
-        schedule,
-        tolerance: args.tolerance,
-        order: args.order,
-        first_inputs: args.first_step_inputs,
-        set_all_inputs: args.set_all_inputs,
-        debug_logging: args.debug_logging,
-    };
-    let mut sim = Simulation::new(&system, &connections, &record, options, &logs)?;
-    let names: Vec<String> = record.iter().map(|r| system.qualified(*r)).collect();
-    let mut rows = Rows::create(out, &sim, &record, &names, args)?;
+    let mut sim = Simulation::new(&system, &connections, &record, sim_options(args, schedule), &logs)?;
+    let mut rows = Rows::create(out, &system, &sim, &record, args)?;
     let mut bar = Progress::new(schedule.steps, schedule.start, schedule.stop, progress::wanted(args.quiet));
     logs.set_bar(bar.bar.clone());
     let stepped = initialize_and_step(&mut sim, &system, &settings, &mut rows, &mut bar, args.record_every);
     bar.finish();
     let flushed = rows.csv.flush();
     let wall = started.elapsed().as_secs_f64();
-    let final_time = sim.time();
     let terminated = stepped.as_ref().ok().cloned().flatten();
     if let Some(t) = &terminated {
         eprintln!("master: FMU instance `{}` asked to terminate at t = {} s (fmi2Discard with fmi2Terminated); the run ends there", t.instance, t.time);
     }
+    let (steps_done, final_time) = (sim.steps_done, sim.time());
     let real_time_factor = (final_time - schedule.start) / wall.max(1e-9);
-    let (offered, set) = sim.input_counts();
-    let variables = variable_summaries(&names, &rows, &sim.bus);
-    let steps_done = sim.steps_done;
-    // Free the instances (terminate the healthy ones) before drawing the figures.
+    let outcome = summary.outcome.insert(outcome(&sim, &rows, terminated.clone(), real_time_factor));
+    // Free the instances (terminate the healthy ones) before counting their messages and drawing.
     drop(sim);
-    let outcome = summary.outcome.insert(Outcome {
-        steps_done,
-        input_values: InputValues { offered, set },
-        rows: rows.csv.rows,
-        final_time,
-        real_time_factor,
-        terminated_by: terminated.clone(),
-        variables,
-        fmu_messages: logs.counts().into(),
-        plots: None,
-    });
+    outcome.fmu_messages = logs.counts().into();
     outcome.plots = rows.draw(out);
     stepped?;
     flushed?;
@@ -139,6 +114,14 @@ fn fmu_summaries(system: &System) -> Vec<FmuSummary> {
         }
     };
     system.components.iter().map(fmu).collect()
+}
+
+fn connections_summary(system: &System, connections: &Connections) -> ConnectionsSummary {
+    ConnectionsSummary {
+        count: connections.connections.len(),
+        unconnected_inputs: connections.unconnected_inputs.iter().map(|r| system.qualified(*r)).collect(),
+        warnings: connections.warnings.clone(),
+    }
 }
 
 /// The `--set` values, and the controller's `local_update` for `--experiment` (false in exp1, true in exp2).
@@ -181,6 +164,17 @@ fn experiment_summary(args: &RunArgs, s: Schedule) -> ExperimentSummary {
         record_every: args.record_every,
         experiment: args.experiment.clone(),
         settings: args.system.set.clone(),
+    }
+}
+
+fn sim_options(args: &RunArgs, schedule: Schedule) -> SimOptions {
+    SimOptions {
+        schedule,
+        tolerance: args.tolerance,
+        order: args.order,
+        first_inputs: args.first_step_inputs,
+        set_all_inputs: args.set_all_inputs,
+        debug_logging: args.debug_logging,
     }
 }
 
@@ -246,6 +240,8 @@ pub fn recorded(system: &System, patterns: &[String]) -> Result<Vec<VarRef>> {
 /// Where the recorded values go at each row: results.csv and the figures' samples.
 struct Rows {
     csv: CsvWriter,
+    /// The recorded variables, `INSTANCE.VARIABLE`, and their bus slots.
+    names: Vec<String>,
     slots: Vec<Slot>,
     figures: Vec<Figure>,
     /// Figures `--max-plots` left out.
@@ -254,13 +250,14 @@ struct Rows {
 }
 
 impl Rows {
-    fn create(out: &Path, sim: &Simulation, record: &[VarRef], names: &[String], args: &RunArgs) -> Result<Rows> {
+    fn create(out: &Path, system: &System, sim: &Simulation, record: &[VarRef], args: &RunArgs) -> Result<Rows> {
+        let names: Vec<String> = record.iter().map(|r| system.qualified(*r)).collect();
         let slot = |r: &VarRef| sim.slot(*r).ok_or_else(|| Error::config("internal: a recorded variable has no slot"));
         let slots = record.iter().map(slot).collect::<Result<Vec<_>>>()?;
-        let csv = CsvWriter::create(&out.join("results.csv"), names, slots.clone(), args.flush_every)?;
-        let (figures, dropped) = if args.no_plots { (Vec::new(), 0) } else { plot::figures(names, args.max_plots) };
+        let csv = CsvWriter::create(&out.join("results.csv"), &names, slots.clone(), args.flush_every)?;
+        let (figures, dropped) = if args.no_plots { (Vec::new(), 0) } else { plot::figures(&names, args.max_plots) };
         let samples = Samples::new(figures.iter().flat_map(|f| f.columns.iter().copied()).collect());
-        Ok(Rows { csv, slots, figures, dropped, samples })
+        Ok(Rows { csv, names, slots, figures, dropped, samples })
     }
 
     /// The row of time `t`.
@@ -313,8 +310,24 @@ fn initialize_and_step(sim: &mut Simulation, system: &System, settings: &[Settin
     Ok(None)
 }
 
+/// What the stepping did; the FMUs' messages are counted once the instances are freed.
+fn outcome(sim: &Simulation, rows: &Rows, terminated_by: Option<Terminated>, real_time_factor: f64) -> Outcome {
+    let (offered, set) = sim.input_counts();
+    Outcome {
+        steps_done: sim.steps_done,
+        input_values: InputValues { offered, set },
+        rows: rows.csv.rows,
+        final_time: sim.time(),
+        real_time_factor,
+        terminated_by,
+        variables: variable_summaries(rows, &sim.bus),
+        fmu_messages: MessageCounts::default(),
+        plots: None,
+    }
+}
+
 /// Each recorded variable's latest value and its range over the rows.
-fn variable_summaries(names: &[String], rows: &Rows, bus: &Bus) -> BTreeMap<String, VariableSummary> {
+fn variable_summaries(rows: &Rows, bus: &Bus) -> BTreeMap<String, VariableSummary> {
     let summary = |(i, (name, slot)): (usize, (&String, &Slot))| {
         let (min, max) = rows.csv.ranges.get(i).copied().unwrap_or((f64::NAN, f64::NAN));
         let last = match slot.kind {
@@ -323,5 +336,5 @@ fn variable_summaries(names: &[String], rows: &Rows, bus: &Bus) -> BTreeMap<Stri
         };
         (name.clone(), VariableSummary { last, min, max })
     };
-    names.iter().zip(&rows.slots).enumerate().map(summary).collect()
+    rows.names.iter().zip(&rows.slots).enumerate().map(summary).collect()
 }

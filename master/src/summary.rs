@@ -142,7 +142,7 @@ pub enum Value {
 }
 
 /// The FMUs' log messages per status.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct MessageCounts {
     pub ok: u64,
     pub warning: u64,
