@@ -4,7 +4,7 @@
 //! needs only the plant's names). A connections file replaces that: JSON
 //! `{"equal_names": false, "connections": [{"from": "osc.x", "to": "gain.u[1]"}, …]}` (or the bare list;
 //! `equal_names: true` adds the equal-name connections for the inputs the list leaves open), or an SSP
-//! `.ssd` ([`crate::ssp`]). Every endpoint is `INSTANCE.VARIABLE`; a misspelt one gets the nearest name.
+//! `.ssd` (read by the `ssp` module). Every endpoint is `INSTANCE.VARIABLE`; a misspelt one gets the nearest name.
 //!
 //! Checks: source an output, target an input, each input fed at most once, base types equal (Integer to
 //! Real is refused too: FMI 2.0 connects equal types only), declared units equal (a unit mismatch is a

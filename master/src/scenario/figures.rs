@@ -145,75 +145,78 @@ pub fn distance_vs_x(d: &Data, p: u32) -> Vec<(f64, f64)> {
 
 const PASSAGE_COLORS: [RGBColor; 5] = [RGBColor(200, 30, 30), RGBColor(230, 140, 0), RGBColor(20, 150, 60), RGBColor(30, 90, 200), RGBColor(130, 40, 160)];
 
-fn draw_experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> std::result::Result<Vec<PathBuf>, Dyn> {
-    let mut files = Vec::new();
+/// An SVG of `size` pixels at `path`, drawn by `draw` on a white background.
+fn svg(path: &Path, size: (u32, u32), draw: impl FnOnce(&Area) -> std::result::Result<(), Dyn>) -> std::result::Result<(), Dyn> {
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    draw(&root)?;
+    root.present()?;
+    Ok(())
+}
+
+/// The knife path against the guide lines, a panel per passage, and the distance to the current guide
+/// line over x (paper Figs. 7 and 8).
+fn draw_paths(root: &Area, exp: &str, d: &Data, m: &Metrics) -> std::result::Result<(), Dyn> {
     let title = match exp {
         "exp1" => "Experiment 1: guide line fitted at each passage's start (cf. paper Fig. 7)",
         "exp2" => "Experiment 2: local updates of the guide line (cf. paper Fig. 8)",
         other => other,
     };
-    // Figs. 7, 8.
-    let path = out.join(format!("{exp}-paths.svg"));
-    {
-        let root = SVGBackend::new(&path, (1500, 900)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let root = root.titled(title, ("sans-serif", 22))?;
-        let panels = root.split_evenly((2, 3));
-        for (k, area) in panels.iter().enumerate().take(m.passages.len().min(5)) {
-            let p = (k + 1) as u32;
-            let z = cut_rows(d, p).first().map(|&i| d.knife[2][i]).unwrap_or(f64::NAN);
-            chart(area, &format!("passage {p} (z = {z:.3} m)"), "x (mm)", "y (mm)", &passage_lines(d, p))?;
-        }
-        if let Some(area) = panels.get(5) {
-            let lines: Vec<Line> = (1..=m.passages.len().min(5) as u32)
-                .map(|p| line(&format!("passage {p}"), PASSAGE_COLORS[(p - 1) as usize], 2, distance_vs_x(d, p)))
-                .collect();
-            chart(area, "knife to current guide line during the cuts", "x (mm)", "distance (mm)", &lines)?;
-        }
-        root.present()?;
+    let root = root.titled(title, ("sans-serif", 22))?;
+    let panels = root.split_evenly((2, 3));
+    for (k, area) in panels.iter().enumerate().take(m.passages.len().min(5)) {
+        let p = (k + 1) as u32;
+        let z = cut_rows(d, p).first().map(|&i| d.knife[2][i]).unwrap_or(f64::NAN);
+        chart(area, &format!("passage {p} (z = {z:.3} m)"), "x (mm)", "y (mm)", &passage_lines(d, p))?;
     }
-    files.push(path);
-    // Fig. 9.
-    let path = out.join(format!("{exp}-force.svg"));
-    {
-        let root = SVGBackend::new(&path, (1000, 800)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let root = root.titled(&format!("{exp}: pulling force and position in y (cf. paper Fig. 9)"), ("sans-serif", 20))?;
-        let (top, bottom) = root.split_vertically(400);
-        chart(&top, "force the puller exerts on the meat, y (puller.wrench[2])", "time (s)", "f_y (N)", &[line("f_y", KNIFE, 2, d.t.iter().copied().zip(d.fy.iter().copied()).collect())])?;
-        let py = d.puller_y();
-        let y0 = py.first().copied().unwrap_or(0.0);
-        chart(
-            &bottom,
-            "puller tool y (forward kinematics of puller.q) and layer opening",
-            "time (s)",
-            "mm",
-            &[
-                line("puller tool y − y(0)", INITIAL, 2, d.t.iter().zip(&py).map(|(&t, &y)| (t, mm(y - y0))).collect()),
-                line("opening (mean over intact links)", CURRENT, 2, d.t.iter().zip(&d.opening).map(|(&t, &o)| (t, mm(o))).collect()),
-            ],
-        )?;
-        root.present()?;
+    if let Some(area) = panels.get(5) {
+        let lines: Vec<Line> =
+            (1..=m.passages.len().min(5) as u32).map(|p| line(&format!("passage {p}"), PASSAGE_COLORS[(p - 1) as usize], 2, distance_vs_x(d, p))).collect();
+        chart(area, "knife to current guide line during the cuts", "x (mm)", "distance (mm)", &lines)?;
     }
-    files.push(path);
-    let path = out.join(format!("{exp}-links.svg"));
-    {
-        let root = SVGBackend::new(&path, (900, 450)).into_drawing_area();
-        root.fill(&WHITE)?;
-        chart(
-            &root,
-            &format!("{exp}: aponeurosis links intact"),
-            "time (s)",
-            "links intact",
-            &[
-                line("links_intact", KNIFE, 2, d.t.iter().copied().zip(d.links_intact.iter().copied()).collect()),
-                line("controller passage × 20", PLANNED, 1, d.t.iter().zip(&d.passage).map(|(&t, &p)| (t, 20.0 * p)).collect()),
-            ],
-        )?;
-        root.present()?;
-    }
-    files.push(path);
-    Ok(files)
+    Ok(())
+}
+
+/// The pulling force, and the puller's tool y with the layer opening (paper Fig. 9).
+fn draw_force(root: &Area, exp: &str, d: &Data) -> std::result::Result<(), Dyn> {
+    let root = root.titled(&format!("{exp}: pulling force and position in y (cf. paper Fig. 9)"), ("sans-serif", 20))?;
+    let (top, bottom) = root.split_vertically(400);
+    chart(&top, "force the puller exerts on the meat, y (puller.wrench[2])", "time (s)", "f_y (N)", &[line("f_y", KNIFE, 2, d.t.iter().copied().zip(d.fy.iter().copied()).collect())])?;
+    let py = d.puller_y();
+    let y0 = py.first().copied().unwrap_or(0.0);
+    chart(
+        &bottom,
+        "puller tool y (forward kinematics of puller.q) and layer opening",
+        "time (s)",
+        "mm",
+        &[
+            line("puller tool y − y(0)", INITIAL, 2, d.t.iter().zip(&py).map(|(&t, &y)| (t, mm(y - y0))).collect()),
+            line("opening (mean over intact links)", CURRENT, 2, d.t.iter().zip(&d.opening).map(|(&t, &o)| (t, mm(o))).collect()),
+        ],
+    )
+}
+
+/// The links intact over time, with the controller's passage.
+fn draw_links(root: &Area, exp: &str, d: &Data) -> std::result::Result<(), Dyn> {
+    chart(
+        root,
+        &format!("{exp}: aponeurosis links intact"),
+        "time (s)",
+        "links intact",
+        &[
+            line("links_intact", KNIFE, 2, d.t.iter().copied().zip(d.links_intact.iter().copied()).collect()),
+            line("controller passage × 20", PLANNED, 1, d.t.iter().zip(&d.passage).map(|(&t, &p)| (t, 20.0 * p)).collect()),
+        ],
+    )
+}
+
+fn draw_experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> std::result::Result<Vec<PathBuf>, Dyn> {
+    let files = [out.join(format!("{exp}-paths.svg")), out.join(format!("{exp}-force.svg")), out.join(format!("{exp}-links.svg"))];
+    let [paths, force, links] = &files;
+    svg(paths, (1500, 900), |root| draw_paths(root, exp, d, m))?;
+    svg(force, (1000, 800), |root| draw_force(root, exp, d))?;
+    svg(links, (900, 450), |root| draw_links(root, exp, d))?;
+    Ok(files.into())
 }
 
 /// Draws one experiment's figures into `out`.
@@ -245,9 +248,7 @@ fn bars(area: &Area, title: &str, y_desc: &str, groups: &[(String, Vec<f64>)]) -
     Ok(())
 }
 
-fn draw_comparison(path: &Path, outcomes: &[Outcome]) -> std::result::Result<(), Dyn> {
-    let root = SVGBackend::new(path, (1600, 450)).into_drawing_area();
-    root.fill(&WHITE)?;
+fn draw_comparison(root: &Area, outcomes: &[Outcome]) -> std::result::Result<(), Dyn> {
     let root = root.titled("Experiment 1 vs 2 per passage: knife tip to the current guide line and to the surface at its depth; links left", ("sans-serif", 20))?;
     let panels = root.split_evenly((1, 4));
     let name = |o: &Outcome| o.summary.experiment.clone();
@@ -258,14 +259,12 @@ fn draw_comparison(path: &Path, outcomes: &[Outcome]) -> std::result::Result<(),
     bars(&panels[0], "to guide line (top intact links): RMS", "mm", &rms)?;
     bars(&panels[1], "to guide line: max", "mm", &max)?;
     bars(&panels[2], "to surface at knife depth: RMS", "mm", &depth)?;
-    bars(&panels[3], "links intact after the passage", "links", &links)?;
-    root.present()?;
-    Ok(())
+    bars(&panels[3], "links intact after the passage", "links", &links)
 }
 
 /// The comparison figure of the experiments, `root/comparison.svg`.
 pub fn comparison(root: &Path, outcomes: &[Outcome]) -> Result<Vec<PathBuf>> {
     let path = root.join("comparison.svg");
-    draw_comparison(&path, outcomes).map_err(|e| Error::config(format!("drawing {}: {e}", path.display())))?;
+    svg(&path, (1600, 450), |root| draw_comparison(root, outcomes)).map_err(|e| Error::config(format!("drawing {}: {e}", path.display())))?;
     Ok(vec![path])
 }
