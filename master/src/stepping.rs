@@ -432,6 +432,16 @@ impl Node {
         Ok(())
     }
 
+    /// The input `vr`, fed by the bus slot `slot`.
+    fn add_input(&mut self, vr: u32, slot: Slot) {
+        match slot.kind {
+            BaseType::Real => self.in_real.add(vr, slot.index, 0.0),
+            BaseType::Integer => self.in_integer.add(vr, slot.index, 0),
+            BaseType::Boolean => self.in_boolean.add(vr, slot.index, false),
+            BaseType::String => self.in_string.add(vr, slot.index, String::new()),
+        }
+    }
+
     /// Values offered to this node's inputs so far, and values actually set.
     fn input_counts(&self) -> (u64, u64) {
         let (r, i, b, s) = (&self.in_real, &self.in_integer, &self.in_boolean, &self.in_string);
@@ -494,55 +504,78 @@ pub struct Simulation {
     initialized: bool,
 }
 
+/// A shorter last step needs every FMU to handle variable communication step sizes.
+fn check_variable_steps(system: &System, s: Schedule) -> Result<()> {
+    for c in &system.components {
+        let cs = c.fmu.model_description().co_simulation.as_ref();
+        if cs.is_some_and(|cs| !cs.can_handle_variable_communication_step_size) {
+            return Err(Error::config(format!(
+                "stop − start = {} s is not a multiple of the step {} s, and FMU {} (instance `{}`) cannot handle a variable communication step size: choose a step that divides the interval",
+                s.stop - s.start,
+                s.step,
+                c.model(),
+                c.name
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Where every read variable lives on the bus, and what each component reads: per component, the
+/// connections' sources (after every step) and the recorded variables that are no source (for rows only),
+/// in variable order; each (component, reading, type) is one contiguous bus range.
+struct Plan {
+    bus: Bus,
+    slots: HashMap<VarRef, Slot>,
+    /// Per component: [after every step, for rows only], each per base type.
+    reads: Vec<[[Reads; 4]; 2]>,
+}
+
+impl Plan {
+    fn new(system: &System, connections: &Connections, record: &[VarRef]) -> Plan {
+        let sources: BTreeSet<VarRef> = connections.connections.iter().map(|c| c.from).collect();
+        let record_only: BTreeSet<VarRef> = record.iter().copied().filter(|r| !sources.contains(r)).collect();
+        let mut plan = Plan { bus: Bus::default(), slots: HashMap::new(), reads: (0..system.components.len()).map(|_| Default::default()).collect() };
+        for ci in 0..system.components.len() {
+            for (which, reads) in [&sources, &record_only].into_iter().enumerate() {
+                for r in reads.iter().filter(|r| r.component == ci) {
+                    plan.add(system, *r, ci, which);
+                }
+            }
+        }
+        plan
+    }
+
+    /// Variable `r` of component `ci`, read after every step (`which` 0) or for rows (1).
+    fn add(&mut self, system: &System, r: VarRef, ci: usize, which: usize) {
+        let Some(v) = system.variable(r) else { return };
+        let kind = v.kind.base_type();
+        let Some(reads) = self.reads.get_mut(ci).and_then(|p| p.get_mut(which)).and_then(|p| p.get_mut(kind_index(kind))) else { return };
+        let bus = &mut self.bus;
+        let index = match kind {
+            BaseType::Real => push(&mut bus.real, 0.0),
+            BaseType::Integer => push(&mut bus.integer, 0),
+            BaseType::Boolean => push(&mut bus.boolean, false),
+            BaseType::String => push(&mut bus.string, String::new()),
+        };
+        if reads.vrs.is_empty() {
+            reads.start = index;
+        }
+        reads.vrs.push(v.value_reference);
+        self.slots.insert(r, Slot { kind, index });
+    }
+}
+
 impl Simulation {
     /// Instantiates every component and plans the exchange: the connections' sources are read after each
     /// step, the variables of `record` that are no source only by [`Simulation::read_recorded`] (both at `t0`).
     pub fn new(system: &System, connections: &Connections, record: &[VarRef], options: SimOptions, logs: &Arc<LogHub>) -> Result<Simulation> {
         if options.schedule.has_short_last_step() {
-            for c in &system.components {
-                let cs = c.fmu.model_description().co_simulation.as_ref();
-                if cs.is_some_and(|cs| !cs.can_handle_variable_communication_step_size) {
-                    return Err(Error::config(format!(
-                        "stop − start = {} s is not a multiple of the step {} s, and FMU {} (instance `{}`) cannot handle a variable communication step size: choose a step that divides the interval",
-                        options.schedule.stop - options.schedule.start,
-                        options.schedule.step,
-                        c.model(),
-                        c.name
-                    )));
-                }
-            }
+            check_variable_steps(system, options.schedule)?;
         }
-        // What each component reads, in variable order per component: the sources after every step, the
-        // recorded variables that are no source for rows only. Each (component, reading, type) is one
-        // contiguous bus range.
-        let sources: BTreeSet<VarRef> = connections.connections.iter().map(|c| c.from).collect();
-        let record_only: BTreeSet<VarRef> = record.iter().copied().filter(|r| !sources.contains(r)).collect();
-        let mut bus = Bus::default();
-        let mut slots = HashMap::new();
-        let mut plans: Vec<[[Reads; 4]; 2]> = (0..system.components.len()).map(|_| Default::default()).collect();
-        for ci in 0..system.components.len() {
-            for (which, reads) in [&sources, &record_only].into_iter().enumerate() {
-                for r in reads.iter().filter(|r| r.component == ci) {
-                    let Some(v) = system.variable(*r) else { continue };
-                    let kind = v.kind.base_type();
-                    let plan = plans.get_mut(ci).and_then(|p| p.get_mut(which));
-                    let Some(plan) = plan.and_then(|p| p.get_mut(kind_index(kind))) else { continue };
-                    let index = match kind {
-                        BaseType::Real => push(&mut bus.real, 0.0),
-                        BaseType::Integer => push(&mut bus.integer, 0),
-                        BaseType::Boolean => push(&mut bus.boolean, false),
-                        BaseType::String => push(&mut bus.string, String::new()),
-                    };
-                    if plan.vrs.is_empty() {
-                        plan.start = index;
-                    }
-                    plan.vrs.push(v.value_reference);
-                    slots.insert(*r, Slot { kind, index });
-                }
-            }
-        }
+        let Plan { bus, slots, reads } = Plan::new(system, connections, record);
         let mut nodes = Vec::with_capacity(system.components.len());
-        for (ci, (c, [read, record])) in system.components.iter().zip(plans).enumerate() {
+        for (ci, (c, [read, record])) in system.components.iter().zip(reads).enumerate() {
             let instance = c.fmu.instantiate(&c.name, false, options.debug_logging, logs.sink(&c.name))?;
             let mut node = Node {
                 name: c.name.clone(),
@@ -559,13 +592,7 @@ impl Simulation {
                 let (Some(v), Some(slot)) = (system.variable(conn.to), slots.get(&conn.from)) else {
                     return Err(Error::config(format!("internal: connection {} has no bus slot", system.qualified(conn.to))));
                 };
-                let vr = v.value_reference;
-                match slot.kind {
-                    BaseType::Real => node.in_real.add(vr, slot.index, 0.0),
-                    BaseType::Integer => node.in_integer.add(vr, slot.index, 0),
-                    BaseType::Boolean => node.in_boolean.add(vr, slot.index, false),
-                    BaseType::String => node.in_string.add(vr, slot.index, String::new()),
-                }
+                node.add_input(v.value_reference, *slot);
             }
             nodes.push(node);
         }
