@@ -11,7 +11,9 @@ use crate::fmu_log::LogHub;
 use crate::plot::{self, Figure, Samples};
 use crate::progress::{self, Progress};
 use crate::stepping::{FirstInputs, Schedule, SimOptions, Simulation, Terminated};
-use crate::summary::{self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, MessageCounts, Outcome, Status, Summary, Value, VariableSummary};
+use crate::summary::{
+    self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, MessageCounts, Outcome, Status, Summary, Value, VariableSummary,
+};
 use crate::system::{parse_setting, Setting, System, VarRef};
 use fmi2::model_description::{BaseType, Causality};
 use std::collections::BTreeMap;
@@ -87,7 +89,10 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     let wall = started.elapsed().as_secs_f64();
     let terminated = stepped.as_ref().ok().cloned().flatten();
     if let Some(t) = &terminated {
-        eprintln!("master: FMU instance `{}` asked to terminate at t = {} s (fmi2Discard with fmi2Terminated); the run ends there", t.instance, t.time);
+        eprintln!(
+            "master: FMU instance `{}` asked to terminate at t = {} s (fmi2Discard with fmi2Terminated); the run ends there",
+            t.instance, t.time
+        );
     }
     let (steps_done, final_time) = (sim.steps_done, sim.time());
     let real_time_factor = (final_time - schedule.start) / wall.max(1e-9);
@@ -98,7 +103,10 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     outcome.plots = rows.draw(out);
     stepped?;
     flushed?;
-    eprintln!("master: {steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}", out.display());
+    eprintln!(
+        "master: {steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}",
+        out.display()
+    );
     Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, terminated })
 }
 
@@ -291,7 +299,14 @@ impl Rows {
 
 /// Initializes, writes the row at t0, and steps to the end, a row every `record_every` steps and at the
 /// last; `Some` when an FMU asked to end the run.
-fn initialize_and_step(sim: &mut Simulation, system: &System, settings: &[Setting], rows: &mut Rows, bar: &mut Progress, record_every: u64) -> Result<Option<Terminated>> {
+fn initialize_and_step(
+    sim: &mut Simulation,
+    system: &System,
+    settings: &[Setting],
+    rows: &mut Rows,
+    bar: &mut Progress,
+    record_every: u64,
+) -> Result<Option<Terminated>> {
     sim.initialize(system, settings)?;
     rows.write(sim.time(), &sim.bus)?;
     let every = record_every.max(1);

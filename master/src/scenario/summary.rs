@@ -123,7 +123,11 @@ const DEFINITIONS: [(&str, &str); 7] = [
 
 /// No samples: NaN, written as null.
 fn if_any(n: usize, v: f64) -> f64 {
-    if n == 0 { f64::NAN } else { v }
+    if n == 0 {
+        f64::NAN
+    } else {
+        v
+    }
 }
 
 impl From<&Dist> for DistSummary {
@@ -134,7 +138,12 @@ impl From<&Dist> for DistSummary {
 
 impl From<&Force> for ForceSummary {
     fn from(f: &Force) -> ForceSummary {
-        ForceSummary { mean_n: f.mean(), max_deviation_n: if_any(f.n, f.max_dev), max_deviation_pct: if_any(f.n, f.max_dev / PULL * 100.0), samples: f.n }
+        ForceSummary {
+            mean_n: f.mean(),
+            max_deviation_n: if_any(f.n, f.max_dev),
+            max_deviation_pct: if_any(f.n, f.max_dev / PULL * 100.0),
+            samples: f.n,
+        }
     }
 }
 
