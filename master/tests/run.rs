@@ -128,12 +128,24 @@ fn a_chain_wired_by_json_and_by_ssd_gives_the_same_rows() {
     }
     assert_eq!(runs[0], runs[1], "JSON and SSD wiring are the same system");
     assert_ne!(runs[1], runs[2], "Gauss-Seidel sees the oscillator's new output one step earlier");
-    // The feedback F = -20 x stiffens the spring: k_eff = 4π² + 20 (checked loosely, the loop is sampled).
     let (h, rows) = read_csv(&dir.path().join("ssd-gs").join("results.csv"));
     let (x, y) = (column(&h, &rows, "osc.x"), column(&h, &rows, "gain.y[1]"));
     for (x, y) in x.iter().zip(&y).skip(1) {
         assert_eq!(*y, -20.0 * x, "Gauss-Seidel: gain steps after osc and sees x(t+h)");
     }
+    // The feedback F = -20 x stiffens the spring: k_eff = 4π² + 20, so the damped frequency is
+    // √(k_eff/m − (c/2m)²) with the oscillator's m = 1, c = 0.4 (2 %: the loop is sampled at 10 ms);
+    // without the feedback it would be 22 % lower.
+    let t = column(&h, &rows, "time");
+    let crossings: Vec<f64> = (1..x.len())
+        .filter(|&i| x[i - 1].signum() != x[i].signum())
+        .map(|i| t[i - 1] + (t[i] - t[i - 1]) * x[i - 1] / (x[i - 1] - x[i]))
+        .collect();
+    assert!(crossings.len() >= 4, "zero crossings of x: {crossings:?}");
+    let half_period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let expected = (4.0 * std::f64::consts::PI.powi(2) + 20.0 - 0.2f64.powi(2)).sqrt();
+    let measured = std::f64::consts::PI / half_period;
+    assert!((measured / expected - 1.0).abs() < 0.02, "ω_d = {measured} rad/s, expected {expected}");
 }
 
 #[test]

@@ -16,7 +16,7 @@ What `fmpy.ssp.simulation.simulate_ssp` does (read in fmpy/ssp/simulation.py and
   the default the two runs differ from the first step on (test_default_first_step_differs), and not only
   for a while: the controller's task-space loop forgets the kick (knife within about 1e-8 m after 1 s), but
   the cutter's redundant 7th degree of freedom (its null space) is only damped, so its joints keep an
-  offset (measured: q1 about 0.04 rad apart at 1.5 s; the test prints both numbers).
+  offset (measured: q1 about 0.04 rad apart at 1.5 s; the test asserts both, with margins).
 - Time: a running sum, `time += step_size`, passed to fmi2DoStep, and the loop runs `while time < stop`. With
   h = 1 ms to 1.5 s that is 1501 steps, and t_n differs from our t0 + n·h in the last bits. We therefore
   compare at h = 2**-10 s (1536 steps to 1.5 s): the sum is then exact, every call gets the same arguments
@@ -181,5 +181,9 @@ def test_default_first_step_differs(master_bin, cell, fmpy_exact, tmp_path):
     assert abs(tau_fmpy) > 5 * abs(tau_ours), (tau_ours, tau_fmpy)
     q_ours, q_fmpy = np.array(ours["plant.cutter.q[1]"][1:]), np.asarray(theirs["plant.cutter.q[1]"], dtype=float)
     knife = max(np.max(np.abs(np.array(ours[f"plant.knife.{a}"][1:]) - theirs[f"plant.knife.{a}"])[-500:]) for a in "xyz")
-    print(f"default first step vs fmpy: cutter q1 apart by {abs(q_ours[-1] - q_fmpy[-1]):.3g} rad at {STOP} s, "
+    q1_apart = abs(q_ours[-1] - q_fmpy[-1])
+    print(f"default first step vs fmpy: cutter q1 apart by {q1_apart:.3g} rad at {STOP} s, "
           f"knife within {knife:.3g} m over the last 0.5 s")
+    # the task-space loop forgets the first step's kick, the only damped null space keeps an offset
+    assert knife < 1e-6, f"knife {knife:.3g} m from fmpy's over the last 0.5 s"
+    assert q1_apart > 0.01, f"cutter q1 only {q1_apart:.3g} rad from fmpy's: the null-space offset is gone"

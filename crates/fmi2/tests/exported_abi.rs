@@ -16,6 +16,17 @@ const X: u32 = 7;
 const F: u32 = 8 - 2; // `F` is value reference 6
 const K: u32 = 1;
 
+/// m, k, c, x0, v0: the parameters of the oscillator, value references 0 to 4.
+const PARAMS: [u32; 5] = [0, 1, 2, 3, 4];
+
+/// x(t) of the free damped oscillator `m ẍ + c ẋ + k x = 0` (underdamped), from [m, k, c, x0, v0].
+fn free_response([m, k, c, x0, v0]: [f64; 5], t: f64) -> f64 {
+    let w = (k / m).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    (-zeta * w * t).exp() * (x0 * (wd * t).cos() + (v0 + zeta * w * x0) / wd * (wd * t).sin())
+}
+
 fn callbacks() -> fmi2CallbackFunctions {
     fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: null_mut() }
 }
@@ -78,10 +89,13 @@ fn bad_arguments_return_error_and_change_nothing() {
         let mut x = 0.0;
         assert_eq!(fmi2GetReal(c, &unknown, 1, &mut x), ERROR);
         assert_eq!(fmi2SetReal(c, &K, 1, &10.0), ERROR, "fixed parameter after initialization");
-        // none of the refusals touched the instance: it steps normally from t = 0
+        // none of the refusals touched the instance: it steps from t = 0 as the closed form says
+        let mut p = [0.0; 5];
+        assert_eq!(fmi2GetReal(c, PARAMS.as_ptr(), PARAMS.len(), p.as_mut_ptr()), OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.25, 1), OK);
         assert_eq!(fmi2GetReal(c, &X, 1, &mut x), OK);
-        assert!((x - 1.0).abs() > 1e-3 && x.is_finite());
+        let exact = free_response(p, 0.25);
+        assert!((x - exact).abs() < 1e-8 && (x - p[3]).abs() > 1e-3, "x(0.25) = {x}, closed form {exact}");
         fmi2FreeInstance(c);
     }
 }
