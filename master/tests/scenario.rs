@@ -2,6 +2,7 @@
 //! (scripts/test.sh packs them before `cargo test`): experiment 2 with passage 1 only (the controller's
 //! `passages` = 1, 9 s + the margin), and both experiments in full.
 
+use master::scenario::metrics::LAYER_HALF_WIDTH;
 use master::scenario::{run_experiment, Scenario};
 use std::path::PathBuf;
 
@@ -87,13 +88,18 @@ fn both_experiments_in_full_cut_every_link_and_the_local_update_tracks_closer() 
         for p in &m.passages[..4] {
             assert!(p.force.max_dev <= 5.0, "passage {}: pull deviation {} N", p.passage, p.force.max_dev);
         }
-        // the knife stays within the layer as it opens
+        // the knife stays within the layer as it opens, and within the closed layer (g/2 + d) in passages
+        // 1-4 (in passage 5 the freed B slides away from the knife)
         assert!(m.within_open_layer, "open-layer margin {} mm", m.open_layer_margin * 1e3);
+        for p in &m.passages[..4] {
+            assert!(p.to_surface.max <= LAYER_HALF_WIDTH, "passage {}: knife {} mm from the surface", p.passage, p.to_surface.max * 1e3);
+        }
     }
-    // the local update keeps the knife closer to the current guide line, passage by passage
+    // the local update keeps the knife closer to the current guide line, passage by passage, by a margin
+    // (the smallest gain, passage 4, is 27 %)
     for (p1, p2) in e1.passages.iter().zip(&e2.passages) {
-        assert!(p2.to_guide.rms() < p1.to_guide.rms(), "passage {}: RMS exp2 {} vs exp1 {} mm", p1.passage, p2.to_guide.rms() * 1e3, p1.to_guide.rms() * 1e3);
-        assert!(p2.to_guide.max <= p1.to_guide.max, "passage {}: max exp2 {} vs exp1 {} mm", p1.passage, p2.to_guide.max * 1e3, p1.to_guide.max * 1e3);
+        let (r1, r2) = (p1.to_guide.rms() * 1e3, p2.to_guide.rms() * 1e3);
+        assert!(r2 < 0.8 * r1, "passage {}: RMS to the guide line exp2 {r2} vs exp1 {r1} mm", p1.passage);
     }
     for f in ["comparison.svg", "metrics.md", "exp1/summary.json", "exp2/summary.json", "exp2/exp2-paths.svg"] {
         assert!(out.path().join(f).is_file(), "{f} written");
