@@ -22,8 +22,10 @@ echo "== build and pack the FMUs (${SECONDS} s)"
 cargo run --quiet -p xtask -- pack
 
 echo "== cargo test (${SECONDS} s)"
-# The importer tests skip when a test FMU is missing (for a bare `cargo test`); here it was just packed, so a missing one is a failure.
-export FMI2_REQUIRE_TEST_FMUS=1
+# A test that can skip (a missing test FMU, no pythonfmu, no shared libpython, no AVX2) says why under a bare
+# `cargo test`; here everything it needs is installed, so a skip is a failure.
+export REQUIRE_ALL=1
+export PYTHONFMU="$PWD/.venv/bin/pythonfmu"
 cargo test --workspace --quiet
 
 echo "== cargo clippy (${SECONDS} s)"

@@ -4,7 +4,7 @@
 //!
 //! The FMU is looked for at `$OSCILLATOR_FMU`, `$CARGO_TARGET_DIR/fmu/oscillator.fmu`, then
 //! `<workspace>/target/fmu/oscillator.fmu`. If it is missing the tests say so and pass, unless
-//! `FMI2_REQUIRE_TEST_FMUS` is set (CI sets it after packing).
+//! `REQUIRE_ALL` is set (the test command sets it after packing).
 
 use fmi2::import::{Fmu, ImportError, Instance, LogRecord, StepOutcome};
 use fmi2::sys::{fmi2Status, fmi2StatusKind};
@@ -20,14 +20,18 @@ fn fmu_path() -> Option<PathBuf> {
     ];
     let found = candidates.into_iter().flatten().find(|p| p.is_file());
     if found.is_none() {
-        assert!(
-            std::env::var_os("FMI2_REQUIRE_TEST_FMUS").is_none(),
-            "oscillator.fmu not found; run `cargo run -p xtask -- pack oscillator`"
-        );
-        eprintln!("SKIPPED: oscillator.fmu not found; run `cargo run -p xtask -- pack oscillator`");
+        skip("oscillator.fmu not found; run `cargo run -p xtask -- pack oscillator`");
     }
     found
 }
+
+/// Skips the test, saying why, unless the test command requires every test to run (`REQUIRE_ALL` set, as
+/// scripts/test.sh does): then a skip is a failure.
+fn skip(reason: &str) {
+    assert!(std::env::var_os("REQUIRE_ALL").is_none(), "{reason} (REQUIRE_ALL is set: a skipped test fails)");
+    eprintln!("SKIPPED: {reason}");
+}
+
 
 /// The log messages an instance received.
 type Log = Arc<Mutex<Vec<LogRecord>>>;

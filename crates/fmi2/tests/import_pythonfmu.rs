@@ -3,7 +3,8 @@
 //! leaked, not freed.
 //!
 //! The FMU is `$PYTHONFMU_FMU`, or is built from a small slave with the `pythonfmu` command (on PATH, or
-//! `$PYTHONFMU`). Without either the test says so and passes.
+//! `$PYTHONFMU`). Without either the test says so and passes, unless `REQUIRE_ALL` is set (the test command
+//! sets it, and points `$PYTHONFMU` at the pythonfmu of its `.venv`).
 
 use fmi2::import::{Fmu, ImportError, LogRecord};
 use fmi2::sys::fmi2Status;
@@ -30,6 +31,13 @@ class Echo(Fmi2Slave):
         return True
 "#;
 
+/// Skips the test, saying why, unless the test command requires every test to run (`REQUIRE_ALL` set, as
+/// scripts/test.sh does): then a skip is a failure.
+fn skip(reason: &str) {
+    assert!(std::env::var_os("REQUIRE_ALL").is_none(), "{reason} (REQUIRE_ALL is set: a skipped test fails)");
+    eprintln!("SKIPPED: {reason}");
+}
+
 fn echo_fmu(dir: &std::path::Path) -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("PYTHONFMU_FMU") {
         return Some(PathBuf::from(p));
@@ -45,13 +53,12 @@ fn echo_fmu(dir: &std::path::Path) -> Option<PathBuf> {
 fn pythonfmu_slave_runs_and_its_fatal_poisons_the_instance() {
     let dir = tempfile::tempdir().expect("temp dir");
     let Some(path) = echo_fmu(dir.path()) else {
-        eprintln!("SKIPPED: no pythonfmu (pip install pythonfmu, or set PYTHONFMU_FMU)");
-        return;
+        return skip("no pythonfmu (pip install pythonfmu, or set PYTHONFMU or PYTHONFMU_FMU)");
     };
     let fmu = match Fmu::load(&path) {
         Ok(f) => f,
         // A machine with pythonfmu but no shared libpython cannot run it; say so rather than fail.
-        Err(ImportError::LibPython { reason, .. }) => return eprintln!("SKIPPED: {reason}"),
+        Err(ImportError::LibPython { reason, .. }) => return skip(&reason),
         Err(e) => panic!("{e}"),
     };
     let log: Arc<Mutex<Vec<LogRecord>>> = Arc::default();

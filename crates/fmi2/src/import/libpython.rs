@@ -101,9 +101,11 @@ mod tests {
 
     #[test]
     fn the_interpreters_libpython_loads() {
-        // Skipped where no Python with a shared libpython is installed.
-        if candidates_from_interpreter().is_err() && std::env::var_os(LIBPYTHON_VAR).is_none() {
-            eprintln!("no shared libpython here; skipped");
+        // Skipped where no Python with a shared libpython is installed, unless the test command requires
+        // every test to run (REQUIRE_ALL).
+        if let (Err(why), None) = (candidates_from_interpreter(), std::env::var_os(LIBPYTHON_VAR)) {
+            assert!(std::env::var_os("REQUIRE_ALL").is_none(), "no shared libpython here ({why}) and REQUIRE_ALL is set");
+            eprintln!("SKIPPED: no shared libpython here ({why})");
             return;
         }
         let path = ensure_loaded().expect("libpython loads");
