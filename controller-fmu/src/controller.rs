@@ -146,6 +146,40 @@ const QD_FACTOR: f64 = 3.0;
 const MAX_FORCE: f64 = 5000.0;
 const MAX_MOMENT: f64 = 500.0;
 
+/// Every joint's reading within the slack of its limits (a NaN fails every comparison, ±∞ the limits,
+/// so finiteness needs no test of its own).
+fn joints_plausible(robot: &RobotModel, q: &[f64; 7], qd: &[f64; 7]) -> bool {
+    let l = robot.model.limits();
+    (0..7).all(|i| q[i] >= l.q_min[i] - Q_SLACK && q[i] <= l.q_max[i] + Q_SLACK && qd[i].abs() <= QD_FACTOR * l.qd_max[i])
+}
+
+/// A finite wrench within [`MAX_FORCE`] and [`MAX_MOMENT`].
+fn wrench_plausible(w: &[f64; 6]) -> bool {
+    finite(w) && w[..3].iter().all(|f| f.abs() <= MAX_FORCE) && w[3..].iter().all(|m| m.abs() <= MAX_MOMENT)
+}
+
+fn event(t: f64, text: impl std::fmt::Display) -> Message {
+    Message { warning: false, text: format!("t = {t:.3} s: {text}") }
+}
+
+fn warning(t: f64, text: impl std::fmt::Display) -> Message {
+    Message { warning: true, text: format!("t = {t:.3} s: {text}") }
+}
+
+/// Records whether a robot's `readings` are plausible at t; logs only the changes, so a run of bad
+/// inputs gives one warning and its end one event.
+fn note_plausibility(bad: &mut bool, ok: bool, t: f64, robot: &str, readings: &str, log: &mut Vec<Message>) {
+    if ok != *bad {
+        return;
+    }
+    *bad = !ok;
+    log.push(if ok {
+        event(t, format_args!("{robot} sensors plausible again"))
+    } else {
+        warning(t, format_args!("implausible {robot} {readings} readings; holding the last good torques"))
+    });
+}
+
 impl Controller {
     pub fn new(params: Params) -> Self {
         let cutter = RobotModel::new(Robot::Cutter, params.friction, params.mass_scale);
@@ -164,12 +198,7 @@ impl Controller {
             outputs: Outputs::default(),
             max_cut_error: [0.0; 2],
         };
-        Self {
-            params,
-            cutter,
-            puller,
-            state,
-        }
+        Self { params, cutter, puller, state }
     }
 
     /// Rebuilds the derived robot models after the parameters changed (before the run starts).
@@ -177,182 +206,125 @@ impl Controller {
         *self = Self::new(self.params.clone());
     }
 
-    /// Every joint's reading finite and within the slack of its limits. The tests are combined with `&`
-    /// rather than `&&`: 14 independent comparisons without a branch each (a NaN fails every comparison,
-    /// ±∞ the limits, so finiteness needs no test of its own).
-    fn joints_plausible(&self, robot: &RobotModel, q: &[f64; 7], qd: &[f64; 7]) -> bool {
-        let l = robot.model.limits();
-        (0..7).fold(true, |ok, i| {
-            ok & (q[i] >= l.q_min[i] - Q_SLACK) & (q[i] <= l.q_max[i] + Q_SLACK) & (qd[i].abs() <= QD_FACTOR * l.qd_max[i])
-        })
-    }
-
     /// The commands at communication point `t` from the inputs at `t` (held over the step that follows).
     /// Idempotent in `t`: calling it twice at the same time gives the same outputs.
     pub fn compute(&mut self, t: f64, inp: &Inputs, log: &mut Vec<Message>) -> Outputs {
-        let warn = |log: &mut Vec<Message>, text: String| {
-            log.push(Message {
-                warning: true,
-                text,
-            })
-        };
         let t0 = *self.state.t0.get_or_insert(t);
-
-        // ---- vision (sample-and-hold) ----
-        match self.state.camera.update(t - t0, &inp.links, LAYERS) {
-            CameraEvent::Failed { error, first: true } => warn(
-                log,
-                format!("t = {t:.3} s: vision: {error}; holding the last guide line"),
-            ),
-            CameraEvent::Recovered => log.push(Message {
-                warning: false,
-                text: format!("t = {t:.3} s: vision recovered"),
-            }),
-            _ => {}
-        }
+        self.update_camera(t, t0, &inp.links, log);
         let guide = self.state.camera.curve();
 
-        // ---- cutting robot ----
-        let cutter_ok = self.joints_plausible(&self.cutter, &inp.cutter_q, &inp.cutter_qd);
-        if cutter_ok == self.state.cutter_bad {
-            self.state.cutter_bad = !cutter_ok;
-            if cutter_ok {
-                log.push(Message {
-                    warning: false,
-                    text: format!("t = {t:.3} s: cutter sensors plausible again"),
-                });
-            } else {
-                warn(log, format!("t = {t:.3} s: implausible cutter joint readings; holding the last good torques"));
-            }
-        }
-        let q = Vector7::from(inp.cutter_q);
-        let qd = Vector7::from(inp.cutter_qd);
-        if self.state.sequencer.is_none() && cutter_ok {
-            let pose = *lwr::kinematics::forward(&self.cutter.model, &mut self.cutter.data, &q);
-            let p = pose.translation;
-            self.state.sequencer = Some(Sequencer::new(
-                t,
-                [p[0], p[1], p[2]],
-                heading_of(&pose.rotation),
-            ));
+        let cutter_ok = joints_plausible(&self.cutter, &inp.cutter_q, &inp.cutter_qd);
+        note_plausibility(&mut self.state.cutter_bad, cutter_ok, t, "cutter", "joint", log);
+        if cutter_ok && self.state.sequencer.is_none() {
+            self.start_sequencer(t, &inp.cutter_q);
         }
         let mut target = self.state.outputs.target;
-        if let Some(seq) = self.state.sequencer.as_mut() {
-            let mut events = vec![];
-            // Local update (eqs. 18-19, DESIGN reading): Δy = y_g(x^d) − y^d(x^d), filtered.
-            let dy = if self.params.local_update && seq.is_cutting() {
-                self.state.dy
-            } else {
-                0.0
-            };
-            let mut d: Desired = seq.step(t, guide, dy, &self.params.sequence, &mut events);
-            if self.params.local_update && seq.is_cutting() {
-                d.v[1] += self.state.dy_rate;
-            }
-            for e in events {
-                match e {
-                    SequencerEvent::PassageStarted { passage, curve } => log.push(Message {
-                        warning: false,
-                        text: format!("t = {t:.3} s: passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}", curve.a2, curve.a1, curve.a0),
-                    }),
-                    SequencerEvent::NoGuide { passage } => {
-                        warn(log, format!("t = {t:.3} s: no guide line for passage {passage}; retracting and waiting"))
-                    }
-                    SequencerEvent::PhaseChanged(_) => {}
-                }
-            }
+        if let Some(d) = self.desired_knife_state(t, guide, log) {
             target = d.p;
             if cutter_ok {
-                let c = cutting_torque(&mut self.cutter, &q, &qd, &d, &self.params.cutting);
-                let tau = saturate(&c.tau, &self.cutter.model.limits().tau_max);
-                if finite(tau.as_slice()) {
-                    self.state.last_cutter_tau = tau.into();
-                }
-                if seq.is_cutting() {
-                    let e = &mut self.state.max_cut_error;
-                    e[0] = e[0].max(c.error.fixed_rows::<3>(0).norm());
-                    e[1] = e[1].max(c.error.fixed_rows::<3>(3).norm());
-                }
+                self.command_cutter(&d, inp);
             }
         }
 
-        // ---- pulling robot ----
-        let w = inp.puller_wrench;
-        let wrench_ok = finite(&w)
-            && w[..3].iter().all(|f| f.abs() <= MAX_FORCE)
-            && w[3..].iter().all(|m| m.abs() <= MAX_MOMENT);
-        let puller_ok =
-            self.joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_ok;
-        if puller_ok == self.state.puller_bad {
-            self.state.puller_bad = !puller_ok;
-            if puller_ok {
-                log.push(Message {
-                    warning: false,
-                    text: format!("t = {t:.3} s: puller sensors plausible again"),
-                });
-            } else {
-                warn(log, format!("t = {t:.3} s: implausible puller joint or wrench readings; holding the last good torques"));
-            }
-        }
+        let puller_ok = joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_plausible(&inp.puller_wrench);
+        note_plausibility(&mut self.state.puller_bad, puller_ok, t, "puller", "joint or wrench", log);
         if puller_ok {
-            let q = Vector7::from(inp.puller_q);
-            let qd = Vector7::from(inp.puller_qd);
-            if self.state.puller_hold.is_none() {
-                let pose = *lwr::kinematics::forward(&self.puller.model, &mut self.puller.data, &q);
-                self.state.puller_hold = Some((pose.translation.into(), pose.rotation.into()));
-            }
-            if let Some((p, r)) = self.state.puller_hold {
-                let h_d = Vector6::new(
-                    0.0,
-                    pull_set_point(self.params.pull_force, self.params.pull_ramp, t - t0),
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                );
-                let c = pulling_torque(
-                    &mut self.puller,
-                    &q,
-                    &qd,
-                    &Vector3::from(p),
-                    &Matrix3::from(r),
-                    &h_d,
-                    &Vector6::from(w),
-                    &self.params.pulling,
-                );
-                let tau = saturate(&c.tau, &self.puller.model.limits().tau_max);
-                if finite(tau.as_slice()) {
-                    self.state.last_puller_tau = tau.into();
-                }
-            }
+            self.command_puller(t - t0, inp);
         }
 
-        let seq = self.state.sequencer.as_ref();
-        let (passage, phase) = match seq {
-            Some(s) => (
-                s.passage as i32
-                    + if s.phase == Phase::Hold && s.curve.is_none() {
-                        0
-                    } else {
-                        1
-                    },
-                s.phase as i32,
-            ),
-            None => (0, Phase::Hold as i32),
-        };
-        let g = guide.unwrap_or(Quadratic {
-            a0: 0.0,
-            a1: 0.0,
-            a2: 0.0,
+        self.publish(target, guide)
+    }
+
+    /// The camera's sample-and-hold of the guide line (§II-D); a failed sample keeps the last line.
+    fn update_camera(&mut self, t: f64, t0: f64, links: &[LinkObservation], log: &mut Vec<Message>) {
+        match self.state.camera.update(t - t0, links, LAYERS) {
+            CameraEvent::Failed { error, first: true } => log.push(warning(t, format_args!("vision: {error}; holding the last guide line"))),
+            CameraEvent::Recovered => log.push(event(t, "vision recovered")),
+            _ => {}
+        }
+    }
+
+    /// Starts the sequence from the knife's measured pose, so that a first configuration away from
+    /// home gives no jump in the desired trajectory.
+    fn start_sequencer(&mut self, t: f64, q: &[f64; 7]) {
+        let pose = *lwr::kinematics::forward(&self.cutter.model, &mut self.cutter.data, &Vector7::from(*q));
+        let p = pose.translation;
+        self.state.sequencer = Some(Sequencer::new(t, [p[0], p[1], p[2]], heading_of(&pose.rotation)));
+    }
+
+    /// The desired knife state at t (None until the sequence has started), passages and phases advanced.
+    /// In Experiment 2 the cut follows the guide shifted by the filtered Δy and its rate (eqs. 18–19):
+    /// Δy goes in while the knife was cutting when the step began (so the rise starts where the cut
+    /// ended), its rate while it cuts after.
+    fn desired_knife_state(&mut self, t: f64, guide: Option<Quadratic>, log: &mut Vec<Message>) -> Option<Desired> {
+        let seq = self.state.sequencer.as_mut()?;
+        let local = self.params.local_update;
+        let dy = if local && seq.is_cutting() { self.state.dy } else { 0.0 };
+        let mut events = vec![];
+        let mut d = seq.step(t, guide, dy, &self.params.sequence, &mut events);
+        if local && seq.is_cutting() {
+            d.v[1] += self.state.dy_rate;
+        }
+        for e in events {
+            match e {
+                SequencerEvent::PassageStarted { passage, curve } => log.push(event(
+                    t,
+                    format_args!("passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}", curve.a2, curve.a1, curve.a0),
+                )),
+                SequencerEvent::NoGuide { passage } => {
+                    log.push(warning(t, format_args!("no guide line for passage {passage}; retracting and waiting")))
+                }
+                SequencerEvent::PhaseChanged(_) => {}
+            }
+        }
+        Some(d)
+    }
+
+    /// The cutting robot's torques for the desired state `d` (eqs. 15–17), clamped to the limits and
+    /// held if not finite; the largest tracking errors of the cuts are kept as diagnostics.
+    fn command_cutter(&mut self, d: &Desired, inp: &Inputs) {
+        let (q, qd) = (Vector7::from(inp.cutter_q), Vector7::from(inp.cutter_qd));
+        let c = cutting_torque(&mut self.cutter, &q, &qd, d, &self.params.cutting);
+        let tau = saturate(&c.tau, &self.cutter.model.limits().tau_max);
+        if finite(tau.as_slice()) {
+            self.state.last_cutter_tau = tau.into();
+        }
+        if self.state.sequencer.as_ref().is_some_and(Sequencer::is_cutting) {
+            let e = &mut self.state.max_cut_error;
+            e[0] = e[0].max(c.error.fixed_rows::<3>(0).norm());
+            e[1] = e[1].max(c.error.fixed_rows::<3>(3).norm());
+        }
+    }
+
+    /// The pulling robot's torques (eq. 20) at `elapsed` seconds into the run: the pose held where the
+    /// first plausible reading found it, the pull set point ramped along y. Clamped, held if not finite.
+    fn command_puller(&mut self, elapsed: f64, inp: &Inputs) {
+        let (q, qd) = (Vector7::from(inp.puller_q), Vector7::from(inp.puller_qd));
+        let (p, r) = *self.state.puller_hold.get_or_insert_with(|| {
+            let pose = lwr::kinematics::forward(&self.puller.model, &mut self.puller.data, &q);
+            (pose.translation.into(), pose.rotation.into())
         });
+        let h_d = Vector6::new(0.0, pull_set_point(self.params.pull_force, self.params.pull_ramp, elapsed), 0.0, 0.0, 0.0, 0.0);
+        let (p, r, h) = (Vector3::from(p), Matrix3::from(r), Vector6::from(inp.puller_wrench));
+        let c = pulling_torque(&mut self.puller, &q, &qd, &p, &r, &h_d, &h, &self.params.pulling);
+        let tau = saturate(&c.tau, &self.puller.model.limits().tau_max);
+        if finite(tau.as_slice()) {
+            self.state.last_puller_tau = tau.into();
+        }
+    }
+
+    /// Stores and returns the outputs of this communication point.
+    fn publish(&mut self, target: [f64; 3], guide: Option<Quadratic>) -> Outputs {
+        let seq = self.state.sequencer.as_ref();
+        let g = guide.unwrap_or(Quadratic { a0: 0.0, a1: 0.0, a2: 0.0 });
         self.state.outputs = Outputs {
             cutter_tau: self.state.last_cutter_tau,
             puller_tau: self.state.last_puller_tau,
             target,
             guide: [g.a0, g.a1, g.a2],
             dy: self.state.dy,
-            passage,
-            phase,
+            passage: seq.map_or(0, Sequencer::passage_number),
+            phase: seq.map_or(Phase::Hold, |s| s.phase).number(),
         };
         self.state.outputs.clone()
     }
@@ -397,7 +369,7 @@ impl Controller {
     }
 }
 
-/// Clamps each torque to ±its limit (N·m); a non-finite entry becomes 0 (and the caller holds).
+/// Clamps each torque to ±its limit (N·m); a non-finite entry stays NaN, so the caller holds the last good torques.
 fn saturate(tau: &Vector7, max: &Vector7) -> Vector7 {
     Vector7::from_fn(|i, _| {
         let t = tau[i];
@@ -420,14 +392,15 @@ mod tests {
         let inp = Inputs::default();
         let out = c.step(0.0, 1e-3, &inp, &mut log);
         assert!(finite(&out.cutter_tau) && finite(&out.puller_tau));
-        assert_eq!((out.passage, out.phase), (1, Phase::Approach as i32));
+        assert_eq!((out.passage, out.phase), (1, Phase::Approach.number()));
         assert!(log.iter().all(|m| !m.warning), "{log:?}");
-        // At rest at home and on the grasp, with no wrench yet: the torques are the gravity torques.
-        assert!(
-            (out.cutter_tau[1] - 16.842).abs() < 0.01,
-            "{:?}",
-            out.cutter_tau
-        );
+        // At rest at home and on the grasp, with no wrench and no pull yet: the torques are the gravity
+        // torques of the controller's models (the knife's target is its measured pose, to rounding).
+        for (robot, q, tau) in [(Robot::Cutter, inp.cutter_q, out.cutter_tau), (Robot::Puller, inp.puller_q, out.puller_tau)] {
+            let mut m = RobotModel::new(robot, c.params.friction, c.params.mass_scale);
+            let g = lwr::rnea::gravity(&m.model, &mut m.data, &Vector7::from(q));
+            assert!(g.amax() > 1.0 && (Vector7::from(tau) - g).amax() < 1e-6 * g.amax(), "{robot:?}: {tau:?} vs {g}");
+        }
     }
 
     #[test]
@@ -450,8 +423,28 @@ mod tests {
         }
         let warnings = log.iter().filter(|m| m.warning).count();
         assert_eq!(warnings, 3, "{log:?}"); // cutter, puller, vision: once each
+        // Good inputs again: the outputs are, to the bit, those of a controller that never saw the bad
+        // ones (nothing of the bad run is left in the state; the held guide line is the same curve).
         let back = c.step(0.1, 1e-3, &good, &mut log);
-        assert!(finite(&back.cutter_tau));
+        let mut fresh = Controller::new(Params::default());
+        let reference = (0..=100).map(|i| fresh.step(i as f64 * 1e-3, 1e-3, &good, &mut vec![])).last();
+        assert_eq!(Some(&back), reference.as_ref());
+        assert!(log.last().is_some_and(|m| !m.warning && m.text.contains("puller sensors plausible again")), "{log:?}");
+    }
+
+    #[test]
+    fn reset_gives_a_fresh_controller() {
+        let mut c = Controller::new(Params { local_update: true, ..Params::default() });
+        let mut fresh = c.clone();
+        let inp = Inputs::default();
+        for i in 0..3000 {
+            c.step(i as f64 * 1e-3, 1e-3, &inp, &mut vec![]);
+        }
+        c.reset();
+        for i in 0..100 {
+            let t = 3.0 + i as f64 * 1e-3;
+            assert_eq!(c.step(t, 1e-3, &inp, &mut vec![]), fresh.step(t, 1e-3, &inp, &mut vec![]), "t = {t}");
+        }
     }
 
     #[test]
@@ -462,7 +455,7 @@ mod tests {
         inp.links.clear();
         for i in 0..50 {
             let o = c.step(i as f64 * 1e-3, 1e-3, &inp, &mut log);
-            assert_eq!(o.phase, Phase::Hold as i32);
+            assert_eq!(o.phase, Phase::Hold.number());
             assert!(finite(&o.cutter_tau) && o.target[2] >= 0.45 - 1e-9);
         }
         assert!(log.iter().any(|m| m.warning && m.text.contains("vision")));
@@ -472,17 +465,17 @@ mod tests {
     fn implausible_joint_readings_are_non_finite_or_beyond_the_slack() {
         let c = Controller::new(Params::default());
         let (q, qd) = (Inputs::default().cutter_q, [0.1; 7]);
-        assert!(c.joints_plausible(&c.cutter, &q, &qd));
+        assert!(joints_plausible(&c.cutter, &q, &qd));
         let l = *c.cutter.model.limits();
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, l.q_max[3] + Q_SLACK + 1e-9, l.q_min[3] - Q_SLACK - 1e-9] {
             let mut b = q;
             b[3] = bad;
-            assert!(!c.joints_plausible(&c.cutter, &b, &qd), "q = {bad}");
+            assert!(!joints_plausible(&c.cutter, &b, &qd), "q = {bad}");
         }
         for bad in [f64::NAN, f64::INFINITY, -QD_FACTOR * l.qd_max[6] * 1.001] {
             let mut b = qd;
             b[6] = bad;
-            assert!(!c.joints_plausible(&c.cutter, &q, &b), "qd = {bad}");
+            assert!(!joints_plausible(&c.cutter, &q, &b), "qd = {bad}");
         }
     }
 

@@ -21,6 +21,13 @@ pub enum Phase {
     Done = 6,
 }
 
+impl Phase {
+    /// The phase's number, as the `phase` output publishes it.
+    pub fn number(self) -> i32 {
+        self as i32
+    }
+}
+
 /// The geometry and timing of the sequence (all SI).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SequenceConfig {
@@ -270,6 +277,13 @@ impl Sequencer {
                 d
             }
         }
+    }
+
+    /// The 1-based passage, as the `passage` output publishes it: 0 while waiting for the first guide
+    /// line, the number of passages + 1 when done.
+    pub fn passage_number(&self) -> i32 {
+        let started = !(self.phase == Phase::Hold && self.curve.is_none());
+        self.passage as i32 + i32::from(started)
     }
 
     /// Whether the knife is cutting (the phase in which Δy applies).

@@ -95,7 +95,7 @@ fn track_passage(params: Params, t_end: f64) -> ([f64; 2], [f64; 2], f64) {
         }
         arm.step(&tau, H, &no_wrench);
         all[0] = all[0].max(ep);
-        if out.phase == Phase::Cut as i32 {
+        if out.phase == Phase::Cut.number() {
             cut[0] = cut[0].max(ep);
         }
     }
