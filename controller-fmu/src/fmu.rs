@@ -250,53 +250,6 @@ impl ControllerFmu {
         table().1.get(vr as usize).copied().ok_or_else(|| no_variable(vr))
     }
 
-    /// The value of a Real variable (parameter, input or output) behind `slot`.
-    #[inline(always)]
-    fn read_real(&mut self, slot: Slot, vr: u32) -> Result<f64, String> {
-        Ok(match slot {
-            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.controller.params),
-            Slot::CutterQ(i) => self.inputs.cutter_q[i],
-            Slot::CutterQd(i) => self.inputs.cutter_qd[i],
-            Slot::PullerQ(i) => self.inputs.puller_q[i],
-            Slot::PullerQd(i) => self.inputs.puller_qd[i],
-            Slot::Wrench(i) => self.inputs.puller_wrench[i],
-            Slot::LinkCoord(k, c) => self.inputs.links.get(k).map(|l| l.p[c]).unwrap_or(0.0),
-            Slot::CutterTau(i) => self.outputs().cutter_tau[i],
-            Slot::PullerTau(i) => self.outputs().puller_tau[i],
-            Slot::Target(i) => self.outputs().target[i],
-            Slot::Guide(i) => self.outputs().guide[i],
-            Slot::GuideDy => self.outputs().dy,
-            _ => return Err(format!("{vr} is not a Real")),
-        })
-    }
-
-    /// Sets the Real parameter or input behind `slot`; the caller marks the outputs stale.
-    #[inline(always)]
-    fn write_real(&mut self, slot: Slot, vr: u32, value: f64) -> Result<(), String> {
-        if !value.is_finite() {
-            return Err("value must be finite".to_owned());
-        }
-        match slot {
-            Slot::Param(i) => {
-                (REAL_PARAMS[i].set)(&mut self.controller.params, value);
-                // The robot models and the camera derive from the parameters.
-                self.controller.reset();
-            }
-            Slot::CutterQ(i) => self.inputs.cutter_q[i] = value,
-            Slot::CutterQd(i) => self.inputs.cutter_qd[i] = value,
-            Slot::PullerQ(i) => self.inputs.puller_q[i] = value,
-            Slot::PullerQd(i) => self.inputs.puller_qd[i] = value,
-            Slot::Wrench(i) => self.inputs.puller_wrench[i] = value,
-            Slot::LinkCoord(k, c) => {
-                if let Some(l) = self.inputs.links.get_mut(k) {
-                    l.p[c] = value;
-                }
-            }
-            _ => return Err(format!("{vr} is not a settable Real")),
-        }
-        Ok(())
-    }
-
     fn outputs(&mut self) -> &Outputs {
         if self.dirty {
             let mut msgs = vec![];
@@ -421,39 +374,48 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        self.read_real(Self::slot(vr)?, vr)
-    }
-
-    /// The table once per batch, and one loop over the references (the outputs are computed at the first
-    /// one that is an output, as value by value).
-    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
-        let slots = &table().1;
-        for (i, (&vr, o)) in vrs.iter().zip(out.iter_mut()).enumerate() {
-            let slot = slots.get(vr as usize).copied().ok_or_else(|| (i, no_variable(vr)))?;
-            *o = self.read_real(slot, vr).map_err(|e| (i, e))?;
-        }
-        Ok(())
+        Ok(match Self::slot(vr)? {
+            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.controller.params),
+            Slot::CutterQ(i) => self.inputs.cutter_q[i],
+            Slot::CutterQd(i) => self.inputs.cutter_qd[i],
+            Slot::PullerQ(i) => self.inputs.puller_q[i],
+            Slot::PullerQd(i) => self.inputs.puller_qd[i],
+            Slot::Wrench(i) => self.inputs.puller_wrench[i],
+            Slot::LinkCoord(k, c) => self.inputs.links.get(k).map(|l| l.p[c]).unwrap_or(0.0),
+            Slot::CutterTau(i) => self.outputs().cutter_tau[i],
+            Slot::PullerTau(i) => self.outputs().puller_tau[i],
+            Slot::Target(i) => self.outputs().target[i],
+            Slot::Guide(i) => self.outputs().guide[i],
+            Slot::GuideDy => self.outputs().dy,
+            _ => return Err(format!("{vr} is not a Real")),
+        })
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        self.write_real(Self::slot(vr)?, vr, value)?;
+        let slot = Self::slot(vr)?;
+        if !value.is_finite() {
+            return Err("value must be finite".to_owned());
+        }
+        match slot {
+            Slot::Param(i) => {
+                (REAL_PARAMS[i].set)(&mut self.controller.params, value);
+                // The robot models and the camera derive from the parameters.
+                self.controller.reset();
+            }
+            Slot::CutterQ(i) => self.inputs.cutter_q[i] = value,
+            Slot::CutterQd(i) => self.inputs.cutter_qd[i] = value,
+            Slot::PullerQ(i) => self.inputs.puller_q[i] = value,
+            Slot::PullerQd(i) => self.inputs.puller_qd[i] = value,
+            Slot::Wrench(i) => self.inputs.puller_wrench[i] = value,
+            Slot::LinkCoord(k, c) => {
+                if let Some(l) = self.inputs.links.get_mut(k) {
+                    l.p[c] = value;
+                }
+            }
+            _ => return Err(format!("{vr} is not a settable Real")),
+        }
         self.dirty = true;
         Ok(())
-    }
-
-    /// The master sets ≈ 30 inputs every step and the camera's 390 coordinates at each frame: the table
-    /// once per batch and one loop, instead of a call and a table access per value.
-    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
-        let slots = &table().1;
-        let result = vrs.iter().zip(values).enumerate().try_for_each(|(i, (&vr, &x))| {
-            let slot = slots.get(vr as usize).copied().ok_or_else(|| (i, no_variable(vr)))?;
-            self.write_real(slot, vr, x).map_err(|e| (i, e))
-        });
-        // Stale outputs as soon as one value was set (value by value, each success marks them).
-        if !matches!(result, Err((0, _))) && !vrs.is_empty() {
-            self.dirty = true;
-        }
-        result
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
@@ -530,8 +492,9 @@ mod tests {
         ControllerFmu::instantiate(&ctx).expect("instantiates")
     }
 
-    /// The batches give what value by value gives: the same inputs set, outputs marked stale only when a
-    /// value was set, the same values read (outputs computed on demand), the index and message of a failure.
+    /// The exporter's batches give what value by value gives: the same inputs set, outputs marked stale
+    /// only when a value was set, the same values read (outputs computed on demand), the index and
+    /// message of a failure.
     #[test]
     fn batches_equal_value_by_value() {
         let (vars, _) = table();
