@@ -51,99 +51,24 @@ impl Quadratic {
     }
 }
 
-/// ∫ √(1+u²) du = (u√(1+u²) + asinh u)/2, given `root` = √(1+u²) (which is also ds/dx, so the
-/// Newton iteration of [`inverse_arc_length`] shares it).
-fn primitive(u: f64, root: f64) -> f64 {
-    0.5 * (u * root + u.asinh())
+/// ∫ √(1+u²) du = (u√(1+u²) + asinh u)/2.
+fn primitive(u: f64) -> f64 {
+    0.5 * (u * (1.0 + u * u).sqrt() + u.asinh())
+}
+
+/// ds/dx = √(1 + (dy/dx)²), the integrand of eq. (8).
+fn arc_rate(c: &Quadratic, x: f64) -> f64 {
+    (1.0 + c.slope(x).powi(2)).sqrt()
 }
 
 /// Arc length of the curve from `xa` to `x` (m): eq. (8) with the square the paper drops,
 /// D = ∫ √(1 + (dy/dx)²) dx. Closed form for a curved line; for |a₂| tiny (where the closed form
 /// cancels) 8-point Gauss–Legendre, exact to rounding for such nearly straight lines.
 pub fn arc_length(c: &Quadratic, xa: f64, x: f64) -> f64 {
-    ArcFrom::new(c, xa).at(x).0
-}
-
-/// [`arc_length`] from a fixed start `xa`, with the start's term of the closed form computed once:
-/// the inverse evaluates it at many x from the same start. Same operations as evaluating from scratch,
-/// so the same values to the bit.
-struct ArcFrom<'a> {
-    c: &'a Quadratic,
-    xa: f64,
-    /// primitive(y'(xa)).
-    start: f64,
-}
-
-impl<'a> ArcFrom<'a> {
-    fn new(c: &'a Quadratic, xa: f64) -> Self {
-        let u = c.slope(xa);
-        Self {
-            c,
-            xa,
-            start: primitive(u, (1.0 + u * u).sqrt()),
-        }
-    }
-
-    /// The arc length from `xa` to `x` and its rate ds/dx = √(1+y'(x)²).
-    fn at(&self, x: f64) -> (f64, f64) {
-        let c = self.c;
-        let u = c.slope(x);
-        let root = (1.0 + u * u).sqrt();
-        let span = (x - self.xa).abs();
-        let s = if (c.a2 * span).abs() > 1e-6 {
-            (primitive(u, root) - self.start) / (2.0 * c.a2)
-        } else {
-            gauss_legendre(|x| (1.0 + c.slope(x).powi(2)).sqrt(), self.xa, x)
-        };
-        (s, root)
-    }
-
-    /// The x in [xa, xb] whose arc length from xa is `s`, given the total length `total` from xa to
-    /// xb > xa. Safeguarded Newton (ds/dx = √(1+y'²) ≥ 1) from the cubic Hermite interpolant of x(s)
-    /// between the ends (values xa, xb and slopes dx/ds = 1/√(1+y'²) there; within ≈ 1e-5 m of the
-    /// root for the guide curves). Newton's error after a step is at most |a₂| times the step squared
-    /// (|d²s/dx²| = |y' y''|/√(1+y'²) ≤ 2|a₂|, ds/dx ≥ 1), so it stops once that bound is below
-    /// 1e-17 m: two evaluations of the arc length per sample, where a proportional start and waiting
-    /// for a step below 1e-15 took three, for the same root to an ulp.
-    fn inverse(&self, xb: f64, total: f64, s: f64) -> f64 {
-        let xa = self.xa;
-        if !(s > 0.0) {
-            return xa;
-        }
-        if s >= total {
-            return xb;
-        }
-        let (mut lo, mut hi) = (xa.min(xb), xa.max(xb));
-        let rate = |x: f64| 1.0 / (1.0 + self.c.slope(x).powi(2)).sqrt();
-        let t = s / total;
-        let (t2, t3) = (t * t, t * t * t);
-        let guess = (2.0 * t3 - 3.0 * t2 + 1.0) * xa
-            + (t3 - 2.0 * t2 + t) * total * rate(xa)
-            + (3.0 * t2 - 2.0 * t3) * xb
-            + (t3 - t2) * total * rate(xb);
-        let mut x = guess.clamp(lo, hi);
-        for _ in 0..50 {
-            let (length, g) = self.at(x);
-            let r = length - s;
-            if r > 0.0 {
-                hi = hi.min(x);
-            } else {
-                lo = lo.max(x);
-            }
-            let step = r / g;
-            let mut next = x - step;
-            // (At an exact root, r = 0, the step stays on the bracket's end: still a Newton step.)
-            let newton = next >= lo && next <= hi;
-            if !newton {
-                next = 0.5 * (lo + hi);
-            }
-            if (newton && self.c.a2.abs() * step * step <= 1e-17) || (next - x).abs() < 1e-15 {
-                x = next;
-                break;
-            }
-            x = next;
-        }
-        x
+    if (c.a2 * (x - xa)).abs() > 1e-6 {
+        (primitive(c.slope(x)) - primitive(c.slope(xa))) / (2.0 * c.a2)
+    } else {
+        gauss_legendre(|x| arc_rate(c, x), xa, x)
     }
 }
 
@@ -169,10 +94,35 @@ fn gauss_legendre(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
 }
 
 /// The inverse of [`arc_length`]: the x in [xa, xb] whose arc length from xa is `s` (clamped to the
-/// interval). Safeguarded Newton; the result is accurate to ~1e-13 m.
+/// interval). Newton's method on arc_length(x) − s, whose derivative √(1+y'²) is ≥ 1, from the
+/// proportional guess, until a step is below 1e-15 m (the root to rounding); a step that would leave
+/// the bracket of the root bisects it instead.
 pub fn inverse_arc_length(c: &Quadratic, xa: f64, xb: f64, s: f64) -> f64 {
-    let arc = ArcFrom::new(c, xa);
-    arc.inverse(xb, arc.at(xb).0, s)
+    let total = arc_length(c, xa, xb);
+    if !(s > 0.0) {
+        return xa;
+    }
+    if s >= total {
+        return xb;
+    }
+    let (mut lo, mut hi) = (xa, xb);
+    let mut x = xa + (xb - xa) * s / total;
+    for _ in 0..100 {
+        let r = arc_length(c, xa, x) - s;
+        if r > 0.0 {
+            hi = x;
+        } else {
+            lo = x;
+        }
+        let newton = x - r / arc_rate(c, x);
+        let next = if newton >= lo && newton <= hi { newton } else { 0.5 * (lo + hi) };
+        let step = (next - x).abs();
+        x = next;
+        if step < 1e-15 {
+            break;
+        }
+    }
+    x
 }
 
 /// The quintic time law of eqs. (9)–(11): s(0) = 0, s(T) = D, ṡ = s̈ = 0 at both ends.
@@ -235,36 +185,24 @@ pub struct CutTrajectory {
     pub duration: f64,
     /// Total arc length D (m).
     pub length: f64,
-    /// The start's term of the closed-form arc length (see [`ArcFrom`]), computed once in `new`.
-    start: f64,
 }
 
 impl CutTrajectory {
     pub fn new(curve: Quadratic, xa: f64, xb: f64, z: f64, duration: f64) -> Self {
         let xb = xb.max(xa);
-        let arc = ArcFrom::new(&curve, xa);
-        Self {
-            curve,
-            xa,
-            xb,
-            z,
-            duration,
-            length: arc.at(xb).0,
-            start: arc.start,
-        }
+        Self { curve, xa, xb, z, duration, length: arc_length(&curve, xa, xb) }
     }
 
     /// The desired state at time `t` since the cut started.
     pub fn at(&self, t: f64) -> Desired {
         let c = &self.curve;
         let (s, sd, sdd) = quintic(self.length, self.duration, t);
-        // `length` is arc_length(xa, xb) and `start` the arc length's term at xa, both from `new`.
-        let x = ArcFrom { c, xa: self.xa, start: self.start }.inverse(self.xb, self.length, s);
+        let x = inverse_arc_length(c, self.xa, self.xb, s);
         let yp = c.slope(x);
         let ypp = c.curvature_term();
         let g = (1.0 + yp * yp).sqrt(); // ds/dx (for x increasing)
         let gp = yp * ypp / g; // dg/dx
-                               // s = ∫ g dx: ṡ = g ẋ, s̈ = g ẍ + g' ẋ².
+        // s = ∫ g dx: ṡ = g ẋ, s̈ = g ẍ + g' ẋ².
         let xd = sd / g;
         let xdd = (sdd - gp * xd * xd) / g;
         let yd = yp * xd;
@@ -376,37 +314,6 @@ mod tests {
                 assert!((arc_length(&c, 0.36, x2) - s2).abs() < 1e-12);
             }
         }
-    }
-
-    #[test]
-    fn inverse_from_the_hermite_guess_finds_the_previous_root_to_rounding() {
-        // The previous inverse: Newton from the proportional guess until a step is below 1e-15.
-        let previous = |c: &Quadratic, s: f64| {
-            let arc = ArcFrom::new(c, 0.36);
-            let total = arc.at(0.64).0;
-            let mut x = 0.36 + 0.28 * s / total;
-            for _ in 0..50 {
-                let (length, g) = arc.at(x);
-                let next = x - (length - s) / g;
-                let done = (next - x).abs() < 1e-15;
-                x = next;
-                if done {
-                    break;
-                }
-            }
-            x
-        };
-        let mut worst: f64 = 0.0;
-        for c in [C, Quadratic { a0: 0.0, a1: 0.2, a2: -3.0 }, Quadratic { a0: 0.3, a1: -1.2, a2: 1.6 }] {
-            let total = arc_length(&c, 0.36, 0.64);
-            for i in 1..1000 {
-                let s = total * i as f64 / 1000.0;
-                let (x, reference) = (inverse_arc_length(&c, 0.36, 0.64, s), previous(&c, s));
-                worst = worst.max((x - reference).abs());
-            }
-        }
-        eprintln!("largest difference {worst:e} m");
-        assert!(worst <= 4e-16, "{worst:e}");
     }
 
     #[test]
