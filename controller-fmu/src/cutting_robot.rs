@@ -1,11 +1,10 @@
 //! The cutting robot's control law (§III-B): Cartesian computed torque (eq. 15), redundancy resolution in
 //! joint space with null-space damping (eq. 16 as DESIGN §3 corrects it) and the joint torques (eq. 17).
-//! The shared pieces (the controller's robot model, the pseudo-inverse, the null-space projection) live
-//! here too; the pulling robot uses them.
+//! The shared pieces (the controller's robot model, the redundancy resolution, the pose error) live here
+//! too; the pulling robot uses them.
 
 use crate::trajectory::{knife_rotation, Desired};
 use lwr::{Data, Matrix6, Matrix6x7, Model, Robot, Vector3, Vector6, Vector7};
-use nalgebra::{Cholesky, U6};
 use serde::{Deserialize, Serialize};
 
 /// The controller's own copy of a robot's model (the plant's is not visible to it) and its workspace.
@@ -41,126 +40,71 @@ impl RobotModel {
     }
 
     /// τ = A w + H (eq. 17) at the q of the last [`RobotModel::update_kinematics`] and at q̇ `qd`: one RNEA
-    /// with q̈ = w on the frames already in `self.data`. Equal to the product with A from CRBA plus H to
-    /// rounding, at a third of their cost, and it spares the 7×7 product.
+    /// with q̈ = w on the frames already in `self.data`, which is A w + H without forming A or H.
     pub fn computed_torque(&mut self, qd: &Vector7, w: &Vector7) -> Vector7 {
         lwr::rnea::rnea_from_frames(&self.model, &mut self.data, qd, w, None)
     }
 }
 
-/// The Cholesky factor of JJᵀ, or, near a singularity where that factorization fails, of the damped
-/// JJᵀ + λ²I with λ = 1e-3, which keeps J⁺ finite. None if both fail (J⁺ is then taken as 0).
-fn jjt_cholesky(j: &Matrix6x7) -> Option<Cholesky<f64, U6>> {
-    let jjt: Matrix6 = j * j.transpose();
-    jjt.cholesky()
-        .or_else(|| (jjt + Matrix6::identity() * 1e-6).cholesky())
-}
-
-/// J⁺ = Jᵀ(JJᵀ)⁻¹ (the right pseudo-inverse of a full-rank 6×7 Jacobian). Near a singularity, where
-/// the Cholesky factorization fails, a damped inverse Jᵀ(JJᵀ + λ²I)⁻¹ with λ = 1e-3 keeps it finite.
-/// The control laws do not form it: [`joint_acceleration`] applies it with one solve.
-pub fn pseudo_inverse(j: &Matrix6x7) -> lwr::Matrix7x6 {
-    match jjt_cholesky(j) {
-        Some(ch) => j.transpose() * ch.inverse(),
-        None => lwr::Matrix7x6::zeros(),
-    }
-}
-
 /// w = J⁺w_x + P Z with P = I − J⁺J and Z = −k_n q̇ (eq. 16 with the projection in joint space, as
-/// DESIGN §3 corrects it: the paper's J⁺(w_x + P Z) adds a joint vector to a Cartesian one).
-///
-/// Evaluated as w = Z + Jᵀ(JJᵀ)⁻¹(w_x − J Z), the same expression regrouped (J⁺w_x + Z − J⁺J Z), with
-/// one Cholesky solve for a single right-hand side instead of the explicit inverse, J⁺ and the 7×7
-/// projector: about a quarter of the time, and equal to the explicit form to rounding. With J⁺ = 0 (both
-/// factorizations failed) it gives w = Z, as the explicit form does.
-///
-/// The factorization and both triangular solves are written out on fixed arrays ([`jjt_factor`],
-/// [`jjt_solve`]) in nalgebra's operation order, without its generic column views (which cost more than
-/// the arithmetic at this size), and with each pivot inverted once (6 divisions instead of 27): the
-/// result is `jjt_cholesky(j)?.solve(…)`'s to a few ulps, at 0.6 of its time.
+/// DESIGN §3 corrects it: the paper's J⁺(w_x + P Z) adds a joint vector to a Cartesian one), with
+/// J⁺ = Jᵀ(JJᵀ)⁻¹. Regrouped as w = Z + Jᵀ(JJᵀ)⁻¹(w_x − J Z), so that one solve replaces J⁺ and the
+/// projector. Where JJᵀ has no factor (J⁺ taken as 0) it gives w = Z.
 pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) -> Vector7 {
     let z = -kn * qd;
-    let l = match jjt_factor(j, 0.0).or_else(|| jjt_factor(j, 1e-6)) {
-        Some(l) => l,
-        None => return z,
-    };
-    // b = w_x − J Z, each entry summed over the joints in order (as nalgebra's gemv).
-    let mut b = [0.0; 6];
-    for (r, br) in b.iter_mut().enumerate() {
-        let mut s = j[(r, 0)] * z[0];
-        for k in 1..7 {
-            s += j[(r, k)] * z[k];
-        }
-        *br = wx[r] - s;
+    match jjt_solve(j, &(wx - j * z)) {
+        Some(y) => z + j.transpose() * y,
+        None => z,
     }
-    jjt_solve(&l, &mut b);
-    // w = Z + Jᵀ y
-    Vector7::from_fn(|i, _| {
-        let mut s = j[(0, i)] * b[0];
-        for (r, br) in b.iter().enumerate().skip(1) {
-            s += j[(r, i)] * br;
-        }
-        z[i] + s
-    })
 }
 
-/// Lower Cholesky factor L of JJᵀ + damping·I as `l[column][row]` (rows > column) with the *inverse*
-/// diagonal 1/L_cc in `l[c][c]`, or None where nalgebra's `Cholesky::new` fails (a pivot that is zero,
-/// negative or NaN). Left-looking, in the order of `Cholesky::new` and of `j * j.transpose()`; only the
-/// lower triangle of the symmetric JJᵀ is formed (147 products instead of 252).
-// Index loops with constant bounds unroll completely; the slice-iterator form clippy suggests does not
-// (measured: joint_acceleration 0.22 → 0.31 µs).
-#[allow(clippy::needless_range_loop)]
-fn jjt_factor(j: &Matrix6x7, damping: f64) -> Option<[[f64; 6]; 6]> {
-    let mut l = [[0.0; 6]; 6];
-    for c in 0..6 {
-        for r in c..6 {
-            let mut s = j[(r, 0)] * j[(c, 0)];
-            for k in 1..7 {
-                s += j[(r, k)] * j[(c, k)];
-            }
-            l[c][r] = s;
-        }
-        l[c][c] += damping;
-    }
-    for c in 0..6 {
-        for k in 0..c {
-            let f = l[k][c];
-            for r in c..6 {
-                l[c][r] -= f * l[k][r];
-            }
-        }
-        let d = l[c][c];
-        // try_sqrt of nalgebra's Cholesky: no factor unless the pivot is > 0.
-        if !(d > 0.0) {
-            return None;
-        }
-        let inv = 1.0 / d.sqrt();
-        l[c][c] = inv;
-        for r in c + 1..6 {
-            l[c][r] *= inv;
-        }
-    }
-    Some(l)
-}
-
-/// Solves L Lᵀ y = b in place (L from [`jjt_factor`], inverse diagonal): forward then backward
-/// substitution, in the order of nalgebra's `Cholesky::solve_mut`, multiplying by 1/L_ii.
-fn jjt_solve(l: &[[f64; 6]; 6], b: &mut [f64; 6]) {
+/// y = (JJᵀ)⁻¹ b by Cholesky, or, near a singularity where that factorization fails,
+/// y = (JJᵀ + λ²I)⁻¹ b with λ = 1e-3, which keeps J⁺ finite; None if both fail.
+///
+/// Written out, each pivot inverted once, rather than nalgebra's `Cholesky::solve`, which is as fast:
+/// the two round differently, and the results of both experiments are defined with this rounding (the
+/// meat's single-precision products carry an ulp of the puller's torque into visible digits).
+fn jjt_solve(j: &Matrix6x7, b: &Vector6) -> Option<Vector6> {
+    let jjt: Matrix6 = j * j.transpose();
+    let l = cholesky_inverse_pivots(jjt).or_else(|| cholesky_inverse_pivots(jjt + Matrix6::identity() * 1e-6))?;
+    let mut y = *b;
     for i in 0..6 {
-        let y = b[i] * l[i][i];
-        b[i] = y;
+        y[i] *= l[(i, i)];
         for r in i + 1..6 {
-            b[r] -= y * l[i][r];
+            y[r] -= y[i] * l[(r, i)];
         }
     }
     for i in (0..6).rev() {
         let mut dot = 0.0;
         for r in i + 1..6 {
-            dot += l[i][r] * b[r];
+            dot += l[(r, i)] * y[r];
         }
-        b[i] = (b[i] - dot) * l[i][i];
+        y[i] = (y[i] - dot) * l[(i, i)];
     }
+    Some(y)
+}
+
+/// The lower Cholesky factor L of a symmetric `a` (left-looking, its lower triangle read), with 1/Lᵢᵢ
+/// in place of each pivot Lᵢᵢ; None if a pivot is not > 0 (as nalgebra's `cholesky`).
+fn cholesky_inverse_pivots(mut a: Matrix6) -> Option<Matrix6> {
+    for c in 0..6 {
+        for k in 0..c {
+            let f = a[(c, k)];
+            for r in c..6 {
+                a[(r, c)] -= f * a[(r, k)];
+            }
+        }
+        let d = a[(c, c)];
+        if !(d > 0.0) {
+            return None;
+        }
+        let inv = 1.0 / d.sqrt();
+        a[(c, c)] = inv;
+        for r in c + 1..6 {
+            a[(r, c)] *= inv;
+        }
+    }
+    Some(a)
 }
 
 /// The pose error [Δp; Δφ] (world axes): Δp = p^d − p, Δφ = log(R^d Rᵀ) (axis-angle).
@@ -228,6 +172,16 @@ pub fn cutting_torque(
 mod tests {
     use super::*;
 
+    /// J⁺ = Jᵀ(JJᵀ)⁻¹ formed explicitly from nalgebra's Cholesky, with the same damped fallback as
+    /// [`jjt_solve`] (0 where both fail).
+    fn pseudo_inverse(j: &Matrix6x7) -> lwr::Matrix7x6 {
+        let jjt = j * j.transpose();
+        match jjt.cholesky().or_else(|| (jjt + Matrix6::identity() * 1e-6).cholesky()) {
+            Some(ch) => j.transpose() * ch.inverse(),
+            None => lwr::Matrix7x6::zeros(),
+        }
+    }
+
     #[test]
     fn pseudo_inverse_and_projector() {
         let mut r = RobotModel::new(Robot::Cutter, 0.1, 1.0);
@@ -284,6 +238,23 @@ mod tests {
         assert_eq!(joint_acceleration(&zero, &wx, &qd, 10.0), explicit(&zero));
     }
 
+    #[test]
+    fn a_rank_deficient_jacobian_takes_the_damped_solve() {
+        // A zero row of J makes JJᵀ singular: the undamped factorization fails, the damped one is
+        // used, as nalgebra's Cholesky of JJᵀ + λ²I gives it.
+        let mut r = RobotModel::new(Robot::Cutter, 0.1, 1.0);
+        r.update(&Robot::Cutter.initial_configuration(), &Vector7::zeros());
+        let mut j = r.data.jacobian;
+        j.row_mut(2).fill(0.0);
+        let jjt = j * j.transpose();
+        assert!(cholesky_inverse_pivots(jjt).is_none() && jjt.cholesky().is_none());
+        let (wx, qd) = (Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2), Vector7::from([0.1, -0.2, 0.3, 0.05, 0.5, -0.1, 0.2]));
+        let z = -10.0 * qd;
+        let damped = (jjt + Matrix6::identity() * 1e-6).cholesky().map(|ch| z + j.transpose() * ch.solve(&(wx - j * z)));
+        let w = joint_acceleration(&j, &wx, &qd, 10.0);
+        assert!(damped.is_some_and(|e| (w - e).norm() <= 1e-9 * e.norm()), "{w} vs {damped:?}");
+    }
+
     /// Joint accelerations and Jacobians over a spread of configurations of both robots (a passage's
     /// worth of the workspace), with non-zero q̇.
     fn spread(n: usize) -> Vec<(RobotModel, Vector7, Vector7)> {
@@ -299,44 +270,9 @@ mod tests {
     }
 
     #[test]
-    fn joint_acceleration_equals_nalgebras_cholesky_solve() {
-        // The previous form, on nalgebra's Cholesky, is the reference: the written-out factor and solves
-        // follow its operation order but multiply by the inverse pivots, so they differ by a few ulps,
-        // amplified by the conditioning of JJᵀ (as in the test above); the fallbacks are the same.
-        let nalgebra_form = |j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64| {
-            let z = -kn * qd;
-            match jjt_cholesky(j) {
-                Some(ch) => z + j.transpose() * ch.solve(&(wx - j * z)),
-                None => z,
-            }
-        };
-        let wx = Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2);
-        let mut js = vec![];
-        for (mut r, q, qd) in spread(40) {
-            r.update_kinematics(&q, &qd);
-            js.push((r.data.jacobian, qd));
-        }
-        // Where JJᵀ has a zero pivot (a zero row of J) the undamped factorization fails and the damped
-        // one is used; with J = 0 both fail.
-        let mut rank_deficient = js[0].0;
-        rank_deficient.row_mut(2).fill(0.0);
-        js.push((rank_deficient, js[0].1));
-        assert!(jjt_factor(&rank_deficient, 0.0).is_none() && jjt_factor(&rank_deficient, 1e-6).is_some());
-        js.push((Matrix6x7::zeros(), js[1].1));
-        for (j, qd) in &js {
-            let jjt = j * j.transpose() + Matrix6::identity() * 1e-6;
-            let cond = jjt.norm() * jjt.try_inverse().map(|m| m.norm()).unwrap_or(f64::INFINITY);
-            let (w, e) = (joint_acceleration(j, &wx, qd, 10.0), nalgebra_form(j, &wx, qd, 10.0));
-            assert!((w - e).norm() <= (1e-15 + 1e-16 * cond) * e.norm(), "{w} vs {e} (cond {cond:e})");
-        }
-        let (zero, qd) = (Matrix6x7::zeros(), js[1].1);
-        assert_eq!(joint_acceleration(&zero, &wx, &qd, 10.0), -10.0 * qd);
-    }
-
-    #[test]
     fn computed_torque_equals_a_w_plus_h() {
-        // The RNEA at q̈ = w against A w + H from CRBA and the RNEA at q̈ = 0 (the previous evaluation of
-        // eq. 17), for accelerations of the size the laws command.
+        // The RNEA at q̈ = w against A w + H from CRBA and the RNEA at q̈ = 0, for accelerations of the
+        // size the laws command.
         let mut worst: f64 = 0.0;
         for (k, (mut r, q, qd)) in spread(40).into_iter().enumerate() {
             let w = Vector7::from_fn(|i, _| 3.0 * (0.5 * k as f64 + 1.7 * i as f64).sin());

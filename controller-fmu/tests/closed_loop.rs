@@ -64,6 +64,11 @@ fn no_wrench(_: &Model, _: &mut Data, _: &Vector7) -> Option<Vector6> {
     None
 }
 
+/// J⁺ = Jᵀ(JJᵀ)⁻¹ formed explicitly (the configurations here are away from singularities).
+fn pseudo_inverse(j: &lwr::Matrix6x7) -> lwr::Matrix7x6 {
+    j.transpose() * (j * j.transpose()).try_inverse().expect("JJᵀ invertible away from singularities")
+}
+
 /// Runs the whole controller on the nominal (undeformed) links with the cutter as the plant; returns
 /// the max position and orientation errors during the cut and over the whole run (m, rad).
 fn track_passage(params: Params, t_end: f64) -> ([f64; 2], [f64; 2], f64) {
@@ -172,7 +177,7 @@ fn null_space_damping_stops_self_motion() {
         robot.update(&arm.q, &Vector7::zeros());
         let j = robot.data.jacobian;
         let p = Vector7::identity() * 0.0 + {
-            let jp = controller::cutting_robot::pseudo_inverse(&j);
+            let jp = pseudo_inverse(&j);
             let proj = lwr::Matrix7::identity() - jp * j;
             proj * Vector7::from([0.3, 0.0, 0.3, 0.0, 0.3, 0.0, 0.3])
         };
@@ -264,9 +269,9 @@ fn impedance_motion_stays_bounded_when_the_spring_is_removed() {
     assert!(drift < 1e-3);
 }
 
-/// The law's torque along a closed-loop turning move against eq. (17) evaluated the way it was before
-/// the RNEA form: A and H from `update_all` (CRBA and RNEA at q̈ = 0), w = J⁺w_x + (I − J⁺J)Z with J⁺
-/// formed from nalgebra's Cholesky, τ = A w + H. Equal to rounding at every step.
+/// The law's torque along a closed-loop turning move against eqs. (16)–(17) written out: A and H from
+/// `update_all` (CRBA and RNEA at q̈ = 0), w = J⁺w_x + (I − J⁺J)Z with J⁺ = Jᵀ(JJᵀ)⁻¹ formed explicitly,
+/// τ = A w + H. Equal to rounding at every step.
 #[test]
 fn law_torque_equals_a_w_plus_h_with_the_explicit_pseudo_inverse_along_a_move() {
     let mut arm = Arm::new(Robot::Cutter);
@@ -283,7 +288,7 @@ fn law_torque_equals_a_w_plus_h_with_the_explicit_pseudo_inverse_along_a_move() 
         let xd_d = Vector6::new(d.v[0], d.v[1], d.v[2], 0.0, 0.0, d.theta_d);
         let xdd_d = Vector6::new(d.a[0], d.a[1], d.a[2], 0.0, 0.0, d.theta_dd);
         let wx = xdd_d + (xd_d - r.tool_velocity) * g.kd + e * g.kp - r.jdot_qd;
-        let jp = controller::cutting_robot::pseudo_inverse(&r.jacobian);
+        let jp = pseudo_inverse(&r.jacobian);
         let w = jp * wx + (lwr::Matrix7::identity() - jp * r.jacobian) * (-g.kn * arm.qd);
         let tau = r.mass_matrix * w + r.nonlinear_effects;
         worst = worst.max((c.tau - tau).amax() / tau.amax());
