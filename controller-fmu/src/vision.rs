@@ -5,11 +5,7 @@
 
 use crate::trajectory::Quadratic;
 use serde::{Deserialize, Serialize};
-use spade::handles::{FaceHandle, FixedFaceHandle, InnerTag};
-use spade::{
-    DelaunayTriangulation, FloatTriangulation, HasPosition, Point2, PositionInTriangulation,
-    Triangulation,
-};
+use spade::{DelaunayTriangulation, FloatTriangulation, HasPosition, Point2, Triangulation};
 
 /// One link as the plant publishes it: midpoint (world, m) and whether it is intact.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -49,9 +45,6 @@ pub const MAX_GUIDE_SLOPE: f64 = 1.0;
 pub const PLAUSIBLE_RADIUS: f64 = 5.0;
 /// Guide-line samples per segment between neighbouring columns' top links.
 pub const SAMPLES_PER_SEGMENT: usize = 4;
-/// Links per column, from the top intact one down, that the guide line's interpolation triangulates
-/// first (see [`guide_heights`]); the guide points lie among the top two.
-const NEAR_LAYERS: usize = 2;
 
 #[derive(Clone, Copy, Debug)]
 struct Vertex {
@@ -74,27 +67,17 @@ pub struct Surface {
 impl Surface {
     /// Triangulates points [x, y, z]; non-finite or implausible ones are skipped (returns how many).
     pub fn new(points: impl IntoIterator<Item = [f64; 3]>) -> (Self, usize) {
-        let points = points.into_iter();
-        // Room for n vertices, ≤ 3n edges and ≤ 2n faces up front: the same insertions without the
-        // regrowth of spade's arrays.
-        let n = points.size_hint().0;
-        let mut tri = DelaunayTriangulation::<Vertex>::with_capacity(n, 3 * n, 2 * n);
-        let mut skipped = 0;
-        for [x, y, z] in points {
-            let ok = [x, y, z].iter().all(|c| c.is_finite())
-                && (x * x + y * y + z * z).sqrt() < PLAUSIBLE_RADIUS;
-            if !ok
-                || tri
-                    .insert(Vertex {
-                        position: Point2::new(x, z),
-                        y,
-                    })
-                    .is_err()
-            {
+        let (mut vertices, mut skipped) = (vec![], 0);
+        for p @ [x, y, z] in points {
+            let v = Vertex { position: Point2::new(x, z), y };
+            if plausible_point(&p) && spade::validate_vertex(&v).is_ok() {
+                vertices.push(v);
+            } else {
                 skipped += 1;
             }
         }
-        (Self { tri }, skipped)
+        // Every vertex is valid, so the bulk load cannot fail.
+        (Self { tri: DelaunayTriangulation::bulk_load(vertices).unwrap_or_default() }, skipped)
     }
 
     pub fn num_points(&self) -> usize {
@@ -110,215 +93,14 @@ impl Surface {
             .barycentric()
             .interpolate(|v| v.data().y, Point2::new(x, z))
     }
-
-    /// y at (x, z) as [`Surface::y_at`] on the Delaunay triangulation of `all` gives it (`outside` off
-    /// its hull), where `all` holds this surface's points and more: Some only when that follows from
-    /// this surface's triangulation alone. That is when (x, z)
-    /// - is one of its vertices and no other point of `all` sits there;
-    /// - lies strictly inside one of its triangles, or exactly on an edge of one, whose circumcircle
-    ///   has every other point of `all` strictly outside (see [`circle_is_clear`]). Such a triangle is
-    ///   Delaunay for `all` too and, with no fourth point on its circle, in every Delaunay
-    ///   triangulation of `all`, so the full one interpolates (x, z) on the same triangle or edge;
-    /// - lies on, or strictly beyond, one of its hull edges that is an edge of the hull of `all` too
-    ///   (see [`hull_edge_is_clear`]): then the full triangulation has (x, z) on that edge, or off its
-    ///   hull. (The guide points between two top links on the hull lie on it, or round to just off.)
-    ///
-    /// The weights are spade's; only their rounding may differ (the order of the vertices).
-    /// `clear` lists the triangles already shown to pass [`circle_is_clear`] (neighbouring guide points
-    /// often share one).
-    fn y_at_as_in(
-        &self,
-        x: f64,
-        z: f64,
-        outside: f64,
-        all: &[[f64; 3]],
-        clear: &mut Vec<FixedFaceHandle<InnerTag>>,
-    ) -> Option<f64> {
-        let mut is_clear = |face: &FaceHandle<InnerTag, Vertex, (), (), ()>| {
-            let known = clear.contains(&face.fix());
-            known
-                || (circle_is_clear(face, all) && {
-                    clear.push(face.fix());
-                    true
-                })
-        };
-        if !(x.is_finite() && z.is_finite()) {
-            return None;
-        }
-        let q = Point2::new(x, z);
-        // The sums spade's `interpolate` forms.
-        match self.tri.locate(q) {
-            PositionInTriangulation::OnVertex(v) => {
-                let v = self.tri.vertex(v);
-                let here = all.iter().filter(|p| at(p, v.position())).count();
-                (here == 1).then(|| 0.0 + v.data().y * 1.0)
-            }
-            PositionInTriangulation::OnEdge(e) => {
-                let edge = self.tri.directed_edge(e);
-                // An edge of a clear triangle, or a hull edge that is one of the full hull too.
-                let shown = match (edge.face().as_inner(), edge.rev().face().as_inner()) {
-                    (Some(f), Some(g)) => is_clear(&f) || is_clear(&g),
-                    (Some(_), None) => hull_edge_is_clear(edge.rev().positions(), all),
-                    (None, Some(_)) => hull_edge_is_clear(edge.positions(), all),
-                    (None, None) => false,
-                };
-                if !shown {
-                    return None;
-                }
-                let [v0, v1] = edge.vertices();
-                let w1 = edge.project_point(q).relative_position();
-                Some(0.0 + v0.data().y * (1.0 - w1) + v1.data().y * w1)
-            }
-            PositionInTriangulation::OnFace(f) => {
-                let face = self.tri.face(f);
-                if !is_clear(&face) {
-                    return None;
-                }
-                let [va, vb, vc] = face.vertices();
-                let [wa, wb, wc] = face.barycentric_interpolation(q);
-                Some(0.0 + va.data().y * wa + vb.data().y * wb + vc.data().y * wc)
-            }
-            PositionInTriangulation::OutsideOfConvexHull(e) => {
-                // Strictly beyond a hull edge (spade's has the point on its left) that is one of the
-                // full hull too.
-                let [from, to] = self.tri.directed_edge(e).positions();
-                let beyond = robust::orient2d(coord(from), coord(to), coord(q)) > 0.0;
-                (beyond && hull_edge_is_clear([from, to], all)).then_some(outside)
-            }
-            PositionInTriangulation::NoTriangulation => None,
-        }
-    }
 }
 
-fn coord(p: Point2<f64>) -> robust::Coord<f64> {
-    robust::Coord { x: p.x, y: p.y }
-}
-
-/// Whether `p` ([x, y, z]) sits at the position (x, z) `v`.
-fn at(p: &[f64; 3], v: Point2<f64>) -> bool {
-    p[0] == v.x && p[2] == v.y
-}
-
-/// Whether the hull edge from → to of a subset of `all` (the outside on its left) is an edge of the
-/// hull of `all` too, and so of every triangulation of it: each other point of `all` lies strictly to
-/// its right, or on its line beyond the segment, and its ends are present once each. Sides are decided
-/// exactly; on the line, a point within 1e-9 of the segment's length of it counts as on it.
-fn hull_edge_is_clear([from, to]: [Point2<f64>; 2], all: &[[f64; 3]]) -> bool {
-    let (dx, dz) = (to.x - from.x, to.y - from.y);
-    let mut ends = 0;
-    for p in all {
-        let p2 = Point2::new(p[0], p[2]);
-        if at(p, from) || at(p, to) {
-            ends += 1;
-            continue;
-        }
-        let side = robust::orient2d(coord(from), coord(to), coord(p2));
-        if side > 0.0 {
-            return false;
-        }
-        if side == 0.0 {
-            let along = ((p2.x - from.x) * dx + (p2.y - from.y) * dz) / (dx * dx + dz * dz);
-            if along > -1e-9 && along < 1.0 + 1e-9 {
-                return false;
-            }
-        }
-    }
-    ends == 2
-}
-
-/// Whether every point of `all` other than the triangle's three vertices (each present once) lies
-/// strictly outside its circumcircle, decided exactly by the predicate spade itself uses.
-fn circle_is_clear(face: &FaceHandle<InnerTag, Vertex, (), (), ()>, all: &[[f64; 3]]) -> bool {
-    let [a, b, c] = face.positions();
-    // > 0 when a, b, c run counterclockwise, which the sign of incircle assumes.
-    let turn = robust::orient2d(coord(a), coord(b), coord(c));
-    // The float circumcircle screens out the points far from the rim. Its centre is off by about
-    // 1e-16·(r/longest edge) relative to r, so while r ≤ 1e6·longest a point more than 1e-6 r² beyond
-    // the rim (in squared distance) is outside for certain. The hull's slivers (three nearly collinear
-    // top links) have r of tens of metres, r/longest ≈ 1e3.
-    let (centre, r2) = face.circumcircle();
-    let longest = [a.distance_2(b), b.distance_2(c), c.distance_2(a)]
-        .into_iter()
-        .fold(0.0, f64::max);
-    if turn == 0.0 || !(r2 <= 1e12 * longest) {
-        return false;
-    }
-    let mut vertices = 0;
-    for p in all {
-        let p2 = Point2::new(p[0], p[2]);
-        if p2.distance_2(centre) > r2 * (1.0 + 1e-6) {
-            continue;
-        }
-        // Near the rim or inside; the vertices themselves are on the rim, so they are counted here
-        // (were one screened out by rounding, the count below would only reject the triangle).
-        if at(p, a) || at(p, b) || at(p, c) {
-            vertices += 1;
-        } else if robust::incircle(coord(a), coord(b), coord(c), coord(p2)) * turn >= 0.0 {
-            // Inside or on the circle.
-            return false;
-        }
-    }
-    vertices == 3
-}
-
-/// y at each guide point (x, z) on the Delaunay interpolant of the intact midpoints `all`
-/// (`outside`, the third member, where (x, z) is off their hull).
-///
-/// Triangulating all of them (up to 130) is most of a camera sample, yet the guide points lie in the
-/// top layers. So [`near_heights`] tries the top links alone first; where it cannot settle every
-/// point, all of them are taken from the full triangulation, as before.
-fn guide_heights(
-    links: &[LinkObservation],
-    layers: usize,
-    all: &[[f64; 3]],
-    guide: &[(f64, f64, f64)],
-) -> Vec<f64> {
-    near_heights(links, layers, all, guide).unwrap_or_else(|| full_heights(all, guide))
-}
-
-/// [`guide_heights`] from the triangulation of all the points.
-fn full_heights(all: &[[f64; 3]], guide: &[(f64, f64, f64)]) -> Vec<f64> {
+/// y at each guide point (x, z) on the Delaunay interpolant of the intact midpoints `all`, as Matlab's
+/// `TriScatteredInterp` gives it; where rounding puts a point just off their hull, the straight line's y
+/// that [`guide_samples`] pairs with it.
+fn guide_heights(all: &[[f64; 3]], guide: &[(f64, f64, f64)]) -> Vec<f64> {
     let (surface, _) = Surface::new(all.iter().copied());
-    guide
-        .iter()
-        .map(|&(x, z, outside)| surface.y_at(x, z).unwrap_or(outside))
-        .collect()
-}
-
-/// [`guide_heights`] from the triangulation of the top [`NEAR_LAYERS`] links of each column, when
-/// [`Surface::y_at_as_in`] shows for every guide point that the full triangulation gives it on the same
-/// triangle or edge (to rounding). None if one cannot be shown (the nearly undeformed grid is nearly
-/// cocircular, its slivers' circles too large to trust), or if the top links are all the links.
-fn near_heights(
-    links: &[LinkObservation],
-    layers: usize,
-    all: &[[f64; 3]],
-    guide: &[(f64, f64, f64)],
-) -> Option<Vec<f64>> {
-    // Per column, the links at or above its NEAR_LAYERS-th highest height, in link order.
-    let mut near = Vec::with_capacity(all.len());
-    let mut heights = Vec::with_capacity(layers);
-    for col in links.chunks(layers.max(1)) {
-        heights.clear();
-        heights.extend(col.iter().filter(|l| plausible(l)).map(|l| l.p[2]));
-        heights.sort_by(|a, b| b.total_cmp(a));
-        if let Some(&cut) = heights.get(NEAR_LAYERS - 1).or(heights.last()) {
-            near.extend(
-                col.iter()
-                    .filter(|l| plausible(l) && l.p[2] >= cut)
-                    .map(|l| l.p),
-            );
-        }
-    }
-    if near.len() == all.len() {
-        return None;
-    }
-    let (local, _) = Surface::new(near.iter().copied());
-    let mut clear = Vec::with_capacity(guide.len());
-    guide
-        .iter()
-        .map(|&(x, z, outside)| local.y_at_as_in(x, z, outside, all, &mut clear))
-        .collect()
+    guide.iter().map(|&(x, z, outside)| surface.y_at(x, z).unwrap_or(outside)).collect()
 }
 
 /// Per column of `layers` links, the intact link with the greatest height (its midpoint), by x.
@@ -375,7 +157,7 @@ pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine,
     }
     // Sample the surface along the polyline through the tops.
     let guide = guide_samples(&tops);
-    let heights = guide_heights(links, layers, &intact, &guide);
+    let heights = guide_heights(&intact, &guide);
     let mut points: Vec<[f64; 2]> = guide.iter().zip(heights).map(|(g, y)| [g.0, y]).collect();
     if let Some(last) = tops.last() {
         points.push([last[0], last[1]]);
@@ -397,13 +179,14 @@ pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine,
     })
 }
 
-/// An intact link with a finite midpoint within [`PLAUSIBLE_RADIUS`] of the origin.
+/// An intact link with a plausible midpoint.
 fn plausible(l: &LinkObservation) -> bool {
-    l.intact && l.p.iter().all(|c| c.is_finite()) && norm(&l.p) < PLAUSIBLE_RADIUS
+    l.intact && plausible_point(&l.p)
 }
 
-fn norm(p: &[f64; 3]) -> f64 {
-    (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
+/// A finite point within [`PLAUSIBLE_RADIUS`] of the origin.
+fn plausible_point(p: &[f64; 3]) -> bool {
+    p.iter().all(|c| c.is_finite()) && (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt() < PLAUSIBLE_RADIUS
 }
 
 /// Least-squares fit of y = a₂x² + a₁x + a₀ (eq. 7). The abscissae are centred and scaled before the
@@ -607,90 +390,81 @@ mod tests {
         }
     }
 
-    #[test]
-    fn guide_heights_from_the_top_links_are_those_of_the_full_triangulation() {
-        // Whenever the top links settle every guide point, the heights are those of the full
-        // triangulation to rounding. The random sets add a twist y += 0.5 (x − 0.5)(z − 0.32), so that
-        // the two diagonals of a grid cell interpolate differently (by ~2e-5 m): a wrong triangle would
-        // show. Rounding differs with the order of a triangle's vertices (here by 1e-16 m at most;
-        // the bound leaves room for the hull's slivers, whose barycentric weights amplify it).
-        // Link sets: the nominal grid (exactly cocircular; its guide points lie on the hull), the
-        // smooth deformation of the benches, and random ones: perturbations from 1e-9 m (nearly
-        // degenerate) to 5 mm, uneven cuts (0-2 or 0-4 top links gone per column), holes, garbage. Most settle: all but
-        // the nearly degenerate and the steep ones.
-        let mut sets = vec![nominal_links()];
-        let mut smooth = nominal_links();
-        for l in smooth.iter_mut() {
-            let [x, _, z] = l.p;
-            l.p[0] += 0.02 * (x - 0.5) + 0.0004 * (37.0 * z + 11.0 * x).sin();
-            l.p[2] += 0.0006 + 0.005 * (z - 0.32) + 0.0002 * (23.0 * x).cos();
-        }
-        sets.push(smooth);
-        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-        for k in 0..300 {
-            let amp = [1e-9, 1e-6, 1e-4, 1e-3, 5e-3][k % 5];
-            let mut links = nominal_links();
-            for col in links.chunks_mut(10) {
-                // Every third set uncut; the others with 0-2 top links of each column gone (as mid-way
-                // through a passage), one in four of them with 0-4 (steeper than the cell's).
-                let most = if k % 4 == 1 { 5.0 } else { 3.0 };
-                let cut = if k % 3 == 0 {
-                    0
-                } else {
-                    ((rng.next() + 1.0) * 0.5 * most) as usize
-                };
-                for (layer, l) in col.iter_mut().enumerate() {
-                    l.p[1] += 0.5 * (l.p[0] - 0.5) * (l.p[2] - 0.32);
-                    l.p[0] += amp * rng.next();
-                    l.p[1] += amp * rng.next();
-                    l.p[2] += amp * rng.next();
-                    l.intact = layer >= cut && !(k % 7 == 0 && rng.next() > 0.9);
-                    // and holes
-                }
-            }
-            if k % 11 == 0 {
-                links[37].p = [f64::NAN, 0.2, 0.3];
-                links[58].p = [1e9, 0.2, 0.3];
-            }
-            sets.push(links);
-        }
-        let (mut settled, mut cases, mut worst) = (0, 0, 0.0f64);
-        for (n, links) in sets.iter().enumerate() {
-            let all: Vec<[f64; 3]> = links.iter().filter(|l| plausible(l)).map(|l| l.p).collect();
-            let tops = column_tops(links, 10);
-            if tops.len() < 3 {
-                continue;
-            }
-            let guide = guide_samples(&tops);
-            let full = full_heights(&all, &guide);
-            cases += 1;
-            match near_heights(links, 10, &all, &guide) {
-                Some(near) => {
-                    settled += 1;
-                    for (i, (a, b)) in near.iter().zip(&full).enumerate() {
-                        assert!((a - b).abs() <= 1e-12, "set {n}, point {i}: {a} vs {b}");
-                        worst = worst.max((a - b).abs());
+    /// y at q on the Delaunay interpolant of `pts` found by brute force: a triangle of three points that
+    /// holds q (to rounding) and whose circumcircle holds no other point; None off their hull. For
+    /// points in general position (no four cocircular), as the random sets below are.
+    fn brute_force_delaunay_y(pts: &[[f64; 3]], q: [f64; 2]) -> Option<f64> {
+        let xz = |p: &[f64; 3]| [p[0], p[2]];
+        let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+        let n = pts.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                for k in j + 1..n {
+                    let (a, b, c) = (xz(&pts[i]), xz(&pts[j]), xz(&pts[k]));
+                    let area = cross(a, b, c);
+                    if area.abs() < 1e-12 {
+                        continue;
+                    }
+                    let w = [cross(b, c, q) / area, cross(c, a, q) / area, cross(a, b, q) / area];
+                    if w.iter().any(|&w| w < -1e-12) {
+                        continue;
+                    }
+                    // In-circle test: > 0 for d inside the circle through a, b, c (counterclockwise).
+                    let inside = |d: [f64; 2]| {
+                        let r = |p: [f64; 2]| [p[0] - d[0], p[1] - d[1], (p[0] - d[0]).powi(2) + (p[1] - d[1]).powi(2)];
+                        let (a, b, c) = (r(a), r(b), r(c));
+                        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+                        det * area.signum() > 0.0
+                    };
+                    let empty = (0..n).all(|m| m == i || m == j || m == k || !inside(xz(&pts[m])));
+                    if empty {
+                        return Some(w[0] * pts[i][1] + w[1] * pts[j][1] + w[2] * pts[k][1]);
                     }
                 }
-                None => assert!(n > 1, "set {n} (nominal or smooth) should settle"),
             }
         }
-        assert!(settled * 3 >= cases * 2, "{settled} of {cases} settled");
-        eprintln!("{settled} of {cases} link sets settled from the top links; largest difference {worst:e} m");
+        None
+    }
+
+    #[test]
+    fn guide_heights_are_the_delaunay_interpolation() {
+        // Link sets as the camera sees them mid-passage: the nominal grid with a twist
+        // y += 0.5 (x − 0.5)(z − 0.32) (so that the two diagonals of a cell interpolate differently, by
+        // ~2e-5 m: a wrong triangle would show), every coordinate perturbed by up to 1 or 3 mm, and
+        // 0–2 top links of each column cut.
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        for (set, amp) in [1e-3, 3e-3, 1e-3].into_iter().enumerate() {
+            let mut links = nominal_links();
+            for col in links.chunks_mut(10) {
+                let cut = ((rng.next() + 1.0) * 1.5) as usize;
+                for (layer, l) in col.iter_mut().enumerate() {
+                    l.p[1] += 0.5 * (l.p[0] - 0.5) * (l.p[2] - 0.32);
+                    for c in &mut l.p {
+                        *c += amp * rng.next();
+                    }
+                    l.intact = layer >= cut;
+                }
+            }
+            let all: Vec<[f64; 3]> = links.iter().filter(|l| plausible(l)).map(|l| l.p).collect();
+            let guide = guide_samples(&column_tops(&links, 10));
+            let heights = guide_heights(&all, &guide);
+            assert_eq!(heights.len(), 4 * 12);
+            for (i, (&(x, z, outside), y)) in guide.iter().zip(&heights).enumerate() {
+                let want = brute_force_delaunay_y(&all, [x, z]).unwrap_or(outside);
+                assert!((y - want).abs() <= 1e-12, "set {set}, point {i}: {y} vs {want}");
+            }
+        }
     }
 
     #[test]
     fn a_lower_link_above_the_top_polyline_is_not_missed() {
-        // Column 1's third link (not among the top two that are triangulated first) sits just above the
-        // segment from column 1's top down to column 2's, and its second link just below: the full
-        // triangulation has no edge along that segment, while it is a hull edge of the top links. Guide
-        // points on the segment (or rounded just off it) must not be settled from the top links alone
-        // (y has a twist, so the answers would differ by ~3e-4 m). A family of slopes, so that some
-        // guide points land exactly on the segment and some round outside.
-        let link = |x: f64, z: f64| LinkObservation {
-            p: [x, 0.2 + (x - 0.4) * (z - 0.3), z],
-            intact: true,
-        };
+        // Column 1's third link sits just above the segment from column 1's top down to column 2's,
+        // and its second link just below: that segment is no edge of the triangulation, so the guide
+        // points on it take y from the triangles across it, not from the straight line between the
+        // tops (y has a twist, so the two differ by ~3e-4 m). A family of slopes, so that some guide
+        // points land exactly on the segment and some round just off it.
+        let link = |x: f64, z: f64| LinkObservation { p: [x, 0.2 + (x - 0.4) * (z - 0.3), z], intact: true };
+        let mut off_the_line = 0;
         for k in 0..40 {
             let z2 = 0.30 + 0.0007 * k as f64;
             let links = vec![
@@ -706,13 +480,13 @@ mod tests {
             ];
             let all: Vec<[f64; 3]> = links.iter().map(|l| l.p).collect();
             let guide = guide_samples(&column_tops(&links, 3));
-            let full = full_heights(&all, &guide);
-            if let Some(near) = near_heights(&links, 3, &all, &guide) {
-                for (a, b) in near.iter().zip(&full) {
-                    assert!((a - b).abs() <= 1e-12, "slope {k}: {a} vs {b}");
-                }
+            for (&(x, z, outside), y) in guide.iter().zip(guide_heights(&all, &guide)) {
+                let want = brute_force_delaunay_y(&all, [x, z]).unwrap_or(outside);
+                assert!((y - want).abs() <= 1e-12, "slope {k}: {y} vs {want}");
+                off_the_line += usize::from((want - outside).abs() > 1e-5);
             }
         }
+        assert!(off_the_line > 0, "no guide point off the straight line: the test would not see a wrong triangle");
     }
 
     #[test]
