@@ -169,7 +169,7 @@ fn warning(t: f64, text: impl std::fmt::Display) -> Message {
 /// Records whether a robot's `readings` are plausible at t; logs only the changes, so a run of bad
 /// inputs gives one warning and its end one event.
 fn note_plausibility(bad: &mut bool, ok: bool, t: f64, robot: &str, readings: &str, log: &mut Vec<Message>) {
-    if ok != *bad {
+    if *bad == !ok {
         return;
     }
     *bad = !ok;

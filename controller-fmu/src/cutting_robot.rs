@@ -61,9 +61,9 @@ pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) ->
 /// y = (JJᵀ)⁻¹ b by Cholesky, or, near a singularity where that factorization fails,
 /// y = (JJᵀ + λ²I)⁻¹ b with λ = 1e-3, which keeps J⁺ finite; None if both fail.
 ///
-/// Written out, each pivot inverted once, rather than nalgebra's `Cholesky::solve`, which is as fast:
-/// the two round differently, and the results of both experiments are defined with this rounding (the
-/// meat's single-precision products carry an ulp of the puller's torque into visible digits).
+/// Written out, each pivot inverted once, rather than nalgebra's `Cholesky::solve`: the two round
+/// differently, and the published results of both experiments are this rounding's (the meat's
+/// single-precision products carry an ulp of the puller's torque into visible digits).
 fn jjt_solve(j: &Matrix6x7, b: &Vector6) -> Option<Vector6> {
     let jjt: Matrix6 = j * j.transpose();
     let l = cholesky_inverse_pivots(jjt).or_else(|| cholesky_inverse_pivots(jjt + Matrix6::identity() * 1e-6))?;
