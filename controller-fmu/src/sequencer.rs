@@ -261,6 +261,13 @@ impl Sequencer {
         }
     }
 
+    /// The 1-based passage, as the `passage` output publishes it: 0 while waiting for the first guide
+    /// line, the number of passages + 1 when done.
+    pub fn passage_number(&self) -> i32 {
+        let started = !(self.phase == Phase::Hold && self.curve.is_none());
+        self.passage as i32 + i32::from(started)
+    }
+
     /// Whether the knife is cutting (the phase in which Δy applies).
     pub fn is_cutting(&self) -> bool {
         self.phase == Phase::Cut
