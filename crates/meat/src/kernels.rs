@@ -1,22 +1,12 @@
-//! Dense kernels of the per-step dynamics, written so the compiler vectorizes them with the
-//! baseline target (x86-64 SSE2: two f64 per instruction, no FMA) and without bounds checks.
+//! Dense kernels of the per-step dynamics: dot products, the "scatter" `y += Σ_r a_r row_r`, the Gram
+//! matrix and the SPD inverse of the link operators.
 //!
-//! Why they look like this:
-//! - Matrix-vector products are written as scatters, `y += Σ_r a_r row_r`, eight rows per pass
-//!   over `y`: the loop over `y` has no reduction, so the loop vectorizer takes it as is, and `y`
-//!   is loaded and stored once per eight rows instead of once per row (the colleague's first
-//!   version, one row per pass, was bound by those loads and stores). A column-major matrix
-//!   (K_L) is used as is; row-major maps used both ways (friction) keep a transposed copy.
-//! - Dot products keep four partial sums. Rust never reassociates floating-point sums, so a plain
-//!   `sum()` is one serial add chain (≈ 3 cycles per element). Blocked dot products over several
-//!   rows were tried: LLVM's SLP vectorizer then packs lanes across rows, with shuffles, and was
-//!   slower than the scatter.
-//! - A packed symmetric product (half of K_L read; per four rows one pass doing the row dot
-//!   products and the column updates) was tried and was 1.9 times slower here than the full
-//!   column scatter: the dot lanes vectorize poorly and the triangle's short rows add overhead.
-//! - Every sum has one order fixed in the source: results are bit-identical on every machine
-//!   and run (no FMA contraction, no threads). The scatter has an AVX2 build picked at run time;
-//!   it runs the same per-element arithmetic, so it gives the same bits (tested), twice as wide.
+//! - Every sum has one order fixed in the source, and rustc never contracts `a * b + c` to an FMA, so
+//!   the results are the same bits on every x86-64 machine, whatever vector width the compiler picks.
+//! - Matrix-vector products are scatters (column updates): the loop over `y` has no reduction, so it
+//!   vectorizes as written. Eight rows per pass over `y` keep `y`'s loads and stores off the critical
+//!   path; the block sums are part of the result's definition (the f32 products sum each block in f32).
+//! - Dot products keep four partial sums: a plain `sum()` is one serial chain of dependent adds.
 //! - All loops run over `chunks_exact` / `zip` of equal-length slices: no index can fail.
 
 /// Lanes per partial sum (two SSE2 registers per row).
@@ -55,25 +45,6 @@ pub(crate) fn dot(r: &[f64], x: &[f64]) -> f64 {
 /// eight rows; this is the "axpy" form, which the loop vectorizer handles without any reduction.
 /// Rows past the end of `a` (or a short last row) are ignored.
 pub(crate) fn scatter(rows: &[f64], a: &[f64], y: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        #[allow(unsafe_code)]
-        // SAFETY: `scatter_avx2` only needs AVX2, which the running CPU has (checked just above).
-        unsafe {
-            return scatter_avx2(rows, a, y);
-        }
-    }
-    scatter_body(rows, a, y)
-}
-
-/// [`scatter`] compiled for AVX2 (four f64 per instruction instead of two). The source is the same
-/// and every element's arithmetic is the same sequence of IEEE multiplies and adds (AVX2 brings no
-/// fused multiply-add, and Rust never contracts `a * b + c`), so the result is bit-identical to the
-/// baseline build: the vector width changes how many elements go through at once, never the order
-/// of one element's sums. `kernels_are_bit_identical_across_instruction_sets` checks it.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn scatter_avx2(rows: &[f64], a: &[f64], y: &mut [f64]) {
     scatter_body(rows, a, y)
 }
 
@@ -120,26 +91,33 @@ where
 
 /// `y += Σ_r a[r] · rows[r·n..(r+1)·n]` like [`scatter`], for a matrix and coefficients stored in
 /// single precision: each block of eight (then four, then one) products is summed in f32 and the
-/// block's sum is added to the f64 `y`. Twice the elements per instruction of the f64 scatter and
-/// half the memory, for the two dense per-step products of the implicit meat update (see
-/// [`crate::implicit`] for the accuracy this keeps). No FMA, one order of operations fixed in the
-/// source: the AVX2 build gives the baseline's bits, like [`scatter`].
+/// block's sum is added to the f64 `y` (see [`crate::implicit`] for the accuracy this keeps).
+///
+/// These are the meat's per-step products, so this is the one kernel built twice: for AVX2
+/// (x86-64-v3), picked at run time when the CPU has it, and for the baseline target. The AVX2 build
+/// halves their time (eight f32 per instruction instead of four) and gives the same bits: the
+/// source fixes each element's sequence of IEEE multiplies and adds, the width only changes how
+/// many elements go through at once, and rustc forms no FMA
+/// (`kernels_are_bit_identical_across_instruction_sets`). The dispatch is pulp's, safe.
 pub fn scatter_f32(rows: &[f32], a: &[f32], y: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        #[allow(unsafe_code)]
-        // SAFETY: `scatter_f32_avx2` only needs AVX2, which the running CPU has (checked just above).
-        unsafe {
-            return scatter_f32_avx2(rows, a, y);
-        }
-    }
-    scatter_body(rows, a, y)
+    pulp::Arch::new().dispatch(ScatterF32 { rows, a, y })
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn scatter_f32_avx2(rows: &[f32], a: &[f32], y: &mut [f64]) {
-    scatter_body(rows, a, y)
+/// [`scatter_f32`]'s arguments, for pulp to run its body with the CPU's vector features enabled
+/// (the body must be inlined into pulp's feature-enabled function, hence `inline(always)`).
+struct ScatterF32<'a> {
+    rows: &'a [f32],
+    a: &'a [f32],
+    y: &'a mut [f64],
+}
+
+impl pulp::WithSimd for ScatterF32<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        scatter_body(self.rows, self.a, self.y)
+    }
 }
 
 /// `x` rounded to the nearest f32, element by element (the single-precision copy of a matrix).
@@ -155,28 +133,8 @@ pub(crate) fn round_to_f32(x: &[f64], out: &mut [f32]) {
 }
 
 /// The scaled Gram matrix `out = s · X Xᵀ` of the `n` rows of `x` (row-major, n × m), `out` n × n
-/// and exactly symmetric (the upper triangle computed by [`dot`], mirrored). AVX2 build picked at
-/// run time, bit-identical (the dot's four lanes are fixed in the source).
+/// and exactly symmetric (the upper triangle computed by [`dot`], mirrored).
 pub(crate) fn gram(x: &[f64], n: usize, m: usize, s: f64, out: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        #[allow(unsafe_code)]
-        // SAFETY: `gram_avx2` only needs AVX2, which the running CPU has (checked just above).
-        unsafe {
-            return gram_avx2(x, n, m, s, out);
-        }
-    }
-    gram_body(x, n, m, s, out)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn gram_avx2(x: &[f64], n: usize, m: usize, s: f64, out: &mut [f64]) {
-    gram_body(x, n, m, s, out)
-}
-
-#[inline(always)]
-fn gram_body(x: &[f64], n: usize, m: usize, s: f64, out: &mut [f64]) {
     if x.len() < n * m || out.len() < n * n {
         return;
     }
@@ -192,30 +150,10 @@ fn gram_body(x: &[f64], n: usize, m: usize, s: f64, out: &mut [f64]) {
 
 /// Inverts a symmetric positive definite `n × n` matrix in place (row-major; for a symmetric
 /// matrix the same as column-major) by Gauss–Jordan elimination without pivoting, which is stable
-/// for SPD matrices (every pivot is a positive Schur complement). `n³` multiply-adds, all in row
-/// updates `row_i −= f · row_k` that vectorize; AVX2 build picked at run time, bit-identical like
-/// [`scatter`]. Returns `false` (and leaves `a` in an unspecified state) if a pivot is not
-/// positive and finite, i.e. the matrix is not SPD.
+/// for SPD matrices (every pivot is a positive Schur complement). All the work is in row updates
+/// `row_i −= f · row_k`, which vectorize. Returns `false` (and leaves `a` in an unspecified state)
+/// if a pivot is not positive and finite, i.e. the matrix is not SPD.
 pub(crate) fn invert_spd_in_place(a: &mut [f64], n: usize) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        #[allow(unsafe_code)]
-        // SAFETY: `invert_avx2` only needs AVX2, which the running CPU has (checked just above).
-        unsafe {
-            return invert_avx2(a, n);
-        }
-    }
-    invert_body(a, n)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn invert_avx2(a: &mut [f64], n: usize) -> bool {
-    invert_body(a, n)
-}
-
-#[inline(always)]
-fn invert_body(a: &mut [f64], n: usize) -> bool {
     if a.len() != n * n {
         return false;
     }
@@ -265,12 +203,6 @@ mod tests {
                     assert!((p - want).abs() < 1e-12, "n {n}: (A A⁻¹)[{i}][{j}] = {p}");
                 }
             }
-            #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2") {
-                let mut base = a.clone();
-                assert!(invert_body(&mut base, n));
-                assert!(base.iter().zip(&inv).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n}: AVX2 and baseline differ");
-            }
         }
         let mut indefinite = vec![1.0, 2.0, 2.0, 1.0];
         assert!(!invert_spd_in_place(&mut indefinite, 2));
@@ -278,51 +210,37 @@ mod tests {
         assert!(!invert_spd_in_place(&mut nan, 1));
     }
 
+    /// The AVX2 build that [`scatter_f32`] picks gives the baseline build's bits. Runs only on a
+    /// CPU with AVX2 (it says so otherwise, and fails under `CI=true`, where the machine has it).
     #[test]
-    #[cfg(target_arch = "x86_64")]
     fn kernels_are_bit_identical_across_instruction_sets() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            eprintln!("no AVX2 on this CPU: only the baseline kernel runs");
+        if !matches!(pulp::Arch::new(), pulp::Arch::V3(_)) {
+            eprintln!("this CPU lacks AVX2 (x86-64-v3): only the baseline kernel runs, nothing to compare");
+            assert!(std::env::var("CI").as_deref() != Ok("true"), "CI must run the AVX2 comparison");
             return;
         }
-        // sizes of the meat (123 modes, 63 of B) and awkward remainders
-        for (n, m) in [(123, 123), (63, 56), (56, 63), (6, 63), (7, 13), (1, 9)] {
-            let rows: Vec<f64> = (0..m * n)
-                .map(|k| {
-                    ((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)
-                })
-                .collect();
-            let a: Vec<f64> = (0..m)
-                .map(|k| ((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64))
-                .collect();
+        // sizes of the meat (123 modes, 63 of B, 390 midpoint coordinates) and awkward remainders
+        for (n, m) in [(123, 123), (390, 123), (63, 56), (56, 63), (6, 63), (7, 13), (1, 9), (5, 3)] {
+            let rows: Vec<f32> = (0..m * n).map(|k| (((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)) as f32).collect();
+            let a: Vec<f32> = (0..m).map(|k| (((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)) as f32).collect();
             let y0: Vec<f64> = (0..n).map(|k| (k as f64).sin()).collect();
+            // the test function has no target features: this is the baseline build
             let mut base = y0.clone();
             scatter_body(&rows, &a, &mut base);
             let mut wide = y0.clone();
-            #[allow(unsafe_code)]
-            // SAFETY: AVX2 was detected above.
-            unsafe {
-                scatter_avx2(&rows, &a, &mut wide)
-            };
-            let same = base
-                .iter()
-                .zip(&wide)
-                .all(|(x, y)| x.to_bits() == y.to_bits());
-            assert!(
-                same,
-                "n {n} m {m}: AVX2 and baseline scatter differ in the last bits"
-            );
+            scatter_f32(&rows, &a, &mut wide);
+            assert!(base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline scatter differ");
         }
     }
 
     #[test]
-    fn single_precision_scatter_matches_f64_and_is_bit_identical_across_instruction_sets() {
+    fn single_precision_scatter_matches_f64() {
         for (n, m) in [(123, 123), (63, 56), (7, 13), (1, 9), (5, 3)] {
             let rows: Vec<f64> = (0..m * n).map(|k| ((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)).collect();
             let a: Vec<f64> = (0..m).map(|k| ((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)).collect();
             let (rows32, a32): (Vec<f32>, Vec<f32>) = (rows.iter().map(|&x| x as f32).collect(), a.iter().map(|&x| x as f32).collect());
             let mut want = vec![0.0; n];
-            scatter_body(&rows, &a, &mut want);
+            scatter(&rows, &a, &mut want);
             let mut got = vec![0.0; n];
             scatter_f32(&rows32, &a32, &mut got);
             // error bound: f32 rounding of the entries, of the coefficients and of the partial sums,
@@ -330,12 +248,6 @@ mod tests {
             for j in 0..n {
                 let mag: f64 = (0..m).map(|r| (rows[r * n + j] * a[r]).abs()).sum();
                 assert!((got[j] - want[j]).abs() <= 1e-6 * mag, "n {n} m {m} col {j}: {} vs {}", got[j], want[j]);
-            }
-            #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx2") {
-                let mut base = vec![0.0; n];
-                scatter_body(&rows32, &a32, &mut base);
-                assert!(base.iter().zip(&got).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline differ");
             }
         }
     }
