@@ -12,40 +12,6 @@ use crate::data::{ArticulatedInertia, Data};
 use crate::math::{Matrix3, Vector3, Vector6, Vector7, NJ};
 use crate::model::Model;
 
-#[inline]
-fn skew(p: &Vector3) -> Matrix3 {
-    p.cross_matrix()
-}
-
-/// `[p×] M`, column by column (18 multiplications instead of 27).
-#[inline]
-fn skew_mul(p: &Vector3, m: &Matrix3) -> Matrix3 {
-    Matrix3::from_columns(&[
-        p.cross(&m.column(0).into_owned()),
-        p.cross(&m.column(1).into_owned()),
-        p.cross(&m.column(2).into_owned()),
-    ])
-}
-
-/// `M [p×]`: row k is `(m_k × p)ᵀ` for the rows m_k of M.
-#[inline]
-fn mul_skew(m: &Matrix3, p: &Vector3) -> Matrix3 {
-    let r = |k: usize| m.row(k).transpose().cross(p).transpose();
-    Matrix3::from_rows(&[r(0), r(1), r(2)])
-}
-
-/// `M c` for a `c` whose z is 0 (the joint bias accelerations): the first two columns only.
-#[inline]
-fn mul_xy(m: &Matrix3, c: &Vector3) -> Vector3 {
-    m.column(0) * c.x + m.column(1) * c.y
-}
-
-/// `Mᵀ c` for a `c` whose z is 0: the first two rows only.
-#[inline]
-fn tr_mul_xy(m: &Matrix3, c: &Vector3) -> Vector3 {
-    (m.row(0) * c.x + m.row(1) * c.y).transpose()
-}
-
 /// q̈ (rad/s²) at (q, q̇) under joint torques τ (N·m) and an optional wrench F = [f (N); m (N·m)] that
 /// the environment exerts on the tool (world axes, moment about the tool point), so that
 /// `A(q) q̈ + H(q, q̇) = τ + Jᵀ F`. Stores q̈ in `data.qdd`.
@@ -97,7 +63,7 @@ pub(crate) fn compute_from_rotations(
         let ms = &model.first_moment[k];
         let jo = &model.inertia_origin[k];
         let mass = model.inertials()[k].mass;
-        data.ia[k] = ArticulatedInertia { i: *jo, h: skew(ms), m: Matrix3::from_diagonal_element(mass) };
+        data.ia[k] = ArticulatedInertia { i: *jo, h: ms.cross_matrix(), m: Matrix3::from_diagonal_element(mass) };
         // Momentum [n; f] = I v, then the bias force v ×* (I v).
         let n_mom = jo * w + ms.cross(&v);
         let f_mom = v * mass + w.cross(ms);
@@ -128,12 +94,11 @@ pub(crate) fn compute_from_rotations(
         let i_a = ia.i - u_w * u_w.transpose() * d_inv;
         let h_a = ia.h - u_w * u_v.transpose() * d_inv;
         let m_a = ia.m - u_v * u_v.transpose() * d_inv;
-        // p^a = p^A + I^a c + U u / D, with c_z = 0 (c = v × q̇ e_z): the third column (row, for Hᵀ) of each
-        // block would only add zeros.
+        // p^a = p^A + I^a c + U u / D
         let (cw, cv) = (&data.c_w[k], &data.c_v[k]);
         let ud = u * d_inv;
-        let pn = data.n[k] + mul_xy(&i_a, cw) + mul_xy(&h_a, cv) + u_w * ud;
-        let pf = data.f[k] + tr_mul_xy(&h_a, cw) + mul_xy(&m_a, cv) + u_v * ud;
+        let pn = data.n[k] + i_a * cw + h_a * cv + u_w * ud;
+        let pf = data.f[k] + h_a.tr_mul(cw) + m_a * cv + u_v * ud;
         // Transform to the parent frame: rotate, then shift the reference point by p.
         let rot = &data.rot[k];
         let g = &model.geometry[k];
@@ -144,8 +109,9 @@ pub(crate) fn compute_from_rotations(
         let mut rn = rot.apply(&pn);
         if g.has_offset {
             // Shift from o_j to o_{j-1}: H ← H + [p×]M, I ← I + [p×]Hᵀ − H_new [p×].
-            let h_new = rh + skew_mul(&g.p, &rm);
-            ri += skew_mul(&g.p, &rh.transpose()) - mul_skew(&h_new, &g.p);
+            let p = g.p.cross_matrix();
+            let h_new = rh + p * rm;
+            ri += p * rh.transpose() - h_new * p;
             rh = h_new;
             rn += g.p.cross(&rf);
         }
@@ -170,22 +136,5 @@ pub(crate) fn compute_from_rotations(
         let qdd = (data.u[k] - data.u_w[k].dot(&wd) - data.u_v[k].dot(&a)) * data.d_inv[k];
         data.qdd[k] = qdd;
         wd.z += qdd;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn skew_and_planar_products_match_the_dense_ones() {
-        let p = Vector3::new(0.3, -0.7, 1.1);
-        let m = Matrix3::new(1.0, 2.0, -3.0, 0.5, -0.4, 0.9, 2.2, -1.1, 0.6);
-        assert!((skew_mul(&p, &m) - skew(&p) * m).amax() < 1e-15);
-        assert!((mul_skew(&m, &p) - m * skew(&p)).amax() < 1e-15);
-        // With c_z = 0 the two-column products are the full ones to the bit.
-        let c = Vector3::new(0.4, -1.3, 0.0);
-        assert_eq!(mul_xy(&m, &c), m * c);
-        assert_eq!(tr_mul_xy(&m, &c), m.tr_mul(&c));
     }
 }
