@@ -52,11 +52,6 @@ pub fn forward<'a>(model: &Model, data: &'a mut Data, q: &Vector7) -> &'a Placem
     &data.tool
 }
 
-/// Tool pose (rotation, position) in the world frame at `q`; same as [`forward`].
-pub fn tool_pose<'a>(model: &Model, data: &'a mut Data, q: &Vector7) -> &'a Placement {
-    forward(model, data, q)
-}
-
 /// Tool-point twist `[v; ω]` at (q, q̇): linear velocity of the tool point (m/s) and angular
 /// velocity of link 7 (rad/s), world axes, `= J q̇` (eq. 1). Also updates frames, tool and
 /// `data.jacobian`, and stores the twist in `data.tool_velocity`.
@@ -64,11 +59,4 @@ pub fn tool_velocity(model: &Model, data: &mut Data, q: &Vector7, qd: &Vector7) 
     crate::jacobian::tool_jacobian(model, data, q);
     data.tool_velocity = data.jacobian * qd;
     data.tool_velocity
-}
-
-/// Tool pose and twist at (q, q̇) in one call: the placement of [`forward`] and the `[v; ω]` of
-/// [`tool_velocity`] (world frame/axes; m, m/s, rad/s).
-pub fn tool_state(model: &Model, data: &mut Data, q: &Vector7, qd: &Vector7) -> (Placement, Vector6) {
-    let twist = tool_velocity(model, data, q, qd);
-    (data.tool, twist)
 }

@@ -332,15 +332,6 @@ impl Model {
         Ok(())
     }
 
-    /// Sets the tool point in frame 7 (m).
-    pub fn set_tool_offset(&mut self, tool_offset: Vector3) -> Result<(), ModelError> {
-        if !tool_offset.iter().all(|x| x.is_finite()) {
-            return Err(ModelError::Argument("tool offset must be finite"));
-        }
-        self.tool_offset = tool_offset;
-        Ok(())
-    }
-
     /// Sets the viscous friction coefficients (N·m·s/rad, ≥ 0). The plant uses 0.1 on every joint
     /// (DESIGN.md); the json and the controller's model have 0.
     pub fn set_viscous_friction(&mut self, fv: Vector7) -> Result<(), ModelError> {

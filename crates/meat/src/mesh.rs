@@ -178,13 +178,6 @@ impl MuscleMesh {
         }
     }
 
-    /// Nodes on the face at the aponeurosis layer, ordered by (k, i).
-    pub fn layer_face_nodes(&self) -> Vec<usize> {
-        let r = self.mesh.res;
-        let j = self.layer_j();
-        (0..=r.nz).flat_map(|k| (0..=r.nx).map(move |i| (i, k))).map(|(i, k)| self.mesh.node_index(i, j, k)).collect()
-    }
-
     /// A's clamped outer face (y = 0.10 m); empty for B.
     pub fn clamped_nodes(&self) -> Vec<usize> {
         if self.muscle != Muscle::A {

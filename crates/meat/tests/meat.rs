@@ -217,10 +217,6 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     }
     // mean opening equals the y relative displacement for a pure y translation of B
     let mut s2 = MeatState::new(&model);
-    let yrow: Vec<f64> = (0..model.n_b)
-        .map(|i| model.grasp_rows[model.n_b + i])
-        .collect();
-    let _ = yrow;
     s2.q[model.n_a + 1] = 1e-3;
     let g = grasp_patch_motion(&model, &s2);
     assert!(
