@@ -19,13 +19,13 @@ const MAX_DOWNDATED_LINKS: usize = 8;
 /// Brings `K_L` (and the implicit operators built with it) up to date with the intact flags.
 ///
 /// `K_L = k GᵀG` with `G = [−R_A, R_B]` stacked over the intact links' three directions.
-/// - Built from scratch (first use, links restored, many removed at once): from the transpose `Gᵀ`
-///   (one contiguous row per mode), entry by entry as `K_ij = k (Gᵀ_i · Gᵀ_j)` for j ≥ i and
-///   mirrored: half the work of summing rank-one updates, vectorized, exactly symmetric; ≈ 0.8 ms.
-/// - At a cut (flags only cleared since the last update, at most eight links): downdated
-///   by the removed links' rows `s = √k G_l,c`, `K_L −= Σ s sᵀ` (column by column; each entry pair
-///   (i, j), (j, i) gets the same products in the same order, so it stays exactly symmetric), and
-///   the implicit operators follow by Woodbury ([`crate::implicit`]); ≈ 50 µs instead of ≈ 1.4 ms.
+/// - Built from scratch (first use, links restored, many removed at once): the Gram matrix of the
+///   rows of `Gᵀ` (one contiguous row per mode), exactly symmetric.
+/// - At a cut (flags only cleared since the last update, at most eight links): a rank-3 downdate
+///   per removed link, `K_L −= Σ s sᵀ` with the link's rows `s = √k G_l,c` (each entry pair (i, j),
+///   (j, i) gets the same products in the same order, so it stays exactly symmetric), and the
+///   implicit operators follow by Woodbury ([`crate::implicit`]): O(n²) per link where a rebuild
+///   is O(n² · links) and the inverse O(n³).
 ///   The result's last bits then depend on the order links were cut in, which is why an FMU state
 ///   saves these matrices ([`MeatWorkspace::link_operators`]).
 pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace) {
@@ -170,8 +170,8 @@ pub(crate) fn modal_forces(
         0.0
     };
     // acc = −ω² q − 2ζω q̇ − K_L (q + τ q̇): because the link damping is τ K_L, one product with
-    // K_L gives both link terms. K_L is stored by columns, so `scatter` (column updates, eight
-    // columns per pass over acc) computes the product; it is fed −(q + τ q̇) so it adds.
+    // K_L gives both link terms. K_L is stored by columns, so the product is a scatter of its
+    // columns, fed −(q + τ q̇) so that it adds.
     for ((x, q), v) in ws.tmp.iter_mut().zip(&state.q).zip(&state.v) {
         *x = -(q + tau * v);
     }
@@ -208,10 +208,9 @@ pub(crate) fn modal_forces(
 
 /// Mechanical energy (J): modal kinetic + modal strain + link spring energy.
 ///
-/// The modal terms are exact sums in f64; the link term `½ qᵀ K_L q` uses the single-precision copy of
-/// `K_L` the implicit step reads anyway (f64 accumulation, within ≈ 10⁻⁷ of the link energy; tested
-/// against the links' elongations). The f64 `K_L` (120 kB) would be read for this output alone, once
-/// per recorded point, and come from memory each time.
+/// The modal terms are sums in f64; the link term `½ qᵀ K_L q` uses the single-precision copy of
+/// `K_L` that the implicit step keeps in cache (f64 accumulation, within 10⁻⁶ of the link energy;
+/// tested against the links' elongations).
 pub fn energy(model: &MeatModel, state: &MeatState, ws: &mut MeatWorkspace) -> f64 {
     update_link_matrix(model, &state.intact, ws);
     let n = model.n_modes();
@@ -320,9 +319,8 @@ pub fn link_forces(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
 ///
 /// One product of the stacked modal coordinates with a constant midpoint map (`MeatModel`'s
 /// `midpoint_cols`, ½ of the link rows, transposed) in single precision with f64 accumulation
-/// (`kernels::scatter_f32`): 390 × 123 multiply-adds, ≈ 3 µs instead of ≈ 15 µs for 780 f64 dot
-/// products. The rounding is ≈ 10⁻⁷ of the displacements (nanometres; tested against
-/// [`link_end_positions`]), far below any camera's resolution.
+/// (`kernels::scatter_f32`). The rounding is ≈ 10⁻⁷ of the displacements (nanometres; tested
+/// against [`link_end_positions`]), far below any camera's resolution.
 pub fn link_midpoints(model: &MeatModel, state: &MeatState) -> Vec<[f64; 3]> {
     let mut y = model.midpoint_rest.clone();
     kernels::scatter_f32(&model.midpoint_cols, &kernels::to_f32(&state.q), &mut y);
@@ -377,21 +375,6 @@ pub fn mean_opening(model: &MeatModel, state: &MeatState) -> f64 {
     } else {
         s / n as f64
     }
-}
-
-/// Displacements (m) of a muscle's kept nodes (surface and patch), for visualisation.
-pub fn node_displacements(
-    model: &MeatModel,
-    state: &MeatState,
-    muscle: crate::mesh::Muscle,
-) -> Vec<[f64; 3]> {
-    let (m, q) = match muscle {
-        crate::mesh::Muscle::A => (&model.data.a, &state.q[..model.n_a]),
-        crate::mesh::Muscle::B => (&model.data.b, &state.q[model.n_a..]),
-    };
-    (0..m.node_ids.len())
-        .map(|node| [0, 1, 2].map(|c| m.row(node, c).iter().zip(q).map(|(a, b)| a * b).sum()))
-        .collect()
 }
 
 /// One velocity-Verlet (kick-drift-kick) step of length `h` (s) with a constant grasp wrench.

@@ -3,9 +3,9 @@
 //! The stiff rates of the meat are not its springs (highest modal frequency with all links
 //! ≈ 900 1/s) but its damping: modal and link damping reach ≈ 1700 1/s, and the regularized table
 //! friction, whose slope at rest μN/v_reg acts on the light bottom nodes, ≈ 3200 1/s. An explicit
-//! scheme needs h·rate < 2 for each, hence the 0.25 ms internal step of the first plant. Here the
-//! linear damping and the friction's slope at rest are taken implicitly and everything else
-//! explicitly (a linearly implicit Euler step with a frozen Jacobian, a "W-method"):
+//! scheme needs h·rate < 2 for each, so a step well below 1 ms. Here the linear damping and the
+//! friction's slope at rest are taken implicitly and everything else explicitly (a linearly
+//! implicit Euler step with a frozen Jacobian, a "W-method"):
 //!
 //! ```text
 //! W = M + h C₀,   C₀ = D + (c/k) K_L + C_f        (C_f = Σ_p (μN_p/v_reg) R_pᵀR_p, friction slope at rest)
@@ -21,17 +21,16 @@
 //! steady sliding. The scheme is first order, like the plant's semi-implicit Euler, and has the
 //! same equilibria (F = 0).
 //!
-//! Cost: one n × n product by the cached `W⁻¹` on top of the forces (≈ 15 k multiply-adds); `W⁻¹`
-//! is built (Gauss–Jordan, n³ multiply-adds, ≈ 0.4 ms) when a step length is first used, and
-//! follows each cut by a Woodbury update of rank 3 per link removed (≈ 6 n² multiply-adds,
-//! tens of µs; `follow_cut`); two step lengths are cached (a communication step's full sub-steps
-//! and its shortened last one).
+//! Cost: one n × n product by the cached `W⁻¹` on top of the forces. `W⁻¹` is built (Gauss–Jordan,
+//! n³) when a step length is first used, and follows each cut by a Woodbury update of rank 3 per
+//! link removed (O(n²), [`follow_cut`]); two step lengths are cached (a communication step's full
+//! sub-steps and its shortened last one).
 //!
 //! **Precision.** The two dense per-step products, `K_L (q + τ q̇)` in the forces and `W⁻¹ F`
 //! here, run on single-precision copies of the matrices and inputs, with blocks of eight products
-//! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): ≈ 1.5 times as fast as f64 and half
-//! the cache footprint. What that costs in accuracy: each product is within ≈ 3·10⁻⁷ of the sum
-//! of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed matrix,
+//! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): twice the elements per
+//! instruction of f64, half the cache footprint. What that costs in accuracy: each product is
+//! within ≈ 3·10⁻⁷ of the sum of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed matrix,
 //! which leaves the equilibria exact (F = 0 gives Δq̇ = 0 whatever the operator's rounding); for
 //! the link forces it is a perturbation of the same order of the link stiffness. Against an f64
 //! LU solve of `h W⁻¹ F` the increment differs by 1.3·10⁻⁷ of its largest component, B shifted

@@ -33,27 +33,21 @@
 //! Gravity is not applied to the muscles: the rest state is the gravity-loaded equilibrium; it
 //! only sets the table normal forces of the friction.
 //!
-//! # Performance (per plant step; figures and scaling table in `benches/meat.rs`)
-//! - [`dynamics::modal_accelerations`] (f64, the reference evaluation) costs `n² + 4 P n_B + 6 n_B`
-//!   multiply-adds (n modes, P friction points): the dense link product `K_L (q + (c/k) q̇)` and the
-//!   friction's velocities out and forces back; ≈ 22 k at the default size, ≈ 3.6 µs on the
-//!   development machine (AMD EPYC, AVX2), whatever the number of intact links.
-//! - [`implicit::implicit_velocity_increment`], what the plant calls once per 1 ms step, adds the
-//!   n × n product by the cached `(M + h C₀)⁻¹` and runs its products on single-precision copies
-//!   (f64 accumulation, 1.2·10⁻⁷ of the increment; see [`implicit`]): ≈ 4.6 µs in all.
-//! - The kernels (private `kernels` module) are contiguous, bounds-check free and vectorized, with
-//!   every sum's order fixed in the source, and have AVX2 builds picked at run time (the `unsafe`
-//!   there is only the call after the CPU check): results are bit-identical across runs, machines
-//!   and SIMD widths (rustc never contracts to FMA; tested). The f64 products run at ≈ 6.5
-//!   multiply-adds/ns, this core's rate for separate multiplies and adds; f32 at about 1.5 times that.
-//! - [`cutting::cut`]: ≈ 0.4 µs, O(log n_links + candidates) (broad phase in `cutting`).
-//! - A cut downdates `K_L` and the cached implicit operators by rank 3 per link removed (Woodbury):
-//!   ≈ 50 µs with the step's increment, instead of ≈ 1.1 ms for rebuilding both (Gram product and
-//!   Gauss–Jordan, still used at first use, when links come back, or for more than 8 at once). The
-//!   downdated bits depend on the cut order: [`state::LinkOperators`] carries them in an FMU state.
-//! - [`dynamics::link_midpoints`]: one single-precision product with a constant 123 × 390 map, ≈ 5 µs.
-//! - Fewer multiply-adds, not better loops, is what is left: 30 + 33 modes cost about a quarter of
-//!   the products (check their accuracy against the statics table first).
+//! # Cost per plant step (figures in `benches/meat.rs` and docs/results.md)
+//! - [`implicit::implicit_velocity_increment`], what the plant calls once per 1 ms step: the forces
+//!   of [`dynamics::modal_accelerations`] (the dense link product `K_L (q + (c/k) q̇)`, the friction's
+//!   velocities out and forces back, the grasp wrench: `n² + 4 P n_B + 6 n_B` multiply-adds for n
+//!   modes and P friction points, whatever the number of intact links) and one n × n product by the
+//!   cached `(M + h C₀)⁻¹`. Both dense products run on single-precision copies with f64 accumulation
+//!   (see [`implicit`] for the accuracy), built for AVX2 when the CPU has it.
+//! - Every sum's order is fixed in the source (private `kernels` module): results are bit-identical
+//!   across runs, machines and SIMD widths (rustc never contracts to FMA; tested).
+//! - [`cutting::cut`]: O(log n_links + candidates) (broad phase in `cutting`).
+//! - A cut downdates `K_L` and the cached implicit operators by rank 3 per link removed (Woodbury)
+//!   instead of rebuilding them (the Gram product and Gauss–Jordan, still used at first use, when
+//!   links come back, or for more than 8 at once). The downdated bits depend on the cut order:
+//!   [`state::LinkOperators`] carries them in an FMU state.
+//! - [`dynamics::link_midpoints`]: one single-precision product with a constant map, per camera frame.
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 // Dense numerical kernels index several arrays with one loop variable on purpose.
