@@ -72,6 +72,35 @@ fn first_bending_frequency_converges_to_euler_bernoulli() {
     assert!((last - 1.0).abs() < 0.02, "finest mesh off by {:.2} %", 100.0 * (last - 1.0));
 }
 
+/// Mean z displacement (m) of the tip face (x = L) under a total tip load `p` (N) along −z, full FE.
+fn tip_deflection(b: &Beam, p: f64) -> f64 {
+    let tip: Vec<usize> = b.mesh.nodes.iter().enumerate().filter(|(_, x)| (x[0] - L).abs() < 1e-12).map(|(n, _)| n).collect();
+    let mut f = vec![0.0; b.dofs.n_free];
+    for &n in &tip {
+        f[b.dofs.get(n, 2).expect("free")] = -p / tip.len() as f64;
+    }
+    let u = solve_spd(&b.k, &[f]).expect("solve").remove(0);
+    tip.iter().map(|&n| u[b.dofs.get(n, 2).expect("free")]).sum::<f64>() / tip.len() as f64
+}
+
+/// With ν = 0 (no Poisson coupling across the section, as for the frequency) the tip deflection
+/// approaches Euler–Bernoulli's `P L³ / (3 E I)` from below (the element's parasitic shear stiffens
+/// it), within 3 % at 40 elements; Timoshenko's shear term adds ≈ 0.6 % at L/h = 10.
+#[test]
+fn static_tip_deflection_matches_euler_bernoulli() {
+    let mat = Material { poisson_ratio: 0.0, ..Material::default() };
+    let p = 1e-3;
+    let w_eb = -p * L.powi(3) / (3.0 * mat.youngs_modulus * B * H.powi(3) / 12.0);
+    let mut last = 0.0;
+    for nx in [10, 20, 40] {
+        let ratio = tip_deflection(&beam(nx, mat), p) / w_eb;
+        println!("| {nx} | FE / EB tip deflection {ratio:.4} |");
+        assert!(ratio > last, "not converging monotonically: {ratio} after {last}");
+        last = ratio;
+    }
+    assert!((last - 1.0).abs() < 0.03, "40 elements: FE / EB = {last:.4}");
+}
+
 #[test]
 fn static_tip_deflection_modal_converges_to_full_fe() {
     let b = beam(40, Material::default());

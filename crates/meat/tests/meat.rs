@@ -225,8 +225,8 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     );
 }
 
-/// The colleague's first, straightforward evaluation (column updates, serial sums), kept as the
-/// reference for the optimized kernels: they may differ at rounding level only.
+/// A straightforward evaluation (column updates, serial sums), the reference for the kernels: they
+/// may differ from it at rounding level only.
 fn reference_accelerations(
     model: &MeatModel,
     s: &MeatState,
@@ -904,11 +904,21 @@ fn cut_broad_phase_matches_brute_force() {
     assert!(total > 50, "the paths must cut something: {total}");
 }
 
+/// How far the modal statics may be from the full FE's (relative to the FE value), the documented
+/// accuracy of a basis: grasp displacement along the pull, largest link elongation, peak strain
+/// (`None`: not asserted; without the grasp corrections it is far off by design).
+struct StaticsTolerance {
+    grasp: f64,
+    elongation: f64,
+    peak_strain: Option<f64>,
+}
+
 fn statics_table(
     red: &Reduction,
     ma: &MuscleModes,
     mb: &MuscleModes,
     label: &str,
+    tol: StaticsTolerance,
 ) -> Vec<(f64, f64)> {
     let k = red.params.stored.link_stiffness;
     let f = [0.0, 100.0, 0.0];
@@ -948,15 +958,27 @@ fn statics_table(
                 "mean opening with all links intact"
             );
         }
+        let rel = |modal: f64, full: f64| (modal - full).abs() / full.abs();
+        let grasp = rel(md.grasp_displacement[1], fe.grasp_displacement[1]);
+        assert!(grasp <= tol.grasp, "{label}, {n} links: modal grasp y {:.1} % off the full FE", 100.0 * grasp);
+        let elongation = rel(md.max_elongation, fe.max_elongation);
+        assert!(elongation <= tol.elongation, "{label}, {n} links: modal max elongation {:.1} % off", 100.0 * elongation);
+        if let Some(t) = tol.peak_strain {
+            let strain = rel(md.peak_strain, fe.peak_strain);
+            assert!(strain <= t, "{label}, {n} links: modal peak strain {:.1} % off", 100.0 * strain);
+        }
         out.push((fe.grasp_displacement[1], md.grasp_displacement[1]));
     }
     out
 }
 
+/// The coarse basis against the full FE under the 100 N pull (measured: grasp y 6–12 % short, the
+/// most with 26 links; max elongation within 12 %, peak strain within 5 %).
 #[test]
 fn statics_under_pull_coarse_mesh() {
     let c = coarse();
-    let g = statics_table(&c.red, &c.ma, &c.mb, "coarse mesh 6x3x5, 20+20(+3) modes");
+    let tol = StaticsTolerance { grasp: 0.13, elongation: 0.13, peak_strain: Some(0.06) };
+    let g = statics_table(&c.red, &c.ma, &c.mb, "coarse mesh 6x3x5, 20+20(+3) modes", tol);
     assert!(
         g[4].0 - g[0].0 >= 0.015,
         "grasp moves {} mm more with 26 links",
@@ -987,22 +1009,19 @@ fn statics_under_pull_coarse_mesh() {
 /// corrections the modal peak strain is 25–45 % low (0.068–0.093 against 0.123): the grasp
 /// patch's local strain needs them.
 #[test]
-#[ignore = "default mesh: about a minute in release"]
+#[ignore = "default mesh: about a minute (dev profile); run with --include-ignored"]
 fn statics_under_pull_default_mesh() {
     let red = Reduction::new(ReduceParams::default()).expect("reduce");
-    for (na, nb, corr) in [
-        (30, 30, false),
-        (60, 60, false),
-        (60, 60, true),
-        (120, 120, true),
+    // tolerances: the measured errors (table above), rounded up
+    let strain = Some(0.08);
+    for (na, nb, corr, tol) in [
+        (30, 30, false, StaticsTolerance { grasp: 0.20, elongation: 0.10, peak_strain: None }),
+        (60, 60, false, StaticsTolerance { grasp: 0.11, elongation: 0.10, peak_strain: None }),
+        (60, 60, true, StaticsTolerance { grasp: 0.09, elongation: 0.10, peak_strain: strain }),
+        (120, 120, true, StaticsTolerance { grasp: 0.06, elongation: 0.05, peak_strain: Some(0.05) }),
     ] {
         let (ma, mb) = red.modes(na, nb, corr).expect("modes");
-        let g = statics_table(
-            &red,
-            &ma,
-            &mb,
-            &format!("default mesh, {na}+{nb} modes, corrections {corr}"),
-        );
+        let g = statics_table(&red, &ma, &mb, &format!("default mesh, {na}+{nb} modes, corrections {corr}"), tol);
         assert!(g[4].0 - g[0].0 >= 0.015);
     }
 }
