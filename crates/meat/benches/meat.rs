@@ -9,7 +9,7 @@
 //!
 //! # Scaling (µs per `modal_accelerations`)
 //! AMD EPYC (Zen 1, 2.0 GHz, 2 shared vCPUs, load ≈ 3.5), x86-64 baseline build (SSE2, no FMA),
-//! after the kernel rewrite; ± 10 % run to run under that load.
+//! ± 10 % run to run under that load.
 //!
 //! | modes A + B (n) | 130 links | 65 links | 26 links | links only, no friction |
 //! |-----------------|-----------|----------|----------|------------------------|
@@ -22,9 +22,7 @@
 //! `4 P n_B` for the friction (P points, velocities out and forces back) and `6 n_B` for the grasp:
 //! 20.4 k multiply-adds at the default size here (22.2 k with the default mesh's 28 points), run
 //! at ≈ 4.4 per ns, about two per cycle. 243 modes run slower per multiply-add: the 470 kB
-//! matrix no longer fits the 512 kB L2 with everything else. Before the rewrite (same machine,
-//! minutes apart, load ≈ 4–5): 4.1 / 11.4 / 33.3 µs for 63 / 123 / 243 modes, cut check 5.1 µs
-//! (now 1.0, 0.7–1.0 on the pulled state), K_L rebuild 3.0 ms (now 1.3).
+//! matrix no longer fits the 512 kB L2 with everything else.
 
 use criterion::{black_box, criterion_group, criterion_main, BatchSize, Criterion};
 use meat::cutting::{cut, CutParams};
