@@ -15,7 +15,7 @@ pub fn r_init() -> Matrix3 {
 /// R^d = R_init·Rz(−θ) (eq. 14). Its angular velocity in world axes is θ̇·e_z (R_init flips z), so a
 /// positive heading turns the knife's cutting direction from +x towards +y.
 pub fn knife_rotation(theta: f64) -> Matrix3 {
-    let (s, c) = (-theta).sin_cos();
+    let (s, c) = lwr::trig::sin_cos(-theta);
     r_init() * Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 

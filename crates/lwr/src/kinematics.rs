@@ -9,13 +9,18 @@ use crate::math::{Placement, Vector6, Vector7, NJ};
 use crate::mdh::MdhRotation;
 use crate::model::Model;
 
-/// Updates only the joint rotations `R_{j-1,j}(q_j)` (what RNEA and ABA need).
+/// Updates only the joint rotations `R_{j-1,j}(q_j)` (what RNEA and ABA need). The 7 sines and cosines
+/// come from one [`crate::trig::sin_cos_8`] (the eighth lane is a 0).
 #[inline]
 pub(crate) fn update_joint_rotations(model: &Model, data: &mut Data, q: &Vector7) {
     let joints = model.joints();
+    let mut theta = [0.0; 8];
     for k in 0..NJ {
-        let (s, c) = (q[k] + joints[k].theta_offset).sin_cos();
-        data.rot[k] = MdhRotation::new(&model.geometry[k], s, c);
+        theta[k] = q[k] + joints[k].theta_offset;
+    }
+    let (s, c) = crate::trig::sin_cos_8(&theta);
+    for k in 0..NJ {
+        data.rot[k] = MdhRotation::new(&model.geometry[k], s[k], c[k]);
     }
 }
 

@@ -23,6 +23,8 @@
 //! - `A(q) q̈ + H(q, q̇) = τ + Jᵀ F`, `H = C q̇ + g + f_v ∘ q̇`. τ_j acts on link j about +z_j. F is the
 //!   wrench the environment exerts on the tool (world axes, moment about the tool point); the paper's
 //!   h in eq. (2) is the opposite, the wrench the robot exerts (h = −F).
+//! - sin and cos of the joint angles are [`trig::sin_cos_8`]'s (fdlibm's algorithm, within 1 ulp of libm
+//!   and the same on every machine), not libm's.
 //! - Viscous friction f_v (N·m·s/rad) is a model option, zero by default (the json has 0); RNEA, H and
 //!   ABA include it; A and g do not. The plant sets 0.1 with [`Model::set_viscous_friction`].
 //!
@@ -57,6 +59,7 @@ mod mdh;
 mod model;
 pub mod params;
 pub mod rnea;
+pub mod trig;
 
 pub use data::Data;
 pub use error::{IkError, ModelError};
