@@ -1,6 +1,11 @@
 //! `sin` and `cos` of an angle together, and of 8 angles at once, for the joint rotations of every
 //! kinematics pass (each needs `sin θ_j`, `cos θ_j` of all 7 joints for `R_{j-1,j}`).
 //!
+//! Why not `f64::sin_cos`: libm's results are not fixed by the source. The plant FMU (release build)
+//! and the in-process cell model of the tests (dev build) then drift apart by round-off, which
+//! `plant-fmu/tests/fmu.rs` (`the_fmu_computes_what_the_cell_model_computes`, 1e-12) catches;
+//! these are plain IEEE arithmetic, the same bits in every build and on every machine.
+//!
 //! The algorithm is fdlibm's (Sun Microsystems 1993, as in musl and Rust's `libm` crate): Cody–Waite
 //! reduction `θ = n π/2 + y` with π/2 in three pieces, the remainder carried as a pair `y + yy`, and the
 //! minimax kernels on [−π/4, π/4]. Its error is < 1 ulp, like glibc's, and it is pure IEEE double
@@ -42,9 +47,9 @@ pub fn sin_cos(theta: f64) -> (f64, f64) {
 }
 
 /// [`sin_cos`] of 8 angles: the same values, computed lane by lane without branches, so that the
-/// compiler pairs the lanes into 2-wide vector instructions (SSE2, the x86-64 baseline): ≈ 7 ns per
-/// angle against ≈ 15 ns for libm's `sin_cos` (with 7 lanes the pairing fails and it costs 13 ns). Lanes
-/// whose reduction needs more than the first piece of π/2 (θ within 2⁻¹⁶|θ| of a multiple of π/2,
+/// compiler pairs the lanes into 2-wide vector instructions (SSE2, the x86-64 baseline; eight lanes
+/// because an odd count does not pair), which makes it cheaper than libm's scalar calls. Lanes whose
+/// reduction needs more than the first piece of π/2 (θ within 2⁻¹⁶|θ| of a multiple of π/2,
 /// |θ| ≥ 2²⁰·π/2 or non-finite) are redone one by one afterwards.
 #[inline]
 pub fn sin_cos_8(theta: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
@@ -56,8 +61,8 @@ pub fn sin_cos_8(theta: &[f64; 8]) -> ([f64; 8], [f64; 8]) {
         all_exact &= exact;
     }
     if !all_exact {
-        // The lanes' flags are recomputed here, in the rare path, rather than kept from the loop above:
-        // keeping eight of them cost that loop ≈ 3 % of an ABA.
+        // The lanes' flags are recomputed here, in the rare path, so that the loop above carries only
+        // one flag.
         for i in 0..8 {
             if !reduce(theta[i]).3 {
                 (s[i], c[i]) = sin_cos_far(theta[i]);
