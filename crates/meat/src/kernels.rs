@@ -211,12 +211,12 @@ mod tests {
     }
 
     /// The AVX2 build that [`scatter_f32`] picks gives the baseline build's bits. Runs only on a
-    /// CPU with AVX2 (it says so otherwise, and fails under `CI=true`, where the machine has it).
+    /// CPU with AVX2 (it says so otherwise, and fails under the test command's `REQUIRE_ALL`).
     #[test]
     fn kernels_are_bit_identical_across_instruction_sets() {
         if !matches!(pulp::Arch::new(), pulp::Arch::V3(_)) {
-            eprintln!("this CPU lacks AVX2 (x86-64-v3): only the baseline kernel runs, nothing to compare");
-            assert!(std::env::var("CI").as_deref() != Ok("true"), "CI must run the AVX2 comparison");
+            assert!(std::env::var_os("REQUIRE_ALL").is_none(), "this CPU lacks AVX2 and REQUIRE_ALL is set");
+            eprintln!("SKIPPED: this CPU lacks AVX2 (x86-64-v3): only the baseline kernel runs, nothing to compare");
             return;
         }
         // sizes of the meat (123 modes, 63 of B, 390 midpoint coordinates) and awkward remainders
