@@ -8,15 +8,17 @@
 //! `fmi2FreeInstance` are allowed; fmi2Fatal poisons it until it is freed.
 
 use super::logger::{Log, Logger};
-use super::snapshot::{SavedPhase, Snapshot};
+use super::snapshot::Snapshot;
 use super::{Context, Described, FmuModel, ModelError, Slot};
 use crate::model_description::{BaseType, ScalarVariable, SetPhase, VariableKind};
 use crate::sys::fmi2Status::{self, *};
+use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::ffi::CString;
 
-/// The instance states of FMI 2.0 Co-Simulation (§4.2.4), one bit each.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The instance states of FMI 2.0 Co-Simulation (§4.2.4), one bit each. An FMU state snapshot stores the
+/// state it was taken in (serialized as the variant's index; never Error or Fatal).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated = 1 << 0,
     InitializationMode = 1 << 1,
@@ -51,42 +53,6 @@ pub mod mask {
     pub const CANCEL_STEP: u32 = 0; // never: steps are synchronous, so no step is ever in progress
 }
 
-/// The lists of value references of one base type that passed a check (the last two distinct ones: a
-/// master typically repeats the same one or two lists step after step, such as the connections' sources
-/// after every step and the recorded variables at rows). A list that passed once passes again: the check
-/// depends on the variable table only (and, for setters, on the state, which the caller keys on), so a
-/// repeated list is checked with one comparison instead of a table access per value.
-#[derive(Debug, Default)]
-struct Checked {
-    lists: [Vec<u32>; 2],
-    /// The entry the next new list replaces.
-    next: usize,
-}
-
-impl Checked {
-    #[inline]
-    fn contains(&self, vrs: &[u32]) -> bool {
-        !vrs.is_empty() && self.lists.iter().any(|l| l.as_slice() == vrs)
-    }
-
-    fn remember(&mut self, vrs: &[u32]) {
-        if let Some(l) = self.lists.get_mut(self.next) {
-            l.clear();
-            l.extend_from_slice(vrs);
-        }
-        self.next = (self.next + 1) % self.lists.len();
-    }
-}
-
-fn type_index(ty: BaseType) -> usize {
-    match ty {
-        BaseType::Real => 0,
-        BaseType::Integer => 1,
-        BaseType::Boolean => 2,
-        BaseType::String => 3,
-    }
-}
-
 /// Two communication points are the same if they differ by rounding only.
 fn is_close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
@@ -104,16 +70,15 @@ pub struct Instance<M: FmuModel> {
     last_successful_time: f64,
     /// Buffers behind the pointers `fmi2GetString` returned; valid until the next call, as the standard asks.
     strings: Vec<CString>,
-    /// The Booleans of the last `fmi2GetBoolean`/`fmi2SetBoolean` (the model's `bool`s; the C ABI's are
-    /// `int`s), kept so that a call does not allocate.
-    booleans: Vec<bool>,
-    /// Lists of value references that passed the getters' check, by base type (see [`Checked`]).
-    checked_get: [Checked; 4],
-    /// Lists that passed the setters' check in StepComplete with no `min`/`max` among them, by base type.
-    checked_set: [Checked; 4],
+    /// The last lists of value references that passed the getters' type check (see [`Instance::check_get_list`]).
+    checked_gets: Vec<(BaseType, Vec<u32>)>,
     /// Live snapshots by address, so that a pointer the host passes back is checked before it is used.
     snapshots: HashMap<usize, Box<Snapshot<M::State>>>,
 }
+
+/// How many getter lists [`Instance::check_get_list`] remembers: per FMU a master repeats one list per base type
+/// after every step and one more at recorded rows.
+const CHECKED_GET_LISTS: usize = 4;
 
 impl<M: FmuModel> Instance<M> {
     pub fn new(desc: &'static Described, logger: Logger, ctx: Context, model: M) -> Self {
@@ -129,9 +94,7 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             last_successful_time: 0.0,
             strings: Vec::new(),
-            booleans: Vec::new(),
-            checked_get: Default::default(),
-            checked_set: Default::default(),
+            checked_gets: Vec::new(),
             snapshots: HashMap::new(),
         }
     }
@@ -303,6 +266,24 @@ impl<M: FmuModel> Instance<M> {
         &desc.md.variables[s.index as usize]
     }
 
+    /// Checks that every reference in `vrs` is a variable of type `ty`. A master reads the same few lists
+    /// after every step, and whether a list passes depends on the variable table only: a list that passed is
+    /// remembered (the last [`CHECKED_GET_LISTS`]), which saves a table access per value on every repeated
+    /// call.
+    fn check_get_list(&mut self, function: &str, ty: BaseType, vrs: &[u32]) -> Result<(), fmi2Status> {
+        if self.checked_gets.iter().any(|(t, l)| *t == ty && l == vrs) {
+            return Ok(());
+        }
+        for vr in vrs {
+            self.lookup(function, *vr, ty)?;
+        }
+        if self.checked_gets.len() == CHECKED_GET_LISTS {
+            self.checked_gets.remove(0);
+        }
+        self.checked_gets.push((ty, vrs.to_vec()));
+        Ok(())
+    }
+
     /// Shared body of the getters: checks every value reference's type, then asks the model for the
     /// whole batch (one call, so a model can share its per-call work over hundreds of values).
     #[inline(always)]
@@ -315,14 +296,8 @@ impl<M: FmuModel> Instance<M> {
         get: impl Fn(&mut M, &[u32], &mut [T]) -> Result<(), (usize, String)>,
     ) -> fmi2Status {
         let n = vrs.len().min(out.len());
-        let k = type_index(ty);
-        if !self.checked_get[k].contains(&vrs[..n]) {
-            for vr in &vrs[..n] {
-                if let Err(s) = self.lookup(function, *vr, ty) {
-                    return s;
-                }
-            }
-            self.checked_get[k].remember(&vrs[..n]);
+        if let Err(s) = self.check_get_list(function, ty, &vrs[..n]) {
+            return s;
         }
         match get(&mut self.model, &vrs[..n], &mut out[..n]) {
             Ok(()) => fmi2OK,
@@ -338,69 +313,29 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        let n = vrs.len().min(values.len());
-        let (vrs, values) = (&vrs[..n], &values[..n]);
-        // A remembered list is of settable, unbounded Reals: only the values are left to check.
-        let checked = self.checked_set_list(vrs, BaseType::Real);
-        // The values before the first refused one go to the model in one batch, as setting them one by one
-        // would have set them; a model failure among them is what is reported (it came first), else the
-        // refusal.
-        let accepted = vrs.iter().zip(values).position(|(vr, &x)| !self.real_acceptable(checked, *vr, x)).unwrap_or(n);
-        if accepted > 0 {
-            if let Err((i, e)) = self.model.set_reals(&vrs[..accepted], &values[..accepted]) {
-                let (vr, x) = (vrs.get(i).copied().unwrap_or_default(), values.get(i).copied().unwrap_or(f64::NAN));
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.name(vr)));
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = match self.settable("fmi2SetReal", vr, BaseType::Real) {
+                Ok(s) => self.var(s),
+                Err(s) => return s,
+            };
+            // NaN is never a meaningful value to set: refused here, once for every model.
+            if x.is_nan() {
+                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", v.name));
             }
-        }
-        if let (Some(&vr), Some(&x)) = (vrs.get(accepted), values.get(accepted)) {
-            return self.refuse_real(vr, x);
-        }
-        if !checked {
-            self.remember_set_list(vrs, BaseType::Real);
+            if let VariableKind::Real { min, max, .. } = &v.kind {
+                if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                    return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+                }
+            }
+            if let Err(e) = self.model.set_real(vr, x) {
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", v.name));
+            }
         }
         fmi2OK
     }
 
-    /// Whether `x` may be set into `vr`: the checks [`Instance::refuse_real`] reports, without a message.
-    /// NaN is never a meaningful value to set: refused here, once for every model.
-    #[inline(always)]
-    fn real_acceptable(&self, checked: bool, vr: u32, x: f64) -> bool {
-        if x.is_nan() {
-            return false;
-        }
-        checked
-            || self.desc.slot(vr).is_some_and(|s| {
-                s.base == BaseType::Real && s.settable_in(self.set_phase()) && (!s.bounded || self.within_bounds(s, x))
-            })
-    }
-
-    /// Whether `x` is within the `min`/`max` of the Real behind `s` (a NaN is: it is refused on its own).
-    fn within_bounds(&self, s: Slot, x: f64) -> bool {
-        match &self.var(s).kind {
-            VariableKind::Real { min, max, .. } => !(min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m)),
-            _ => true,
-        }
-    }
-
-    /// Logs why `x` is not accepted for `vr` (in the order of the checks: type, settable now, bounds, NaN)
-    /// and returns the status.
-    #[cold]
-    #[inline(never)]
-    fn refuse_real(&self, vr: u32, x: f64) -> fmi2Status {
-        let s = match self.settable("fmi2SetReal", vr, BaseType::Real) {
-            Ok(s) => s,
-            Err(st) => return st,
-        };
-        if !self.within_bounds(s, x) {
-            if let VariableKind::Real { min, max, .. } = &self.var(s).kind {
-                return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", self.var(s).name));
-            }
-        }
-        self.error(&format!("fmi2SetReal: `{}` = NaN is refused", self.name(vr)))
-    }
-
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get_values("fmi2GetInteger", BaseType::Integer, vrs, out, M::get_integers)
+        self.get_values("fmi2GetInteger", BaseType::Integer, vrs, out, |m, vrs, out| super::batch(vrs, out, |vr| m.get_integer(vr)))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
@@ -426,68 +361,36 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
-        let n = vrs.len().min(values.len());
-        let checked = self.checked_set_list(&vrs[..n], BaseType::Boolean);
         for (vr, &x) in vrs.iter().zip(values) {
-            if !checked {
-                if let Err(s) = self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
-                    return s;
-                }
+            if let Err(s) = self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
+                return s;
             }
             if let Err(e) = self.model.set_boolean(*vr, x) {
-                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.name(*vr)));
+                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.var_name(*vr)));
             }
-        }
-        if !checked {
-            self.remember_set_list(&vrs[..n], BaseType::Boolean);
         }
         fmi2OK
     }
 
-    /// `fmi2GetBoolean` into the C ABI's `int`s, through the kept buffer of `bool`s. As before the buffer,
-    /// `out` is written also on failure (the values before the failing one, `fmi2False` after it).
+    /// `fmi2GetBoolean` into the C ABI's `int`s. `out` is written also on failure (the values before the
+    /// failing one, `fmi2False` after it).
     pub fn get_boolean_c(&mut self, vrs: &[u32], out: &mut [crate::sys::fmi2Boolean]) -> fmi2Status {
-        let mut b = std::mem::take(&mut self.booleans);
-        b.clear();
-        b.resize(vrs.len(), false);
+        let mut b = vec![false; vrs.len()];
         let s = self.get_boolean(vrs, &mut b);
         for (o, x) in out.iter_mut().zip(&b) {
             *o = crate::sys::fmi2Boolean::from(*x);
         }
-        self.booleans = b;
         s
     }
 
-    /// `fmi2SetBoolean` from the C ABI's `int`s (non-zero is true), through the kept buffer of `bool`s.
+    /// `fmi2SetBoolean` from the C ABI's `int`s (non-zero is true).
     pub fn set_boolean_c(&mut self, vrs: &[u32], values: &[crate::sys::fmi2Boolean]) -> fmi2Status {
-        let mut b = std::mem::take(&mut self.booleans);
-        b.clear();
-        b.extend(values.iter().map(|&x| x != 0));
-        let s = self.set_boolean(vrs, &b);
-        self.booleans = b;
-        s
+        let b: Vec<bool> = values.iter().map(|&x| x != 0).collect();
+        self.set_boolean(vrs, &b)
     }
 
-    /// Whether `vrs` passed the setters' check of type `ty` before, in StepComplete (where a master sets its
-    /// inputs step after step) with no bounded variable among them: nothing but the values is left to check.
-    #[inline]
-    fn checked_set_list(&self, vrs: &[u32], ty: BaseType) -> bool {
-        self.phase == StepComplete && self.checked_set[type_index(ty)].contains(vrs)
-    }
-
-    /// After a successful set in StepComplete: remembers `vrs` unless a variable among them has bounds.
-    fn remember_set_list(&mut self, vrs: &[u32], ty: BaseType) {
-        if self.phase != StepComplete || self.checked_set[type_index(ty)].contains(vrs) {
-            return;
-        }
-        if vrs.iter().all(|vr| self.desc.slot(*vr).is_some_and(|s| !s.bounded)) {
-            self.checked_set[type_index(ty)].remember(vrs);
-        }
-    }
-
-    /// The name of a variable, for messages (off the fast path).
-    #[cold]
-    fn name(&self, vr: u32) -> &str {
+    /// The name of a variable, for messages.
+    fn var_name(&self, vr: u32) -> &str {
         self.desc.variable(vr).map_or("?", |v| v.name.as_str())
     }
 
@@ -553,22 +456,12 @@ impl<M: FmuModel> Instance<M> {
         self.last_successful_time
     }
 
-    fn saved_phase(&self) -> Result<SavedPhase, fmi2Status> {
-        Ok(match self.phase {
-            Instantiated => SavedPhase::Instantiated,
-            InitializationMode => SavedPhase::InitializationMode,
-            StepComplete => SavedPhase::StepComplete,
-            StepFailed => SavedPhase::StepFailed,
-            Terminated => SavedPhase::Terminated,
-            Error | Fatal => {
-                return Err(self.error("fmi2GetFMUstate: the instance is in the Error state; its state is not worth saving"))
-            }
-        })
-    }
-
     fn snapshot(&self) -> Result<Snapshot<M::State>, fmi2Status> {
+        if matches!(self.phase, Error | Fatal) {
+            return Err(self.error("fmi2GetFMUstate: the instance is in the Error state; its state is not worth saving"));
+        }
         Ok(Snapshot {
-            phase: self.saved_phase()?,
+            phase: self.phase,
             time: self.time,
             start_time: self.start_time,
             stop_time: self.stop_time,
@@ -581,13 +474,19 @@ impl<M: FmuModel> Instance<M> {
     /// overwritten in place, an unknown non-NULL one is refused.
     pub fn get_fmu_state(&mut self, existing: usize) -> Result<usize, fmi2Status> {
         let snap = self.snapshot()?;
+        self.store_snapshot("fmi2GetFMUstate", snap, existing)
+    }
+
+    /// Stores `snap` into the known snapshot `existing` if non-NULL (an unknown one is refused), else into a
+    /// new one; returns its key, the address the host gets as its pointer.
+    fn store_snapshot(&mut self, function: &str, snap: Snapshot<M::State>, existing: usize) -> Result<usize, fmi2Status> {
         if existing != 0 {
             return match self.snapshots.get_mut(&existing) {
                 Some(b) => {
                     **b = snap;
                     Ok(existing)
                 }
-                None => Err(self.error("fmi2GetFMUstate: the FMU state pointer was not created by this instance")),
+                None => Err(self.error(&format!("{function}: the FMU state pointer was not created by this instance"))),
             };
         }
         let b = Box::new(snap);
@@ -597,13 +496,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn restore(&mut self, s: &Snapshot<M::State>) {
-        self.phase = match s.phase {
-            SavedPhase::Instantiated => Instantiated,
-            SavedPhase::InitializationMode => InitializationMode,
-            SavedPhase::StepComplete => StepComplete,
-            SavedPhase::StepFailed => StepFailed,
-            SavedPhase::Terminated => Terminated,
-        };
+        self.phase = s.phase;
         self.time = s.time;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
@@ -638,19 +531,10 @@ impl<M: FmuModel> Instance<M> {
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: usize) -> Result<usize, fmi2Status> {
         let snap: Snapshot<M::State> = Snapshot::from_bytes(bytes, self.desc.guid())
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
-        if existing != 0 {
-            return match self.snapshots.get_mut(&existing) {
-                Some(b) => {
-                    **b = snap;
-                    Ok(existing)
-                }
-                None => Err(self.error("fmi2DeSerializeFMUstate: the FMU state pointer was not created by this instance")),
-            };
+        if matches!(snap.phase, Error | Fatal) {
+            return Err(self.error("fmi2DeSerializeFMUstate: the serialized FMU state is corrupt (taken in the Error state)"));
         }
-        let b = Box::new(snap);
-        let key = &*b as *const Snapshot<M::State> as usize;
-        self.snapshots.insert(key, b);
-        Ok(key)
+        self.store_snapshot("fmi2DeSerializeFMUstate", snap, existing)
     }
 }
 
@@ -661,10 +545,9 @@ mod tests {
     use std::sync::{Arc, Mutex};
 
     /// Outputs y[i] = 10·vr, inputs u[1..3] and a bounded input `b` that store what is set, a fixed parameter,
-    /// Boolean outputs; it records every value the exporter hands it, and how many Reals each batch had.
+    /// Boolean outputs; it records every value the exporter hands it.
     struct Probe {
         set: Vec<(u32, f64)>,
-        batches: Vec<usize>,
     }
 
     impl FmuModel for Probe {
@@ -688,7 +571,7 @@ mod tests {
             t.build()
         }
         fn instantiate(_: &Context) -> Result<Self, String> {
-            Ok(Probe { set: Vec::new(), batches: Vec::new() })
+            Ok(Probe { set: Vec::new() })
         }
         fn do_step(&mut self, _: f64, _: f64, _: &Log) -> Result<(), ModelError> {
             Ok(())
@@ -701,13 +584,6 @@ mod tests {
                 return Err("must be finite".to_owned());
             }
             self.set.push((vr, x));
-            Ok(())
-        }
-        fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
-            self.batches.push(vrs.len());
-            for (i, (vr, x)) in vrs.iter().zip(values).enumerate() {
-                self.set_real(*vr, *x).map_err(|e| (i, e))?;
-            }
             Ok(())
         }
         fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
@@ -723,7 +599,7 @@ mod tests {
         let messages = Arc::new(Mutex::new(Vec::new()));
         let logger = Logger::capture("probe", messages.clone());
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
-        let mut inst = Instance::new(desc, logger, ctx, Probe { set: Vec::new(), batches: Vec::new() });
+        let mut inst = Instance::new(desc, logger, ctx, Probe { set: Vec::new() });
         assert_eq!(inst.setup_experiment(None, 0.0, None), fmi2OK);
         assert_eq!(inst.enter_initialization_mode(), fmi2OK);
         assert_eq!(inst.exit_initialization_mode(), fmi2OK);
@@ -761,7 +637,7 @@ mod tests {
         assert_eq!(out, [30.0, 20.0, 10.0, 0.0]);
         assert_eq!(inst.get_real(&Y, &mut out), fmi2OK, "still remembered");
         assert_eq!(inst.get_real(&[0, 1, F, 3], &mut out), fmi2Error, "same length as a remembered list");
-        // Booleans have their own lists, and go through the kept buffer of the C ABI.
+        // Booleans have their own lists, and go through the C ABI's ints.
         let mut flags = [7; 2];
         assert_eq!(inst.get_boolean_c(&[F, F], &mut flags), fmi2OK);
         assert_eq!(flags, [1, 1]);
@@ -769,10 +645,11 @@ mod tests {
         assert_eq!(last(&log), "fmi2GetBoolean: value reference 0 is `y[1]`, a Real variable, not Boolean");
     }
 
-    /// Setters remember a list only in StepComplete and only without bounded variables; on a remembered list
-    /// NaN is still refused, naming the variable, and the model still sees every value in order.
+    /// Every set is checked value by value, however often a list was set before: NaN, a value outside the
+    /// bounds, a parameter or an output are refused naming the variable, and the model sees every value in
+    /// order, up to the refused one.
     #[test]
-    fn a_remembered_setter_list_still_checks_values_and_other_lists() {
+    fn a_repeated_setter_list_is_still_checked_value_by_value() {
         let (mut inst, log) = probe();
         for k in 0..3 {
             let x = f64::from(k);
@@ -786,7 +663,7 @@ mod tests {
         assert_eq!(inst.model.set, [(4, 1.0)], "values before the refused one are set, as value by value");
         assert_eq!(inst.set_real(&U, &[1.0, 2.0, f64::INFINITY]), fmi2Error);
         assert_eq!(last(&log), "fmi2SetReal: `u[3]` = inf: must be finite");
-        // A list with a parameter, an output or a bounded input is checked every time.
+        // A list with a parameter, an output or a bounded input.
         assert_eq!(inst.set_real(&[4, 5, P], &[0.0; 3]), fmi2Error);
         assert!(last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set"), "{}", last(&log));
         assert_eq!(inst.set_real(&[4, 5, 0], &[0.0; 3]), fmi2Error);
@@ -797,40 +674,39 @@ mod tests {
         assert_eq!(inst.set_real(&[4, B], &[0.0, -1.0]), fmi2Error);
         assert!(last(&log).contains("`b` = -1 is outside"), "{}", last(&log));
         assert_eq!(inst.set_boolean_c(&[F], &[1]), fmi2Error, "an output");
-        // A remembered list does not get past the state machine (checked before, by the entry points).
+        // A list set before does not get past the state machine (checked before, by the entry points).
         assert_eq!(inst.terminate(), fmi2OK);
         assert!(!inst.allowed("fmi2SetReal", mask::SET));
         assert_eq!(last(&log), "fmi2SetReal: illegal call sequence: not allowed in state Terminated");
     }
 
-    /// `fmi2SetReal` hands the model the values before the first one it refuses in one batch (the model is
-    /// not called for an empty one), as setting them one by one would have set them; a model failure among
-    /// them is what is reported, once, not the later refusal.
+    /// `fmi2SetReal` hands the model the values before the first one it refuses, in order, and none after it;
+    /// a model failure among them is what is reported, once, not a later refusal.
     #[test]
-    fn set_real_batches_the_values_before_a_refusal() {
+    fn set_real_sets_the_values_before_a_refusal() {
         let (mut inst, log) = probe();
         assert_eq!(inst.set_real(&U, &[1.0, 2.0, 3.0]), fmi2OK);
         assert_eq!(inst.set_real(&[4, 5, P, 6], &[4.0, 5.0, 0.0, 6.0]), fmi2Error);
         assert!(last(&log).contains("`p` (causality Parameter"), "{}", last(&log));
-        assert_eq!(inst.model.batches, [3, 2]);
         assert_eq!(inst.model.set[3..], [(4, 4.0), (5, 5.0)]);
         let logged = log.lock().expect("log").len();
         assert_eq!(inst.set_real(&[4, 5, 6], &[7.0, f64::INFINITY, f64::NAN]), fmi2Error);
         assert_eq!(last(&log), "fmi2SetReal: `u[2]` = inf: must be finite");
         assert_eq!(log.lock().expect("log").len(), logged + 1);
         assert_eq!(inst.model.set.last(), Some(&(4, 7.0)));
+        let set = inst.model.set.len();
         assert_eq!(inst.set_real(&[0, 4], &[1.0, 1.0]), fmi2Error, "an output first");
-        assert_eq!(inst.model.batches.len(), 3, "no empty batch");
+        assert_eq!(inst.model.set.len(), set, "nothing set after the refused output");
     }
 
-    /// A setter list is remembered in StepComplete only: one set in Instantiated (a fixed parameter and an
-    /// input) is checked again in StepComplete, where the parameter cannot be set.
+    /// A list set in Instantiated (a fixed parameter and an input) is refused in StepComplete, where the
+    /// parameter cannot be set.
     #[test]
-    fn setter_lists_of_other_states_are_not_remembered() {
+    fn a_list_set_before_initialization_is_refused_after_it() {
         let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
         let log = Arc::new(Mutex::new(Vec::new()));
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
-        let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new(), batches: Vec::new() });
+        let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new() });
         for _ in 0..2 {
             assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2OK);
         }

@@ -16,7 +16,7 @@ pub mod snapshot;
 pub mod variables;
 
 use crate::model_description::{
-    BaseType, CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SetPhase, VariableKind,
+    BaseType, CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SetPhase,
 };
 use crate::sys::fmi2Status;
 use std::collections::HashMap;
@@ -148,25 +148,10 @@ pub trait FmuModel: Sized + 'static {
 
     /// Several Reals in one call: `out[i]` is the value of `vrs[i]` (every reference already checked
     /// to be a Real of this model, `out.len() == vrs.len()`). The default asks [`Self::get_real`] for
-    /// each; a model with many outputs overrides it to do its per-call work once per batch. On failure:
-    /// the index of the reference and why (the values before it are written).
+    /// each; a model that is read many outputs every step may override it to do its per-call work once. On
+    /// failure: the index of the reference and why (the values before it are written).
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
         batch(vrs, out, |vr| self.get_real(vr))
-    }
-    /// Several Reals set in one call, in order: `vrs[i]` to `values[i]` (every reference already checked to
-    /// be a Real of this model that may be set now, no value NaN, `values.len() == vrs.len()`). The default
-    /// hands each to [`Self::set_real`]; a model that is set many inputs every step overrides it to do its
-    /// per-call work once per batch. On failure: the index of the reference and why (the values before it
-    /// are set).
-    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), (usize, String)> {
-        for (i, (vr, x)) in vrs.iter().zip(values).enumerate() {
-            self.set_real(*vr, *x).map_err(|e| (i, e))?;
-        }
-        Ok(())
-    }
-    /// Several Integers in one call; see [`Self::get_reals`].
-    fn get_integers(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), (usize, String)> {
-        batch(vrs, out, |vr| self.get_integer(vr))
     }
     /// Several Booleans in one call; see [`Self::get_reals`].
     fn get_booleans(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), (usize, String)> {
@@ -197,14 +182,13 @@ pub struct Described {
     by_vr: VrIndex,
 }
 
-/// What the entry points check per value, packed small: the variable's index, base type, the phases in
-/// which it may be set (bit per [`SetPhase`]) and whether it has `min`/`max`.
+/// What the entry points check per value, packed small: the variable's index, base type and the phases in
+/// which it may be set (bit per [`SetPhase`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Slot {
     pub index: u32,
     pub base: BaseType,
     settable: u8,
-    pub bounded: bool,
 }
 
 impl Slot {
@@ -271,11 +255,6 @@ impl Described {
             index: i as u32,
             base: v.kind.base_type(),
             settable: phases.iter().filter(|p| v.settable_in(**p)).map(|p| phase_bit(*p)).sum(),
-            bounded: match &v.kind {
-                VariableKind::Real { min, max, .. } => min.is_some() || max.is_some(),
-                VariableKind::Integer { min, max, .. } => min.is_some() || max.is_some(),
-                _ => false,
-            },
         };
         let max_vr = md.variables.iter().map(|v| v.value_reference as usize).max().unwrap_or(0);
         let by_vr = if max_vr < 4 * md.variables.len() + 1024 {

@@ -14,24 +14,16 @@
 //! Deserialization refuses other magic, versions, GUIDs (a state of another model or of another variable
 //! table), and truncated or trailing bytes.
 
+use super::instance::Phase;
 use serde::{Deserialize, Serialize};
 
 pub const MAGIC: [u8; 8] = *b"FMI2RSst";
 pub const FORMAT_VERSION: u32 = 1;
 
-/// The machine states a snapshot may be taken in and restored to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SavedPhase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-}
-
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Snapshot<S> {
-    pub phase: SavedPhase,
+    /// The machine state it was taken in (any but Error and Fatal).
+    pub phase: Phase,
     pub time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -109,7 +101,7 @@ mod tests {
 
     fn snap() -> Snapshot<Vec<f64>> {
         Snapshot {
-            phase: SavedPhase::StepComplete,
+            phase: Phase::StepComplete,
             time: 0.1 + 0.2,
             start_time: 0.0,
             stop_time: Some(10.0),
@@ -125,6 +117,16 @@ mod tests {
         assert_eq!(back.time.to_bits(), snap().time.to_bits());
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&back.model), bits(&snap().model));
+    }
+
+    /// The phase is serialized as the index of its variant: the savable states keep the encoding of format
+    /// version 1 (Instantiated 0 … Terminated 4).
+    #[test]
+    fn the_phase_encoding_is_that_of_format_version_1() {
+        use Phase::*;
+        for (i, p) in [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated].into_iter().enumerate() {
+            assert_eq!(postcard::to_stdvec(&p).unwrap(), [i as u8]);
+        }
     }
 
     #[test]
