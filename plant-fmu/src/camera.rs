@@ -2,11 +2,10 @@
 //! intact flag, as frames taken at `start + k·period` and held in between.
 //!
 //! Why frames: a camera-based reconstruction delivers the primitives at its frame rate, and the
-//! controller samples them at its own `vision_period` (DESIGN §3, default 0.04 s) anyway. Computing
-//! the 130 midpoints is the most expensive output of the plant (≈ 15 µs, 780 dot products over the
-//! modes, more than a whole 1 ms step of the robots), so doing it once per frame instead of once
-//! per communication step is most of the plant's output cost. With the defaults (both periods
-//! 0.04 s, both from t = 0) the controller sees exactly the values it saw with per-step outputs.
+//! controller samples them at its own `vision_period` (DESIGN §3, default 0.04 s) anyway. The 130
+//! midpoints (six modal dot products each) are the plant's most expensive output, so they are taken
+//! once per frame rather than at every communication step. With the defaults (both periods 0.04 s,
+//! both from t = 0) the controller sees exactly the values per-step outputs would give it.
 //! `period = 0` gives per-communication-point primitives, computed when first read.
 //!
 //! A frame is taken at the first communication point at or after its time (with a tolerance of

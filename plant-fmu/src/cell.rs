@@ -10,16 +10,13 @@
 //! implicitly ([`meat::implicit`]: `Δv = h (M + h C₀)⁻¹ F`, a matrix cached per set of intact links),
 //! everything else explicitly. First order, symplectic for the springs, one evaluation per step.
 //!
-//! Stability (h = 1 ms): the explicit rates must keep `h ω < 2` (undamped mode) and `h d < 2`
-//! (damping rate d). The test `stability_margins_of_the_default_cell` measures them and asserts
-//! h·rate < 1 for each explicit one (measured: grasp translation ω = 537 1/s → 0.54; grasp
-//! rotation 682 → 0.68; highest meat mode with all links 904 → 0.90; grasp damping 754 → 0.75;
-//! joint friction at the lightest joint 241 → 0.24). The two stiff ones are implicit: modal +
-//! link damping 1732 1/s and the table friction slope μN/v_reg at rest 3197 1/s, which bound the
-//! first, fully explicit plant to 0.25 ms steps (DESIGN §2's default). The convergence test
-//! (`halving_the_internal_step_…`) measures how little the step matters at 1 ms: halving it changes
-//! the final joint positions by ≤ 3e-5, the sensor force by 5e-8 and the opening by 2e-9 (relative);
-//! the link cuts do not change. At 4× fewer evaluations the plant costs a quarter (see `lib.rs`).
+//! Stability: the explicit rates must keep `h ω < 2` (undamped mode) and `h d < 2` (damping rate d).
+//! The test `stability_margins_of_the_default_cell` computes them (grasp translation and rotation, the
+//! highest meat mode with all links, grasp damping, joint friction at the lightest joint) and asserts
+//! h·rate < 1 for each at the default 1 ms. The two stiff rates, the modal + link damping and the table
+//! friction's slope μN/v_reg at rest, are the implicit ones. The convergence test
+//! (`halving_the_internal_step_…`) checks that halving the step changes the key figures by less than
+//! 1 % and cuts the same links.
 //!
 //! # Grasp spring
 //! The puller's tool point is tied to the material point `p_att = r_g + d₀ + u + θ × d₀` of B,
@@ -70,9 +67,8 @@ pub struct CellParams {
     pub link_damping: f64,
     /// Table friction coefficient μ on B's bottom (regularized Coulomb).
     pub table_friction: f64,
-    /// Regularization velocity of the table friction (m/s). 0.01 m/s by default, twice the modal
-    /// file's 5 mm/s: chosen when the friction slope μN/v_reg limited the explicit step, kept so
-    /// the results stay comparable (the implicit friction slope is stable for any value).
+    /// Regularization velocity of the table friction (m/s); 0.01 m/s by default, twice the modal file's
+    /// 5 mm/s (the implicit friction slope is stable for any value).
     pub friction_velocity: f64,
     /// Modal damping ratio ζ of the elastic and correction modes.
     pub modal_damping: f64,
@@ -80,8 +76,8 @@ pub struct CellParams {
     pub cut_tolerance: f64,
     /// Cut test.
     pub cut_test: CutMode,
-    /// Internal (fixed) integration step (s). 1 ms by default (DESIGN §2 says 0.25 ms, the limit of
-    /// a fully explicit scheme; with the meat's damping implicit, 1 ms converges as well, see the
+    /// Internal (fixed) integration step (s). 1 ms by default, where DESIGN §2 says 0.25 ms (the limit of
+    /// a fully explicit scheme): with the meat's damping implicit, 1 ms is stable and converged (see the
     /// module docs).
     pub internal_step: f64,
     /// Knife drag: impulse (N·s) on the knife tip per link cut, opposite to its motion.
@@ -166,16 +162,32 @@ impl CellParams {
 }
 
 /// Joint positions (rad) and velocities (rad/s) of one robot.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ArmState {
     /// Joint positions (rad).
+    #[serde(with = "seven")]
     pub q: Vector7,
     /// Joint velocities (rad/s).
+    #[serde(with = "seven")]
     pub qd: Vector7,
 }
 
+/// A `Vector7` serialized as its seven components (`#[serde(with = "seven")]`).
+pub(crate) mod seven {
+    use lwr::Vector7;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Vector7, s: S) -> Result<S::Ok, S::Error> {
+        <[f64; 7]>::from(*v).serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vector7, D::Error> {
+        <[f64; 7]>::deserialize(d).map(Vector7::from)
+    }
+}
+
 /// Everything that evolves: what an FMU state snapshot must hold to resume bit-identically.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CellState {
     /// Cutting robot.
     pub cutter: ArmState,
@@ -183,8 +195,9 @@ pub struct CellState {
     pub puller: ArmState,
     /// Meat modal state and link flags.
     pub meat: MeatState,
-    /// Knife tip at the end of the last internal step (m, world): the start of the next swept segment.
-    pub knife_prev: [f64; 3],
+    /// Knife tip at the cutter's q (m, world): the end of the last internal step's swept segment and the
+    /// start of the next one.
+    pub knife: [f64; 3],
     /// Knife drag impulse still to apply to the tool over the next internal step (N·s, world).
     pub drag_impulse: [f64; 3],
     /// Internal steps taken since initialization.
@@ -199,7 +212,7 @@ impl CellState {
         self.meat.q.clone_from(&other.meat.q);
         self.meat.v.clone_from(&other.meat.v);
         self.meat.intact.clone_from(&other.meat.intact);
-        self.knife_prev = other.knife_prev;
+        self.knife = other.knife;
         self.drag_impulse = other.drag_impulse;
         self.steps = other.steps;
     }
@@ -214,47 +227,6 @@ pub struct GraspForces {
     /// Wrench on the meat about the patch reference point r_g (N, N·m; world), as
     /// [`meat::modal_accelerations`] takes it.
     pub on_meat: [f64; 6],
-}
-
-/// The last [`Cell::grasp_forces`] and the state it was evaluated at. The FMU reads the force sensor
-/// after a step, and the next step starts from that same state: its evaluation (the puller's
-/// kinematics and tool velocity, the grasp patch motion) is this one's, bit for bit. The puller's
-/// frames in `puller_data` are then those of `q` too: every kinematics pass on `puller_data` is at
-/// the state's q, and the ABA reads frames without changing them.
-#[derive(Clone, Debug, Default)]
-struct GraspMemo {
-    forces: Option<GraspForces>,
-    q: [f64; 7],
-    qd: [f64; 7],
-    /// B's modal coordinates and velocities (the patch moves with B only).
-    meat_q: Vec<f64>,
-    meat_v: Vec<f64>,
-}
-
-/// `a` and `b` hold the same bits (so a memo never mistakes −0 for 0 or fails on a NaN).
-fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
-}
-
-impl GraspMemo {
-    /// The memorized forces if `s` is the state they were evaluated at.
-    fn get(&self, s: &CellState, n_a: usize) -> Option<GraspForces> {
-        let hit = same_bits(&self.q, s.puller.q.as_slice())
-            && same_bits(&self.qd, s.puller.qd.as_slice())
-            && same_bits(&self.meat_q, &s.meat.q[n_a..])
-            && same_bits(&self.meat_v, &s.meat.v[n_a..]);
-        self.forces.filter(|_| hit)
-    }
-
-    fn set(&mut self, s: &CellState, n_a: usize, forces: GraspForces) {
-        self.q.copy_from_slice(s.puller.q.as_slice());
-        self.qd.copy_from_slice(s.puller.qd.as_slice());
-        self.meat_q.clear();
-        self.meat_q.extend_from_slice(&s.meat.q[n_a..]);
-        self.meat_v.clear();
-        self.meat_v.extend_from_slice(&s.meat.v[n_a..]);
-        self.forces = Some(forces);
-    }
 }
 
 /// Constant data of the grasp spring derived from the initial state.
@@ -280,14 +252,7 @@ pub struct Cell {
     cutter: Model,
     puller: Model,
     cutter_data: Data,
-    /// The q of the cutter's last forward kinematics in `cutter_data` (frames and rotations are a
-    /// function of it) and the tool point it gave: lets the next ABA skip them, and the knife output
-    /// after a step reuse the step's last knife position. `None`: `cutter_data` may hold rotations of
-    /// another q.
-    cutter_kin: Option<(Vector7, [f64; 3])>,
     puller_data: Data,
-    /// The last grasp evaluation and the state it was made at (see [`GraspMemo`]).
-    grasp_memo: GraspMemo,
     meat: MeatModel,
     ws: MeatWorkspace,
     cut: CutParams,
@@ -348,7 +313,7 @@ impl Cell {
                 qd: Vector7::zeros(),
             },
             meat: MeatState::new(&meat),
-            knife_prev: [knife.x, knife.y, knife.z],
+            knife: [knife.x, knife.y, knife.z],
             drag_impulse: [0.0; 3],
             steps: 0,
         };
@@ -365,9 +330,7 @@ impl Cell {
             cutter,
             puller,
             cutter_data,
-            cutter_kin: None,
             puller_data,
-            grasp_memo: GraspMemo::default(),
             meat,
             ws,
             cut,
@@ -399,13 +362,8 @@ impl Cell {
         &self.puller
     }
 
-    /// Grasp spring forces at the current state (leaves the puller's kinematics at its q in the
-    /// workspace; a second call at the same state returns the first one's result).
+    /// Grasp spring forces at the current state (see the module docs).
     pub fn grasp_forces(&mut self) -> GraspForces {
-        let na = self.meat.n_a;
-        if let Some(g) = self.grasp_memo.get(&self.state, na) {
-            return g;
-        }
         let s = &self.state;
         let p = &self.params;
         let twist = kinematics::tool_velocity(
@@ -429,12 +387,10 @@ impl Cell {
         let m = -(phi - th) * p.grasp_rot_stiffness - (w_tool - thd) * p.grasp_rot_damping;
         let fm = -f;
         let mm = -m + d0.cross(&fm);
-        let forces = GraspForces {
+        GraspForces {
             on_tool: Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z),
             on_meat: [fm.x, fm.y, fm.z, mm.x, mm.y, mm.z],
-        };
-        self.grasp_memo.set(&self.state, na, forces);
-        forces
+        }
     }
 
     /// The force sensor: the wrench the puller exerts on the meat at its tool point
@@ -444,58 +400,54 @@ impl Cell {
         [-w[0], -w[1], -w[2], -w[3], -w[4], -w[5]]
     }
 
-    /// One internal step of length `h` (s), semi-implicit Euler (see the module docs).
+    /// One internal step of length `h` (s), semi-implicit Euler (see the module docs): every force at the
+    /// step's start, then the velocities, then the positions with the new velocities; then the cut test.
     fn substep(&mut self, h: f64) {
         let g = self.grasp_forces();
+        let (qdd_p, qdd_c) = self.arm_accelerations(&g, h);
+        let dv = meat::implicit_velocity_increment(&self.meat, &self.state.meat, &g.on_meat, h, &mut self.ws);
         let s = &mut self.state;
-        // grasp_forces left the puller's kinematics at s.puller.q: ABA reuses its frames
-        let qdd_p = aba::aba_from_frames(
-            &self.puller,
-            &mut self.puller_data,
-            &s.puller.qd,
-            &self.puller_tau,
-            Some(&g.on_tool),
-        );
-        let drag = if s.drag_impulse != [0.0; 3] {
-            let f = Vector3::from(s.drag_impulse) / h;
-            s.drag_impulse = [0.0; 3];
-            Some(Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0))
-        } else {
-            None
-        };
-        // The knife FK at the end of the previous substep left the cutter's frames at this q,
-        // unless the state was set since (restore, rollback): reuse them when q is that q, bit for bit.
-        let qdd_c = if self.cutter_kin.is_some_and(|(q, _)| same_bits(q.as_slice(), s.cutter.q.as_slice())) {
-            aba::aba_from_frames(&self.cutter, &mut self.cutter_data, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
-        } else {
-            // without a wrench aba updates only the rotations: the frames no longer match them
-            self.cutter_kin = None;
-            aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref())
-        };
-        let dv =
-            meat::implicit_velocity_increment(&self.meat, &s.meat, &g.on_meat, h, &mut self.ws);
-        for arm in [(&mut s.puller, qdd_p), (&mut s.cutter, qdd_c)] {
-            arm.0.qd += arm.1 * h;
-            arm.0.q += arm.0.qd * h;
+        for (arm, qdd) in [(&mut s.puller, qdd_p), (&mut s.cutter, qdd_c)] {
+            arm.qd += qdd * h;
+            arm.q += arm.qd * h;
         }
         for ((q, v), d) in s.meat.q.iter_mut().zip(s.meat.v.iter_mut()).zip(dv) {
             *v += d;
             *q += h * *v;
         }
-        // cutting at every internal step, on the knife tip's segment over the step (DESIGN §2)
-        let now = self.knife();
+        self.cut_links();
+        self.state.steps += 1;
+    }
+
+    /// Joint accelerations `(puller, cutter)` (rad/s²) at the state: the puller under the grasp wrench, the
+    /// cutter under the pending knife drag impulse, spread over this step of length `h` (s).
+    fn arm_accelerations(&mut self, g: &GraspForces, h: f64) -> (Vector7, Vector7) {
         let s = &mut self.state;
-        let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife_prev, now, &self.cut);
+        let qdd_p = aba::aba(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd, &self.puller_tau, Some(&g.on_tool));
+        let drag = (s.drag_impulse != [0.0; 3]).then(|| {
+            let f = Vector3::from(s.drag_impulse) / h;
+            Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0)
+        });
+        s.drag_impulse = [0.0; 3];
+        let qdd_c = aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
+        (qdd_p, qdd_c)
+    }
+
+    /// Cuts the links the knife tip crossed over the internal step just taken (DESIGN §2: cutting at every
+    /// internal step), and sets the knife drag impulse for the next step.
+    fn cut_links(&mut self) {
+        let now = self.knife_forward_kinematics();
+        let s = &mut self.state;
+        let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife, now, &self.cut);
         if n_cut > 0 && self.params.knife_drag > 0.0 {
-            let d = Vector3::from(now) - Vector3::from(s.knife_prev);
+            let d = Vector3::from(now) - Vector3::from(s.knife);
             let n = d.norm();
             if n > 0.0 {
                 let j = -d * (self.params.knife_drag * n_cut as f64 / n);
                 s.drag_impulse = [j.x, j.y, j.z];
             }
         }
-        s.knife_prev = now;
-        s.steps += 1;
+        s.knife = now;
     }
 
     /// Advances the cell by `h` (s): fixed internal steps of `internal_step`, the last one
@@ -528,12 +480,6 @@ impl Cell {
     pub fn first_non_finite(&self) -> Option<String> {
         let s = &self.state;
         let arms = [("cutter.q", &s.cutter.q), ("cutter.qd", &s.cutter.qd), ("puller.q", &s.puller.q), ("puller.qd", &s.puller.qd)];
-        // The common case, all finite, in one pass without early exits (it vectorizes); the search
-        // for the name only when something is not.
-        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
-        if arms.iter().all(|(_, v)| finite(v.as_slice())) && finite(&s.meat.q) && finite(&s.meat.v) {
-            return None;
-        }
         for (name, v) in arms {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Some(format!("{name}[{}]", i + 1));
@@ -548,25 +494,16 @@ impl Cell {
         None
     }
 
-    /// Knife tip, the cutter's tool point (m, world). Leaves the cutter's kinematics at the state's q
-    /// in `cutter_data` (the next substep's ABA reuses them); at the q of the last call, that call's
-    /// result (the knife output after a step is the step's last knife position).
-    pub fn knife(&mut self) -> [f64; 3] {
-        let q = self.state.cutter.q;
-        if let Some((_, p)) = self.cutter_kin.filter(|(k, _)| same_bits(k.as_slice(), q.as_slice())) {
-            return p;
-        }
-        let t = kinematics::forward(&self.cutter, &mut self.cutter_data, &q).translation;
-        let p = [t.x, t.y, t.z];
-        self.cutter_kin = Some((q, p));
-        p
+    /// Knife tip, the cutter's tool point (m, world), at the current state (kept by the step, see
+    /// [`CellState::knife`]).
+    pub fn knife(&self) -> [f64; 3] {
+        self.state.knife
     }
 
-    /// Puller's tool point (m, world).
-    pub fn puller_tool(&mut self) -> [f64; 3] {
-        let p = kinematics::forward(&self.puller, &mut self.puller_data, &self.state.puller.q)
-            .translation;
-        [p.x, p.y, p.z]
+    /// The knife tip from the cutter's forward kinematics at the state's q (m, world).
+    fn knife_forward_kinematics(&mut self) -> [f64; 3] {
+        let t = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q).translation;
+        [t.x, t.y, t.z]
     }
 
     /// Link midpoints (m, world), DESIGN order: the vision primitive of §II-D.
@@ -612,19 +549,9 @@ impl Cell {
         let m = &self.meat;
         let (na, nb) = (m.n_a, m.n_b);
         let vb = &self.state.meat.v[na..];
-        let mu = m.params.friction;
         let vr2 = m.params.friction_velocity.powi(2);
-        m.friction_normal
-            .iter()
-            .enumerate()
-            .map(|(p, nf)| {
-                let rx = &m.friction_rows[(2 * p) * nb..(2 * p + 1) * nb];
-                let ry = &m.friction_rows[(2 * p + 1) * nb..(2 * p + 2) * nb];
-                let vx: f64 = rx.iter().zip(vb).map(|(a, b)| a * b).sum();
-                let vy: f64 = ry.iter().zip(vb).map(|(a, b)| a * b).sum();
-                let s = -mu * nf / (vx * vx + vy * vy + vr2).sqrt();
-                [s * vx, s * vy]
-            })
-            .collect()
+        let dot = |r: usize| m.friction_rows[r * nb..(r + 1) * nb].iter().zip(vb).map(|(a, b)| a * b).sum::<f64>();
+        let velocity = |p: usize| [dot(2 * p), dot(2 * p + 1)];
+        m.friction_normal.iter().enumerate().map(|(p, nf)| meat::dynamics::table_friction(m.params.friction, *nf, velocity(p), vr2)).collect()
     }
 }

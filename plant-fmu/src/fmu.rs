@@ -1,13 +1,12 @@
 //! FMI glue only: the variable table (DESIGN §4 names, 1-based arrays) mapped onto the
 //! [`crate::cell`] model, and the [`FmuModel`] implementation.
 //!
-//! Outputs are computed lazily from the state at the communication point: a step or a state
-//! restore marks them stale; the first getter recomputes the cheap group (knife, sensor wrench,
-//! counters), and `meat.energy` and `opening` are computed when read. The vision outputs
+//! Outputs are read from the state at the communication point; the sensor wrench, `meat.energy` and
+//! `opening` are computed on their first read after a step or a state restore. The vision outputs
 //! (`link[k].*`) come from the [`Camera`]'s held frame.
 
 use crate::camera::Camera;
-use crate::cell::{Cell, CellParams, CellState, CutMode};
+use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
 use fmi2::export::variables::RealParam;
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
@@ -62,34 +61,26 @@ enum Slot {
 /// Maps an array index to its slot.
 type SlotOf = fn(usize) -> Slot;
 
-fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
-    static TABLE: OnceLock<(Vec<ScalarVariable>, Vec<Slot>)> = OnceLock::new();
+/// The variable table and what each value reference points at.
+struct Table {
+    variables: Vec<ScalarVariable>,
+    /// Indexed by value reference.
+    slots: Vec<Slot>,
+    /// The value references of the held frame's values in its order (see [`copy_held_run`]): x, y, z of
+    /// link 1, then of link 2, …; and every link's intact flag.
+    coordinate_vrs: Vec<u32>,
+    intact_vrs: Vec<u32>,
+}
+
+fn table() -> &'static Table {
+    static TABLE: OnceLock<Table> = OnceLock::new();
     TABLE.get_or_init(build_table)
 }
 
-/// The value references of the held frame's values, in its order: every link's x, y, z (the midpoints
-/// flattened), and every link's intact flag. A request that follows one of these lists is one copy.
-fn held_vrs() -> &'static (Vec<u32>, Vec<u32>) {
-    static HELD: OnceLock<(Vec<u32>, Vec<u32>)> = OnceLock::new();
-    HELD.get_or_init(|| {
-        let (mut coords, mut intact) = (vec![u32::MAX; 3 * LINKS], vec![u32::MAX; LINKS]);
-        for (vr, slot) in table().1.iter().enumerate() {
-            let entry = match *slot {
-                Slot::LinkCoord(k, c) => coords.get_mut(3 * k + c),
-                Slot::LinkIntact(k) => intact.get_mut(k),
-                _ => None,
-            };
-            if let Some(e) = entry {
-                *e = vr as u32;
-            }
-        }
-        (coords, intact)
-    })
-}
-
-fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
+fn build_table() -> Table {
     let mut t = VariableTable::new();
     let mut slots = vec![];
+    let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
     let d = CellParams::default();
     for (robot, q0, slot) in [
         ("cutter", d.cutter_q0, Slot::CutterQ0 as SlotOf),
@@ -182,14 +173,13 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     }
     for k in 0..LINKS {
         for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-            t.real_output(&format!("link[{}].{axis}", k + 1), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
+            let vr = t.real_output(&format!("link[{}].{axis}", k + 1), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
             slots.push(Slot::LinkCoord(k, c));
+            coordinate_vrs.push(vr);
         }
-        t.boolean_output(
-            &format!("link[{}].intact", k + 1),
-            &format!("Whether aponeurosis link {} is intact (not cut)", k + 1),
-        );
+        let vr = t.boolean_output(&format!("link[{}].intact", k + 1), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
         slots.push(Slot::LinkIntact(k));
+        intact_vrs.push(vr);
     }
     for (i, axis) in ["x", "y", "z"].iter().enumerate() {
         t.real_output(
@@ -214,16 +204,14 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     );
     slots.push(Slot::Energy);
     debug_assert_eq!(t.len(), slots.len());
-    (t.build(), slots)
+    Table { variables: t.build(), slots, coordinate_vrs, intact_vrs }
 }
 
 /// Outputs computed from the state at the communication point.
 #[derive(Clone, Debug, Default)]
+/// The outputs computed from the state, each on its first read at this communication point.
 struct Outputs {
-    fresh: bool,
-    knife: [f64; 3],
-    wrench: [f64; 6],
-    /// `opening` and `meat.energy`, computed on first read at this communication point.
+    wrench: Option<[f64; 6]>,
     opening: Option<f64>,
     energy: Option<f64>,
 }
@@ -245,53 +233,28 @@ pub struct PlantFmu {
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot {
     params: CellParams,
-    cutter_tau: [f64; 7],
-    puller_tau: [f64; 7],
-    cutter: [[f64; 7]; 2],
-    puller: [[f64; 7]; 2],
-    meat_q: Vec<f64>,
-    meat_v: Vec<f64>,
-    intact: Vec<bool>,
-    knife_prev: [f64; 3],
-    drag_impulse: [f64; 3],
-    steps: u64,
+    #[serde(with = "seven")]
+    cutter_tau: lwr::Vector7,
+    #[serde(with = "seven")]
+    puller_tau: lwr::Vector7,
+    state: CellState,
     camera: Camera,
     /// `K_L` and the implicit operators, downdated at cuts (see `Cell::link_operators`).
     link_operators: meat::LinkOperators,
 }
 
-fn arr(v: &lwr::Vector7) -> [f64; 7] {
-    [v[0], v[1], v[2], v[3], v[4], v[5], v[6]]
-}
-
-/// The slot of `vr` in the table's slots.
-#[inline(always)]
-fn slot_in(slots: &[Slot], vr: u32) -> Result<Slot, String> {
-    slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
-}
-
-/// Serves `vrs` from `held[first..]` as far as they are `held_vrs[first..]`, the references of its values
-/// in order: copies those values into `out` and returns how many (0 if `first` is past the end).
-#[inline(always)]
-fn serve_run<T: Copy>(vrs: &[u32], out: &mut [T], held: &[T], first: usize, held_vrs: &[u32]) -> usize {
-    let n = held.len().min(out.len()).saturating_sub(first);
-    let len = common_prefix(vrs, held_vrs.get(first..).unwrap_or_default()).min(n);
-    match (out.get_mut(..len), held.get(first..first + len)) {
+/// Copies `held` into `out` as far as `vrs` asks for its values in their order (`order` holds their value
+/// references); returns how many. A master reads every link's coordinates and flags after every step, in the
+/// table's order: this saves the per-value lookup and dispatch for the bulk of the values it reads.
+fn copy_held_run<T: Copy>(vrs: &[u32], order: &[u32], held: &[T], out: &mut [T]) -> usize {
+    let n = vrs.iter().zip(order).take_while(|(a, b)| a == b).count().min(held.len());
+    match (out.get_mut(..n), held.get(..n)) {
         (Some(dst), Some(src)) => {
             dst.copy_from_slice(src);
-            len
+            n
         }
         _ => 0,
     }
-}
-
-/// The length of the common prefix of `a` and `b`: 8 references at a time (compared without an early exit,
-/// so that it vectorizes), then one by one.
-fn common_prefix(a: &[u32], b: &[u32]) -> usize {
-    let n = a.len().min(b.len());
-    let (a, b) = (a.get(..n).unwrap_or_default(), b.get(..n).unwrap_or_default());
-    let same = a.chunks_exact(8).zip(b.chunks_exact(8)).take_while(|(x, y)| x.iter().zip(*y).fold(0, |d, (p, q)| d | (p ^ q)) == 0).count() * 8;
-    same + a.iter().zip(b).skip(same).take_while(|(x, y)| x == y).count()
 }
 
 /// Reads and checks the modal file in the resources directory.
@@ -313,39 +276,27 @@ pub fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
 
 impl PlantFmu {
     fn slot(vr: u32) -> Result<Slot, String> {
-        slot_in(&table().1, vr)
+        table().slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
     }
 
-    fn refresh(&mut self) {
-        if !self.outputs.fresh {
-            self.outputs.knife = self.cell.knife();
-            self.outputs.wrench = self.cell.sensor_wrench();
-            self.outputs.fresh = true;
-        }
-    }
-
-    /// `out[i]` = `value(vrs[i])` with the rebuild check and the slot table once for the batch; a run of
-    /// held camera values is served by `held` in one go (it returns how many values it wrote, 0 if the
-    /// slot starts none). Errors are those of the value-by-value path, at the same index: a run stops at
-    /// the first reference that does not continue it, and that one goes through `value`.
-    #[inline(always)]
-    fn batch<T>(
+    /// `out[i]` = `value(vrs[i])`, with the rebuild check once per call. A slot that starts a run of the held
+    /// frame's values (`held` gives them and their references from that slot on) is served by [`copy_held_run`].
+    /// Errors are those of value by value, at the same index.
+    fn batch<T: Copy>(
         &mut self,
         vrs: &[u32],
         out: &mut [T],
-        value: impl Fn(&mut Self, u32, Slot) -> Result<T, String>,
-        held: impl Fn(&mut Self, &[u32], Slot, &mut [T]) -> usize,
+        value: fn(&mut Self, u32, Slot) -> Result<T, String>,
+        held: fn(&mut Self, Slot) -> Option<(&[T], &'static [u32])>,
     ) -> Result<(), (usize, String)> {
         self.ensure_built().map_err(|e| (0, e))?;
-        let slots = &table().1;
-        let n = vrs.len().min(out.len());
         let mut i = 0;
-        while let (Some(rest), Some(dst)) = (vrs.get(i..n), out.get_mut(i..n)) {
+        while let (Some(rest), Some(dst)) = (vrs.get(i..), out.get_mut(i..)) {
             let Some(&vr) = rest.first() else { break };
-            let slot = slot_in(slots, vr).map_err(|e| (i, e))?;
-            let served = held(self, rest, slot, dst);
-            if served > 0 {
-                i += served;
+            let slot = Self::slot(vr).map_err(|e| (i, e))?;
+            let copied = held(self, slot).map_or(0, |(values, order)| copy_held_run(rest, order, values, dst));
+            if copied > 0 {
+                i += copied;
                 continue;
             }
             if let Some(o) = dst.first_mut() {
@@ -356,28 +307,20 @@ impl PlantFmu {
         Ok(())
     }
 
-    /// A run of link coordinates from the held frame: `vrs[0]` is coordinate `c` of link `k`, and the run
-    /// goes on while each next reference is that of the next coordinate in the table (x, y, z of a link,
-    /// then x of the next link), which is the next value of the frame's midpoints. The master's read of
-    /// every link's x, y, z is one copy of 390 values.
-    #[inline(always)]
-    fn held_coords(&mut self, vrs: &[u32], slot: Slot, out: &mut [f64]) -> usize {
-        let Slot::LinkCoord(k, c) = slot else { return 0 };
-        let held = self.camera.frame(&self.cell).midpoints.as_flattened();
-        serve_run(vrs, out, held, 3 * k + c, &held_vrs().0)
+    /// The held link coordinates from the one of `slot` on, and their value references.
+    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
+        let Slot::LinkCoord(k, c) = slot else { return None };
+        let first = 3 * k + c;
+        Some((self.camera.frame(&self.cell).midpoints.as_flattened().get(first..)?, table().coordinate_vrs.get(first..)?))
     }
 
-    /// A run of link intact flags from the held frame: `vrs[0]` is that of link `k`, each next one that
-    /// of the next link.
-    #[inline(always)]
-    fn held_intact(&mut self, vrs: &[u32], slot: Slot, out: &mut [bool]) -> usize {
-        let Slot::LinkIntact(k) = slot else { return 0 };
-        serve_run(vrs, out, &self.camera.frame(&self.cell).intact, k, &held_vrs().1)
+    /// The held intact flags from the one of `slot` on, and their value references.
+    fn held_flags(&mut self, slot: Slot) -> Option<(&[bool], &'static [u32])> {
+        let Slot::LinkIntact(k) = slot else { return None };
+        Some((self.camera.frame(&self.cell).intact.get(k..)?, table().intact_vrs.get(k..)?))
     }
 
-    /// The value of one Real (the cell is built), shared by `get_real` and `get_reals` (inlined into
-    /// the batch loop, where it is the per-value cost of the ~570 outputs read each step).
-    #[inline(always)]
+    /// The value of one Real (the cell is built).
     fn real(&mut self, vr: u32, slot: Slot) -> Result<f64, String> {
         let s: &CellState = &self.cell.state;
         Ok(match slot {
@@ -390,14 +333,8 @@ impl PlantFmu {
             Slot::CutterQd(i) => s.cutter.qd[i],
             Slot::PullerQ(i) => s.puller.q[i],
             Slot::PullerQd(i) => s.puller.qd[i],
-            Slot::Wrench(i) => {
-                self.refresh();
-                self.outputs.wrench[i]
-            }
-            Slot::Knife(i) => {
-                self.refresh();
-                self.outputs.knife[i]
-            }
+            Slot::Wrench(i) => self.outputs.wrench.get_or_insert_with(|| self.cell.sensor_wrench())[i],
+            Slot::Knife(i) => self.cell.knife()[i],
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
             Slot::Energy => *self.outputs.energy.get_or_insert_with(|| self.cell.meat_energy()),
@@ -405,8 +342,7 @@ impl PlantFmu {
         })
     }
 
-    /// The value of one Boolean (the cell is built), shared by `get_boolean` and `get_booleans`.
-    #[inline(always)]
+    /// The value of one Boolean (the cell is built).
     fn boolean(&mut self, vr: u32, slot: Slot) -> Result<bool, String> {
         match slot {
             Slot::LinkIntact(k) => Ok(self.camera.frame(&self.cell).intact.get(k).copied().unwrap_or(false)),
@@ -415,9 +351,7 @@ impl PlantFmu {
     }
 
     fn stale(&mut self) {
-        self.outputs.fresh = false;
-        self.outputs.opening = None;
-        self.outputs.energy = None;
+        self.outputs = Outputs::default();
     }
 
     /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters).
@@ -456,7 +390,7 @@ impl FmuModel for PlantFmu {
     }
 
     fn variables() -> Vec<ScalarVariable> {
-        table().0.clone()
+        table().variables.clone()
     }
 
     fn instantiate(ctx: &Context) -> Result<Self, String> {
@@ -504,25 +438,18 @@ impl FmuModel for PlantFmu {
         self.real(vr, Self::slot(vr)?)
     }
 
-    /// The master reads ~570 values per step (mostly the 390 link coordinates): the per-call work
-    /// (rebuild check, slot table) is done once per batch, and the link coordinates, requested in the
-    /// table's order, are one copy from the held frame.
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
-        self.batch(vrs, out, Self::real, Self::held_coords)
+        self.batch(vrs, out, Self::real, Self::held_coordinates)
     }
 
     fn get_booleans(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), (usize, String)> {
-        self.batch(vrs, out, Self::boolean, Self::held_intact)
+        self.batch(vrs, out, Self::boolean, Self::held_flags)
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         let slot = Self::slot(vr)?;
         if !value.is_finite() {
-            let name = table()
-                .0
-                .get(vr as usize)
-                .map(|v| v.name.as_str())
-                .unwrap_or("?");
+            let name = table().variables.get(vr as usize).map_or("?", |v| v.name.as_str());
             return Err(format!("{name} must be finite, got {value}"));
         }
         match slot {
@@ -577,19 +504,11 @@ impl FmuModel for PlantFmu {
     }
 
     fn save_state(&self) -> Snapshot {
-        let s = &self.cell.state;
         Snapshot {
             params: self.params.clone(),
-            cutter_tau: arr(&self.cell.cutter_tau),
-            puller_tau: arr(&self.cell.puller_tau),
-            cutter: [arr(&s.cutter.q), arr(&s.cutter.qd)],
-            puller: [arr(&s.puller.q), arr(&s.puller.qd)],
-            meat_q: s.meat.q.clone(),
-            meat_v: s.meat.v.clone(),
-            intact: s.meat.intact.clone(),
-            knife_prev: s.knife_prev,
-            drag_impulse: s.drag_impulse,
-            steps: s.steps,
+            cutter_tau: self.cell.cutter_tau,
+            puller_tau: self.cell.puller_tau,
+            state: self.cell.state.clone(),
             camera: self.camera.clone(),
             link_operators: self.cell.link_operators(),
         }
@@ -601,29 +520,17 @@ impl FmuModel for PlantFmu {
             // The parameters were valid when the snapshot was taken (a failure keeps the old cell).
             let _ = self.rebuild();
         }
-        let v7 = lwr::Vector7::from_column_slice;
-        let s = &mut self.cell.state;
-        s.cutter.q = v7(&snap.cutter[0]);
-        s.cutter.qd = v7(&snap.cutter[1]);
-        s.puller.q = v7(&snap.puller[0]);
-        s.puller.qd = v7(&snap.puller[1]);
-        // Sizes are those of this model's modal file (the snapshot's GUID is checked by the exporter).
-        if snap.meat_q.len() == s.meat.q.len()
-            && snap.meat_v.len() == s.meat.v.len()
-            && snap.intact.len() == s.meat.intact.len()
-        {
-            s.meat.q.clone_from(&snap.meat_q);
-            s.meat.v.clone_from(&snap.meat_v);
-            s.meat.intact.clone_from(&snap.intact);
+        // The sizes are those of this model's modal file (the exporter checked the snapshot's GUID); a
+        // snapshot with others is corrupt, and its state is not taken.
+        let (now, saved) = (&self.cell.state.meat, &snap.state.meat);
+        if (saved.q.len(), saved.v.len(), saved.intact.len()) == (now.q.len(), now.v.len(), now.intact.len()) {
+            self.cell.state.copy_from(&snap.state);
         }
-        s.knife_prev = snap.knife_prev;
-        s.drag_impulse = snap.drag_impulse;
-        s.steps = snap.steps;
-        // Of this model (same GUID) unless corrupt; if refused, the next step rebuilds them from
-        // the restored flags: the same physics to round-off.
+        // Of this model unless corrupt; if refused, the next step rebuilds them from the restored flags:
+        // the same physics to round-off.
         let _ = self.cell.restore_link_operators(&snap.link_operators);
-        self.cell.cutter_tau = v7(&snap.cutter_tau);
-        self.cell.puller_tau = v7(&snap.puller_tau);
+        self.cell.cutter_tau = snap.cutter_tau;
+        self.cell.puller_tau = snap.puller_tau;
         self.camera = snap.camera.clone();
         self.camera.restored();
         self.stale();
@@ -659,30 +566,28 @@ mod tests {
     }
 
     fn vrs_of(ty: BaseType) -> Vec<u32> {
-        table().0.iter().filter(|v| v.kind.base_type() == ty).map(|v| v.value_reference).collect()
+        table().variables.iter().filter(|v| v.kind.base_type() == ty).map(|v| v.value_reference).collect()
     }
 
     fn vr(name: &str) -> u32 {
-        table().0.iter().find(|v| v.name == name).map(|v| v.value_reference).expect("a variable")
+        table().variables.iter().find(|v| v.name == name).map(|v| v.value_reference).expect("a variable")
     }
 
     #[test]
     fn held_value_references_are_those_of_the_table() {
-        let (coords, intact) = held_vrs();
+        let t = table();
         for k in 0..LINKS {
             for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-                assert_eq!(coords[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
+                assert_eq!(t.coordinate_vrs[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
             }
-            assert_eq!(intact[k], vr(&format!("link[{}].intact", k + 1)));
+            assert_eq!(t.intact_vrs[k], vr(&format!("link[{}].intact", k + 1)));
         }
-        assert_eq!(common_prefix(&[1, 2, 3], &[1, 2, 4, 5]), 2);
-        let long: Vec<u32> = (0..37).collect();
-        for cut in [0, 5, 8, 9, 16, 36] {
-            let mut other = long.clone();
-            other[cut] = 99;
-            assert_eq!(common_prefix(&long, &other), cut);
-        }
-        assert_eq!(common_prefix(&long, &long[..20]), 20);
+        let held = [1.0, 2.0, 3.0, 4.0];
+        let mut out = [0.0; 4];
+        assert_eq!(copy_held_run(&[7, 8, 5, 10], &[7, 8, 9, 10], &held, &mut out), 2);
+        assert_eq!(out, [1.0, 2.0, 0.0, 0.0]);
+        assert_eq!(copy_held_run(&[7, 8, 9, 10, 11], &[7, 8, 9, 10], &held, &mut out), 4);
+        assert_eq!(copy_held_run(&[8], &[7, 8], &held, &mut out), 0);
     }
 
     /// The batch getters (runs served from the held frame) give exactly the values of one get per

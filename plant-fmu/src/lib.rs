@@ -17,13 +17,13 @@
 //! folder as the FMU's `resources/`. A missing file or one of another format version makes
 //! `fmi2Instantiate` fail with an fmi2Error message that names the file and says how to regenerate it.
 //!
-//! # Cost (criterion, `cargo bench -p plant-fmu`, DESIGN sizes: 130 links, 60 + 63 modes, 28 friction points)
-//! One 1 ms communication step is one internal step (see [`cell`]'s integrator); the figures of
-//! the current build are in docs/results.md and the issue notes. The per-step work: robots (grasp
-//! kinematics and spring, two ABAs, knife FK), meat (the forces: the n × n link product, friction
-//! points, grasp; then the n × n implicit operator, n = 123), cutting (swept test). The link matrix
-//! and the implicit operator are rebuilt only when a link is cut. The vision primitives (130
-//! midpoints) are computed once per camera frame ([`camera`], 40 ms by default), not per step.
+//! # Cost
+//! One 1 ms communication step is one internal step (see [`cell`]'s integrator): the robots (grasp
+//! kinematics and spring, two ABAs, knife FK), the meat (the n × n link product, friction points,
+//! grasp; then the n × n implicit operator, n = 123) and the cut test. The link matrix and the implicit
+//! operator are rebuilt only when a link is cut; the vision primitives are computed once per camera
+//! frame ([`camera`]). `cargo bench -p plant-fmu` measures the step and its parts; the figures are in
+//! docs/results.md.
 #![deny(unsafe_code)]
 
 pub mod camera;

@@ -395,40 +395,37 @@ fn two_runs_are_bit_identical_and_a_restored_state_continues_bit_identically() {
 
 
 #[test]
-fn memorized_grasp_and_knife_evaluations_follow_every_change_of_the_state() {
-    // The cell memorizes its last grasp forces and knife position by the bits of the state they
-    // depend on. After any change of one of those variables it must give what a cell that never
-    // evaluated anything gives at that state, and not the memorized value.
+fn grasp_forces_and_knife_are_those_of_the_current_state() {
+    // The grasp forces are a function of the state alone: after any change of a variable they depend on,
+    // a cell that never evaluated anything gives the same at that state. The knife output is the
+    // cutter's forward kinematics at the state's q, as the step left it.
     let mut c = cell(CellParams::default());
-    let mp = c.puller_model().clone();
+    let (mp, mc) = (c.puller_model().clone(), c.cutter_model().clone());
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
     for _ in 0..50 {
         c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &h, 20.0);
+        c.cutter_tau = Vector7::from_element(0.3);
         c.advance(COMM).expect("finite");
     }
+    let fk = lwr::kinematics::forward(&mc, &mut Data::new(&mc), &c.state.cutter.q).translation;
+    assert_eq!(c.knife().map(f64::to_bits), [fk.x, fk.y, fk.z].map(f64::to_bits));
     let na = c.meat().n_a;
     let last = c.state.meat.q.len() - 1;
     type Change = fn(&mut plant::cell::CellState, usize, usize);
-    let changes: [(&str, Change); 5] = [
+    let changes: [(&str, Change); 4] = [
         ("puller.q", |s, _, _| s.puller.q[3] += 1e-6),
         ("puller.qd", |s, _, _| s.puller.qd[2] += 1e-4),
         ("B's modal coordinate", |s, na, _| s.meat.q[na + 4] += 1e-6),
         ("B's modal velocity", |s, _, last| s.meat.v[last] += 1e-4),
-        ("cutter.q", |s, _, _| s.cutter.q[1] += 1e-6),
     ];
     for (what, change) in changes {
-        let (g0, k0) = (c.grasp_forces(), c.knife());
+        let g0 = c.grasp_forces();
         change(&mut c.state, na, last);
         let mut fresh = cell(CellParams::default());
         fresh.state = c.state.clone();
-        let (g, k) = (c.grasp_forces(), c.knife());
+        let g = c.grasp_forces();
         assert_eq!(g, fresh.grasp_forces(), "{what}: grasp forces");
-        assert_eq!(k.map(f64::to_bits), fresh.knife().map(f64::to_bits), "{what}: knife");
-        if what == "cutter.q" {
-            assert_ne!(k, k0, "{what}: the knife did not move");
-        } else {
-            assert_ne!(g, g0, "{what}: the grasp forces did not change");
-        }
+        assert_ne!(g, g0, "{what}: the grasp forces did not change");
     }
 }
 

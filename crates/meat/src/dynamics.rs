@@ -196,9 +196,7 @@ pub(crate) fn modal_forces(
         fric.iter_mut().for_each(|f| *f = 0.0);
         scatter_in(products, &model.friction_cols, &model.friction_cols32, vb, &mut ws.tmp32, fric);
         for (f, nf) in fric.chunks_exact_mut(2).zip(&model.friction_normal) {
-            let s = -mu * nf / (f[0] * f[0] + f[1] * f[1] + vr2).sqrt();
-            f[0] *= s;
-            f[1] *= s;
+            [f[0], f[1]] = table_friction(mu, *nf, [f[0], f[1]], vr2);
         }
         scatter_in(products, &model.friction_rows, &model.friction_rows32, fric, &mut ws.tmp32, acc_b);
     }
@@ -261,6 +259,15 @@ pub fn grasp_patch_motion(model: &MeatModel, state: &MeatState) -> GraspMotion {
 
 fn row_dot(rows: &[f64], n: usize, r: usize, x: &[f64]) -> f64 {
     kernels::dot(&rows[r * n..(r + 1) * n], x)
+}
+
+/// The table's regularized Coulomb friction on one point of B's bottom (N, world x, y):
+/// `f = −μ N v / √(|v|² + v_reg²)` at the point's in-plane velocity `v` (m/s), normal force `normal` (N)
+/// and `v_reg2` = v_reg².
+#[inline]
+pub fn table_friction(mu: f64, normal: f64, v: [f64; 2], v_reg2: f64) -> [f64; 2] {
+    let s = -mu * normal / (v[0] * v[0] + v[1] * v[1] + v_reg2).sqrt();
+    [s * v[0], s * v[1]]
 }
 
 /// Displacements of link `k`'s two ends (A end, B end) (m).

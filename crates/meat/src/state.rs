@@ -4,7 +4,7 @@ use crate::model::MeatModel;
 use serde::{Deserialize, Serialize};
 
 /// Modal coordinates and velocities of both muscles, stacked `[A; B]`, and the link flags.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MeatState {
     /// Modal coordinates q (kg^½·m).
     pub q: Vec<f64>,
