@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{cell, computed_torque, force_hold, gravity, KnifeScript};
+use common::{cell, computed_torque, force_hold, gravity, meat_energy_by_definition, KnifeScript};
 use lwr::{Data, Matrix6, Vector6, Vector7};
 use plant::cell::{Cell, CellParams};
 
@@ -118,7 +118,8 @@ fn cutter_falls_freely_while_the_puller_holds_the_meat() {
     // The puller sags into the grasp spring, which carries its weight.
     let w = c.sensor_wrench();
     assert!(w[2] < -10.0, "the puller pushes down on the meat: {w:?}");
-    assert!(c.meat_energy().is_finite() && c.meat_energy() >= 0.0);
+    let (e, by_definition) = (c.meat_energy(), meat_energy_by_definition(&c));
+    assert!(e > 0.0 && (e - by_definition).abs() <= 1e-6 * by_definition, "meat energy {e} vs {by_definition} J by definition");
 }
 
 #[test]
@@ -187,6 +188,12 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
         (rx * rx + ry * ry).sqrt() < 1e-3 * 30.0,
         "residual ({rx}, {ry})"
     );
+    // z: the table carries B's weight (the friction's normal forces) plus what the grasp and the links
+    // push B down with: the table pushes, never pulls, and less than B's weight more
+    let data = common::modal_data();
+    let weight: f64 = c.meat().friction_normal.iter().sum();
+    assert!((weight - data.b.mass * data.params.gravity).abs() <= 1e-9 * weight, "normal forces {weight} N vs B's weight");
+    assert!(table_z > 0.0 && table_z < weight, "table reaction z {table_z} N on top of B's weight {weight} N (grasp {} N, links {lz} N)", -w[2]);
     // DESIGN §2: the mean opening is F/(n k)
     assert!((c.opening() - w[1] / (130.0 * 400.0)).abs() < 0.05 * w[1] / (130.0 * 400.0));
 }

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cell, computed_torque, gravity, layers_above, KnifeScript};
+use common::{cell, computed_torque, gravity, layers_above, meat_energy_by_definition, KnifeScript};
 use fmi2::export::{Context, FmuModel};
 use fmi2::import::{Fmu, Instance, LogRecord};
 use lwr::Vector7;
@@ -137,11 +137,11 @@ fn the_fmu_computes_what_the_cell_model_computes() {
             w[i]
         );
     }
+    // the sagging puller loads the meat: the FMU's energy is the cell's, and its definition
     let e = p.reals(&[p.vr["meat.energy"]])[0];
-    assert!(
-        e.is_finite() && e > 0.0,
-        "the sagging puller loads the meat: {e}"
-    );
+    let (model, by_definition) = (c.meat_energy(), meat_energy_by_definition(&c));
+    assert!(e > 0.0 && (e - model).abs() <= 1e-9 * model, "meat.energy {e} vs the cell's {model} J");
+    assert!((e - by_definition).abs() <= 1e-6 * by_definition, "meat.energy {e} vs {by_definition} J by definition");
 }
 
 #[test]
@@ -288,19 +288,21 @@ fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
         "{:?}",
         p.log.lock().expect("log")
     );
-    // never garbage: the outputs are the state at the start of the failed step (if still readable)
+    // never garbage: getters stay allowed in the Error state, and give the state at the start of the
+    // failed step
     let mut after = [0.0; 7];
-    if p.inst.get_real(&p.vrs("cutter.q", 7), &mut after).is_ok() {
-        assert_eq!(Vector7::from(after), before);
-    }
+    p.inst.get_real(&p.vrs("cutter.q", 7), &mut after).expect("getters are allowed after a failed step");
+    assert_eq!(Vector7::from(after), before);
+    // after fmi2Reset the instance is a fresh one: the same outputs, bit for bit, over the same steps
     p.inst.reset().expect("reset");
     p.init();
+    let mut fresh = Plant::new();
     for i in 0..10 {
-        p.inst
-            .do_step(i as f64 * 1e-3, 1e-3, true)
-            .expect("usable after reset");
+        p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("usable after reset");
+        fresh.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
     }
-    assert!(p.arm("cutter.q").iter().all(|x| x.is_finite()));
+    let bits = |p: &mut Plant| p.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&mut p), bits(&mut fresh));
 }
 
 fn ctx(dir: &std::path::Path) -> Context {

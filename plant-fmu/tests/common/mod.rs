@@ -126,3 +126,19 @@ pub fn layers_above(depth: f64) -> Vec<bool> {
         .map(|k| 0.365 - 0.01 * (k % 10) as f64 > depth)
         .collect()
 }
+
+/// The meat's mechanical energy from its definition (J): modal kinetic and strain energy, plus
+/// ½ k |u_B − u_A|² for every intact link from its ends' displacements (not from the link matrix
+/// `meat::energy` uses).
+pub fn meat_energy_by_definition(c: &Cell) -> f64 {
+    let (m, s) = (c.meat(), &c.state.meat);
+    let modal: f64 = (0..m.n_modes()).map(|i| 0.5 * (s.v[i] * s.v[i] / m.inv_mass[i] + m.stiffness[i] * s.q[i] * s.q[i])).sum();
+    let links: f64 = (0..m.n_links())
+        .filter(|&l| s.intact[l])
+        .map(|l| {
+            let (ua, ub) = meat::dynamics::link_end_displacements(m, &s.q, l);
+            0.5 * m.params.link_stiffness * (0..3).map(|i| (ub[i] - ua[i]).powi(2)).sum::<f64>()
+        })
+        .sum();
+    modal + links
+}
