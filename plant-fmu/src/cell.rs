@@ -270,6 +270,12 @@ fn v7(a: &[f64; 7]) -> Vector7 {
     Vector7::from_column_slice(a)
 }
 
+/// An LWR4+ model with the cell's viscous friction (N·m·s/rad) at every joint.
+fn with_joint_friction(mut model: Model, friction: f64) -> Result<Model, String> {
+    model.set_viscous_friction(Vector7::from_element(friction)).map_err(|e| format!("joint_friction: {e}"))?;
+    Ok(model)
+}
+
 impl Cell {
     /// Builds the cell from the modal data (as read from the modal file) and parameters, at its
     /// initial state: arms at rest at q₀, meat at rest, all links intact.
@@ -282,58 +288,34 @@ impl Cell {
             friction_velocity: params.friction_velocity,
             damping_ratio: params.modal_damping,
         };
-        let meat =
-            MeatModel::with_params(data, meat_params).map_err(|e| format!("modal data: {e}"))?;
-        let fv = Vector7::from_element(params.joint_friction);
-        let mut cutter = Model::lwr4_cutter();
-        let mut puller = Model::lwr4_puller();
-        cutter
-            .set_viscous_friction(fv)
-            .map_err(|e| format!("joint_friction: {e}"))?;
-        puller
-            .set_viscous_friction(fv)
-            .map_err(|e| format!("joint_friction: {e}"))?;
-        let mut cutter_data = Data::new(&cutter);
-        let mut puller_data = Data::new(&puller);
+        let meat = MeatModel::with_params(data, meat_params).map_err(|e| format!("modal data: {e}"))?;
+        let cutter = with_joint_friction(Model::lwr4_cutter(), params.joint_friction)?;
+        let puller = with_joint_friction(Model::lwr4_puller(), params.joint_friction)?;
+        let (mut cutter_data, mut puller_data) = (Data::new(&cutter), Data::new(&puller));
         let tool = *kinematics::forward(&puller, &mut puller_data, &v7(&params.puller_q0));
-        let rg = Vector3::from(meat.grasp_reference);
-        let rest = GraspRest {
-            offset: tool.translation - rg,
-            rotation: tool.rotation,
-        };
-        let knife =
-            kinematics::forward(&cutter, &mut cutter_data, &v7(&params.cutter_q0)).translation;
+        let rest = GraspRest { offset: tool.translation - Vector3::from(meat.grasp_reference), rotation: tool.rotation };
+        let knife = kinematics::forward(&cutter, &mut cutter_data, &v7(&params.cutter_q0)).translation;
         let state = CellState {
-            cutter: ArmState {
-                q: v7(&params.cutter_q0),
-                qd: Vector7::zeros(),
-            },
-            puller: ArmState {
-                q: v7(&params.puller_q0),
-                qd: Vector7::zeros(),
-            },
+            cutter: ArmState { q: v7(&params.cutter_q0), qd: Vector7::zeros() },
+            puller: ArmState { q: v7(&params.puller_q0), qd: Vector7::zeros() },
             meat: MeatState::new(&meat),
             knife: [knife.x, knife.y, knife.z],
             drag_impulse: [0.0; 3],
             steps: 0,
         };
-        let cut = CutParams {
-            tolerance: params.cut_tolerance,
-            test: match params.cut_test {
-                CutMode::Swept => CutTest::Swept,
-                CutMode::Instantaneous => CutTest::Instantaneous,
-            },
+        let test = match params.cut_test {
+            CutMode::Swept => CutTest::Swept,
+            CutMode::Instantaneous => CutTest::Instantaneous,
         };
-        let ws = MeatWorkspace::new(&meat);
         Ok(Self {
+            cut: CutParams { tolerance: params.cut_tolerance, test },
             params,
             cutter,
             puller,
             cutter_data,
             puller_data,
+            ws: MeatWorkspace::new(&meat),
             meat,
-            ws,
-            cut,
             rest,
             backup: state.clone(),
             state,

@@ -210,7 +210,7 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Checks that `vr` is a variable of base type `ty` (one table access on the fast path).
+    /// Checks that `vr` is a variable of base type `ty`.
     #[inline(always)]
     fn lookup(&self, function: &str, vr: u32, ty: BaseType) -> Result<Slot, fmi2Status> {
         match self.desc.slot(vr) {
@@ -260,7 +260,7 @@ impl<M: FmuModel> Instance<M> {
         ))
     }
 
-    /// The variable behind a slot (for messages and bounds, off the fast path).
+    /// The variable behind a slot.
     fn var(&self, s: Slot) -> &'static ScalarVariable {
         let desc: &'static Described = self.desc;
         &desc.md.variables[s.index as usize]
