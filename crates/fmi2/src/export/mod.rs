@@ -274,7 +274,9 @@ impl Described {
         self.slot(vr).and_then(|s| self.md.variables.get(s.index as usize))
     }
 
-    /// The per-value facts of `vr`, if it is a variable of this model.
+    /// The per-value facts of `vr`, if it is a variable of this model. For the dense references a
+    /// [`VariableTable`] assigns it is one array access instead of a hash lookup, which saves most of the
+    /// cost of the setters' per-value checks and of the getters' first check of a list.
     #[inline]
     pub fn slot(&self, vr: u32) -> Option<Slot> {
         match &self.by_vr {
