@@ -716,4 +716,20 @@ mod tests {
         assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2Error);
         assert!(last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set in state StepComplete"), "{}", last(&log));
     }
+
+    /// A snapshot round-trips its machine state through the bytes; bytes claiming the Error state (which
+    /// fmi2GetFMUstate never saves) are refused as corrupt.
+    #[test]
+    fn a_serialized_snapshot_keeps_its_phase_and_an_error_phase_is_refused() {
+        let (mut inst, log) = probe();
+        let key = inst.get_fmu_state(0).expect("a snapshot");
+        let bytes = inst.serialize_fmu_state(key).expect("bytes");
+        let back = inst.deserialize_fmu_state(&bytes, 0).expect("deserialized");
+        assert_eq!(inst.snapshots.get(&back).map(|s| s.phase), Some(StepComplete));
+        let mut bad: Snapshot<()> = Snapshot::from_bytes(&bytes, inst.desc.guid()).expect("valid");
+        bad.phase = Error;
+        let bad = bad.to_bytes(inst.desc.guid()).expect("bytes");
+        assert_eq!(inst.deserialize_fmu_state(&bad, 0), Err(fmi2Error));
+        assert!(last(&log).contains("corrupt"), "{}", last(&log));
+    }
 }
