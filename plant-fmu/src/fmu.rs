@@ -258,7 +258,7 @@ fn copy_held_run<T: Copy>(vrs: &[u32], order: &[u32], held: &[T], out: &mut [T])
 }
 
 /// Reads and checks the modal file in the resources directory.
-pub fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
+fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
     let dir = ctx.require_resources()?;
     let path = dir.join(MODAL_FILE);
     let data = ModalData::read(&path).map_err(|e| {
