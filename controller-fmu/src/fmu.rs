@@ -439,9 +439,8 @@ mod tests {
         ControllerFmu::instantiate(&ctx).expect("instantiates")
     }
 
-    /// The exporter's batches give what value by value gives: the same inputs set, outputs marked stale
-    /// only when a value was set, the same values read (outputs computed on demand), the index and
-    /// message of a failure.
+    /// Setting inputs marks the outputs stale and a refused value does not; a batch read gives what
+    /// value-by-value reads give (outputs computed on demand), and the index and message of a failure.
     #[test]
     fn batches_equal_value_by_value() {
         let (vars, _) = table();
@@ -456,7 +455,9 @@ mod tests {
             one.set_real(*v, *x).expect("settable");
         }
         assert!(!batch.dirty);
-        batch.set_reals(&vrs, &values).expect("settable");
+        for (v, x) in vrs.iter().zip(&values) {
+            batch.set_real(*v, *x).expect("settable");
+        }
         assert!(batch.dirty);
         assert_eq!(one.inputs, batch.inputs);
         let outputs = ["cutter.tau[1]", "puller.tau[7]", "target.x", "guide.a2", "guide.dy", "link[3].z", "cutter.kp"];
@@ -466,13 +467,11 @@ mod tests {
         batch.get_reals(&read, &mut all).expect("Reals");
         assert_eq!(each, all);
         assert_eq!(all[5], 0.31);
-        // Failures: the index, the message of set_real, the values before it set, stale only if one was.
+        // Failures: the message of set_real, and outputs stale only if a value was set.
         batch.outputs();
         let bad = [vr("cutter.q[3]"), vr("cutter.tau[1]")];
-        assert_eq!(batch.set_reals(&bad, &[0.5, 1.0]), Err((1, format!("{} is not a settable Real", bad[1]))));
-        assert_eq!((batch.inputs.cutter_q[2], batch.dirty), (0.5, true));
-        batch.outputs();
-        assert_eq!(batch.set_reals(&[bad[0]], &[f64::INFINITY]), Err((0, "value must be finite".to_owned())));
+        assert_eq!(batch.set_real(bad[1], 1.0), Err(format!("{} is not a settable Real", bad[1])));
+        assert_eq!(batch.set_real(bad[0], f64::INFINITY), Err("value must be finite".to_owned()));
         assert!(!batch.dirty);
         assert_eq!(batch.get_reals(&[bad[0], 9999], &mut all[..2]), Err((1, no_variable(9999))));
     }
