@@ -1,5 +1,5 @@
 //! The cutting robot's control law (§III-B): Cartesian computed torque (eq. 15), redundancy resolution in
-//! joint space with null-space damping (eq. 16 as DESIGN §3 corrects it) and the joint torques (eq. 17).
+//! joint space with null-space damping (eq. 16 as docs/design.md §3 corrects it) and the joint torques (eq. 17).
 //! The shared pieces (the controller's robot model, the redundancy resolution, the pose error) live here
 //! too; the pulling robot uses them.
 
@@ -15,7 +15,7 @@ pub struct RobotModel {
 }
 
 impl RobotModel {
-    /// The LWR4+ of `robot` with viscous friction `friction` (N·m·s/rad, every joint; DESIGN §3: the
+    /// The LWR4+ of `robot` with viscous friction `friction` (N·m·s/rad, every joint; docs/design.md §3: the
     /// nominal 0.1 of the plant) and every link's mass and inertia multiplied by `mass_scale` (a model
     /// error for robustness tests; 1 = exact). Invalid values fall back to 0 friction / scale 1.
     pub fn new(robot: Robot, friction: f64, mass_scale: f64) -> Self {
@@ -47,7 +47,7 @@ impl RobotModel {
 }
 
 /// w = J⁺w_x + P Z with P = I − J⁺J and Z = −k_n q̇ (eq. 16 with the projection in joint space, as
-/// DESIGN §3 corrects it: the paper's J⁺(w_x + P Z) adds a joint vector to a Cartesian one), with
+/// docs/design.md §3 corrects it: the paper's J⁺(w_x + P Z) adds a joint vector to a Cartesian one), with
 /// J⁺ = Jᵀ(JJᵀ)⁻¹. Regrouped as w = Z + Jᵀ(JJᵀ)⁻¹(w_x − J Z), so that one solve replaces J⁺ and the
 /// projector. Where JJᵀ has no factor (J⁺ taken as 0) it gives w = Z.
 pub fn joint_acceleration(j: &Matrix6x7, wx: &Vector6, qd: &Vector7, kn: f64) -> Vector7 {
@@ -114,7 +114,7 @@ pub fn pose_error(p_d: &Vector3, r_d: &lwr::Matrix3, data: &Data) -> Vector6 {
     Vector6::new(dp[0], dp[1], dp[2], dphi[0], dphi[1], dphi[2])
 }
 
-/// Gains of eq. (15), the same on every Cartesian axis (DESIGN §3: ω = 50 rad/s, ζ = 1).
+/// Gains of eq. (15), the same on every Cartesian axis (docs/design.md §3: ω = 50 rad/s, ζ = 1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CuttingGains {
     /// K_p (s⁻²).

@@ -1,4 +1,4 @@
-//! FMI glue only: the variable table (DESIGN §4 names, 1-based arrays) mapped onto
+//! FMI glue only: the variable table (docs/design.md §4 names, 1-based arrays) mapped onto
 //! [`crate::controller`]'s parameters, inputs and outputs, and the [`FmuModel`] implementation.
 //!
 //! Outputs follow the inputs without delay: a setter marks them stale and the first getter recomputes

@@ -1,9 +1,9 @@
-//! The pulling robot's impedance control (§III-C, eq. 20 as DESIGN §3 states it):
+//! The pulling robot's impedance control (§III-C, eq. 20 as docs/design.md §3 states it):
 //! w_x = ẍ^d + Λ(K_d Δẋ + K_p Δx + K_f(h_d − h)) − J̇q̇, w = J⁺w_x + P(−k_n q̇), τ = A w + H + Jᵀh,
 //! with h the wrench the robot exerts on the meat (world axes, moment about the tool point; the plant's
 //! `puller.wrench`). With the measured wrench compensated by Jᵀh, the tool obeys
 //! ẍ = Λ(K_d Δẋ + K_p Δx + K_f(h_d − h)); along y, K_p is a dead-zone spring so that the force, not the
-//! position, sets the steady state (DESIGN §3).
+//! position, sets the steady state (docs/design.md §3).
 
 use crate::cutting_robot::{joint_acceleration, pose_error, RobotModel};
 use lwr::{Matrix3, Vector3, Vector6, Vector7};
@@ -37,7 +37,7 @@ pub struct PullingGains {
 
 impl Default for PullingGains {
     fn default() -> Self {
-        // DESIGN §3: along y Λ = 0.5, K_d = 180, K_f = 1; other directions Λ = 1, K_p = 2500, K_d = 100.
+        // docs/design.md §3: along y Λ = 0.5, K_d = 180, K_f = 1; other directions Λ = 1, K_p = 2500, K_d = 100.
         Self {
             lambda_y: 0.5,
             kd_y: 180.0,

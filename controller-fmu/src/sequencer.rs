@@ -1,4 +1,4 @@
-//! The passage sequencer (Table II, DESIGN §3): per passage, approach above the start extremity turning
+//! The passage sequencer (Table II, docs/design.md §3): per passage, approach above the start extremity turning
 //! the knife to the curve's heading there, descend to the passage depth, cut along the guide curve to the
 //! far extremity, rise above the meat, return home. It owns the desired knife trajectory; the guide curve
 //! is handed in at the start of each passage (Experiment 1 keeps it for the whole passage; Experiment 2

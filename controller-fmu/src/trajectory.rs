@@ -175,7 +175,7 @@ impl Desired {
 }
 
 /// One cut: along the guide curve at constant depth z from x = xa to x = xb > xa in `duration` seconds
-/// (the passages of DESIGN §3 all cut towards increasing x).
+/// (the passages of docs/design.md §3 all cut towards increasing x).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CutTrajectory {
     pub curve: Quadratic,

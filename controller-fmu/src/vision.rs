@@ -312,7 +312,7 @@ pub fn nominal_links() -> Vec<LinkObservation> {
         .collect()
 }
 
-/// y_s(x, z) of DESIGN §2 (m).
+/// y_s(x, z) of docs/design.md §2 (m).
 pub fn nominal_surface(x: f64, z: f64) -> f64 {
     0.22 + 0.8 * (x - 0.5) * (x - 0.5) + 0.15 * (z - 0.32)
 }

@@ -1,6 +1,6 @@
 //! Which output feeds which input.
 //!
-//! By default an input is fed by the output of the same name of another FMU (DESIGN §4: a controller
+//! By default an input is fed by the output of the same name of another FMU (docs/design.md §4: a controller
 //! needs only the plant's names). A connections file replaces that: JSON
 //! `{"equal_names": false, "connections": [{"from": "osc.x", "to": "gain.u[1]"}, …]}` (or the bare list;
 //! `equal_names: true` adds the equal-name connections for the inputs the list leaves open), or an SSP

@@ -1,4 +1,4 @@
-//! `master` with no arguments: the paper's two experiments (DESIGN §5) through [`crate::scenario`] —
+//! `master` with no arguments: the paper's two experiments (docs/design.md §5) through [`crate::scenario`] —
 //! five passages at 1 ms into `results/exp1` and `results/exp2` with the scenario metrics in their
 //! `summary.json`, the Figs. 7–9 SVGs and `results/comparison.svg`, `results/metrics.md`.
 //!

@@ -16,7 +16,7 @@
 //! - [`summary`]: `summary.json`, its schema.
 //! - [`args`]: the options of a run and of the FMUs it loads ([`args::load_system`]).
 //! - [`run`]: one run, from the options to the files in its output folder.
-//! - [`scenario`]: the paper's experiments 1 and 2, their metrics (DESIGN §6) and figures (Figs. 7–9).
+//! - [`scenario`]: the paper's experiments 1 and 2, their metrics (docs/design.md §6) and figures (Figs. 7–9).
 //! - [`demo`]: the no-argument run; builds and packs the FMUs it needs.
 //! - [`info`]: `master info` and `master validate`.
 //! - [`bench`]: `master bench`, the per-step overhead.

@@ -1,5 +1,5 @@
-//! The paper's scenario (DESIGN §3, §5, §6; paper §IV): experiments 1 and 2, five passages at a 1 ms
-//! communication step, the metrics of DESIGN §6 in `summary.json` under `"scenario"`, and the figures of
+//! The paper's scenario (docs/design.md §3, §5, §6; paper §IV): experiments 1 and 2, five passages at a 1 ms
+//! communication step, the metrics of docs/design.md §6 in `summary.json` under `"scenario"`, and the figures of
 //! the paper's Figs. 7–9.
 //!
 //! A run goes through [`crate::run::run`] (the ordinary `master run`) with `--record` patterns that keep

@@ -70,7 +70,7 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
 }
 
 /// Both of the paper's experiments in full (five passages, 46 s each; about 10 s in the dev profile),
-/// against the expectations of DESIGN §6 that the physics allows (docs/results.md says why the pull
+/// against the expectations of docs/design.md §6 that the physics allows (docs/results.md says why the pull
 /// cannot hold 100 N to the last link of passage 5: the remaining links need more travel than the
 /// puller's dead zone gives).
 #[test]

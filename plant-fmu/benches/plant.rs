@@ -1,5 +1,5 @@
-//! Cost of the plant per 1 ms communication step (one internal step of 1 ms) with the DESIGN
-//! sizes (130 links, 60 + 63 modes, 28 friction points), and its split: robots (grasp kinematics
+//! Cost of the plant per 1 ms communication step (one internal step of 1 ms) with the default
+//! sizes (docs/design.md §2.3) (130 links, 60 + 63 modes, 28 friction points), and its split: robots (grasp kinematics
 //! and two ABAs), meat (modal accelerations with links, friction and grasp), cutting (the swept
 //! test, knife above and inside the block), and the vision outputs (130 midpoints, once per
 //! communication step when read). States are seeded: a 30 N pull held for 0.2 s.

@@ -1,8 +1,8 @@
-//! The simulated camera (paper §II-D, DESIGN §2 "vision primitives"): every link's midpoint and
+//! The simulated camera (paper §II-D, docs/design.md §2 "vision primitives"): every link's midpoint and
 //! intact flag, as frames taken at `start + k·period` and held in between.
 //!
 //! Why frames: a camera-based reconstruction delivers the primitives at its frame rate, and the
-//! controller samples them at its own `vision_period` (DESIGN §3, default 0.04 s) anyway. The 130
+//! controller samples them at its own `vision_period` (docs/design.md §3, default 0.04 s) anyway. The 130
 //! midpoints (six modal dot products each) are the plant's most expensive output, so they are taken
 //! once per frame rather than at every communication step. With the defaults (both periods 0.04 s,
 //! both from t = 0) the controller sees exactly the values per-step outputs would give it.
@@ -20,9 +20,9 @@ const FRAME_TOLERANCE: f64 = 1e-6;
 /// One held frame.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Frame {
-    /// Link midpoints (m, world), DESIGN order.
+    /// Link midpoints (m, world), link order, docs/design.md §2.4.
     pub midpoints: Vec<[f64; 3]>,
-    /// Link intact flags, DESIGN order.
+    /// Link intact flags, link order, docs/design.md §2.4.
     pub intact: Vec<bool>,
 }
 

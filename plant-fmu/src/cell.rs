@@ -1,4 +1,4 @@
-//! The cell (DESIGN §2), plain Rust without FMI: both LWR4+ arms driven by joint torques with
+//! The cell (docs/design.md §2), plain Rust without FMI: both LWR4+ arms driven by joint torques with
 //! viscous joint friction, the puller's 6-D grasp spring to muscle B's grasp patch, the modal meat
 //! with its aponeurosis links and table friction, and the knife cutting links at every internal step.
 //!
@@ -45,7 +45,7 @@ pub enum CutMode {
     Instantaneous,
 }
 
-/// The cell's parameters (DESIGN §2 defaults). Fixed after initialization.
+/// The cell's parameters (docs/design.md §2 defaults). Fixed after initialization.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CellParams {
     /// Initial joint positions of the cutting robot (rad).
@@ -77,9 +77,8 @@ pub struct CellParams {
     pub cut_tolerance: f64,
     /// Cut test.
     pub cut_test: CutMode,
-    /// Internal (fixed) integration step (s). 1 ms by default, where DESIGN §2 says 0.25 ms (the limit of
-    /// a fully explicit scheme): with the meat's damping implicit, 1 ms is stable and converged (see the
-    /// module docs).
+    /// Internal (fixed) integration step (s), 1 ms by default: a fully explicit scheme would need 0.25 ms;
+    /// with the meat's damping implicit, 1 ms is stable and converged (module docs, docs/design.md §2.9).
     pub internal_step: f64,
     /// Knife drag: impulse (N·s) on the knife tip per link cut, opposite to its motion.
     pub knife_drag: f64,
@@ -413,7 +412,7 @@ impl Cell {
         (qdd_p, qdd_c)
     }
 
-    /// Cuts the links the knife tip crossed over the internal step just taken (DESIGN §2: cutting at every
+    /// Cuts the links the knife tip crossed over the internal step just taken (docs/design.md §2: cutting at every
     /// internal step), and sets the knife drag impulse for the next step.
     fn cut_links(&mut self) {
         let now = self.knife_forward_kinematics();
@@ -491,7 +490,7 @@ impl Cell {
         [t.x, t.y, t.z]
     }
 
-    /// Link midpoints (m, world), DESIGN order: the vision primitive of §II-D.
+    /// Link midpoints (m, world), link order, docs/design.md §2.4: the vision primitive of §II-D.
     pub fn link_midpoints(&self) -> Vec<[f64; 3]> {
         meat::link_midpoints(&self.meat, &self.state.meat)
     }

@@ -1,4 +1,4 @@
-//! FMI glue only: the variable table (DESIGN §4 names, 1-based arrays) mapped onto the
+//! FMI glue only: the variable table (docs/design.md §4 names, 1-based arrays) mapped onto the
 //! [`crate::cell`] model, and the [`FmuModel`] implementation.
 //!
 //! Outputs are read from the state at the communication point; the sensor wrench, `meat.energy` and

@@ -1,4 +1,4 @@
-//! The plant of the meat-cutting cell (Long, Khalil & Martinet, ICAR 2013, §II; DESIGN §2, §4) as
+//! The plant of the meat-cutting cell (Long, Khalil & Martinet, ICAR 2013, §II; docs/design.md §2, §4) as
 //! an FMI 2.0 Co-Simulation FMU, model identifier `plant`: the MSC Adams side of the paper.
 //!
 //! - [`cell`]: the physics, plain safe Rust: both KUKA LWR4+ (`lwr`, ABA) driven by joint torques
@@ -6,12 +6,12 @@
 //!   130 aponeurosis links and table friction, cutting at every internal step, the force sensor and
 //!   the vision primitives; the semi-implicit Euler integrator and its stability margins.
 //! - [`camera`]: the vision primitives as camera frames, held between frames.
-//! - [`fmu`]: the variable table (DESIGN §4 names) and the [`fmi2::export::FmuModel`] glue.
+//! - [`fmu`]: the variable table (docs/design.md §4 names) and the [`fmi2::export::FmuModel`] glue.
 //!
 //! # Resources
 //! The FMU reads `resources/meat.modes` through `fmuResourceLocation`: the meat's modal file,
 //! written by the offline reduction `cargo run --release -p meat --bin reduce -- --out meat.modes`
-//! with the default mesh and mode counts (DESIGN §2: 12 × 6 × 10 hexahedra per muscle, 60 modes per
+//! with the default mesh and mode counts (docs/design.md §2: 12 × 6 × 10 hexahedra per muscle, 60 modes per
 //! muscle plus B's three grasp correction modes). `cargo run -p xtask -- pack plant` runs it into
 //! `target/resources/plant/` when the file is missing or older than the meat sources, and ships that
 //! folder as the FMU's `resources/`. A missing file or one of another format version makes

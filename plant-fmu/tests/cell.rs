@@ -194,7 +194,7 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
     let weight: f64 = c.meat().friction_normal.iter().sum();
     assert!((weight - data.b.mass * data.params.gravity).abs() <= 1e-9 * weight, "normal forces {weight} N vs B's weight");
     assert!(table_z > 0.0 && table_z < weight, "table reaction z {table_z} N on top of B's weight {weight} N (grasp {} N, links {lz} N)", -w[2]);
-    // DESIGN §2: the mean opening is F/(n k)
+    // docs/design.md §2: the mean opening is F/(n k)
     assert!((c.opening() - w[1] / (130.0 * 400.0)).abs() < 0.05 * w[1] / (130.0 * 400.0));
 }
 

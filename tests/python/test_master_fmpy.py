@@ -149,7 +149,7 @@ PD_SOURCE = textwrap.dedent('''\
 
 
     class PdController(Fmi2Slave):
-        """Joint-space PD on the plant's variable names (DESIGN section 4): tau = kp (q_ref - q) - kd qd."""
+        """Joint-space PD on the plant's variable names (docs/design.md §4): tau = kp (q_ref - q) - kd qd."""
 
         author = "meat-cutting-cell tests"
         description = "Joint-space PD controller on the plant's variable names"

@@ -1,7 +1,7 @@
 //! The SSP 1.0 system description of the cell, `ssp/cell.ssd`, generated from the checked-in model
 //! descriptions: one `<ssd:Component>` per FMU with a `<ssd:Connector>` for each of its inputs and outputs
 //! (name, kind and base type as in `modelDescription.xml`), and one `<ssd:Connection>` per input, from the
-//! output of the same name of another component (the master's default wiring, DESIGN §4).
+//! output of the same name of another component (the master's default wiring, docs/design.md §4).
 //!
 //! Every input must have exactly one such output: besides being the cell's contract, an input connector
 //! left unconnected is silently wired to the previous input's source by `fmpy.ssp.simulate_ssp` (0.3.32,

@@ -1,4 +1,4 @@
-//! A pythonfmu FMU (DESIGN §5): its binary needs libpython loaded globally first; it logs with a NULL
+//! A pythonfmu FMU (docs/design.md §5): its binary needs libpython loaded globally first; it logs with a NULL
 //! category and answers fmi2Fatal to an unknown value reference, after which the instance is poisoned and
 //! leaked, not freed.
 //!

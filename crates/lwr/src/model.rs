@@ -333,7 +333,7 @@ impl Model {
     }
 
     /// Sets the viscous friction coefficients (N·m·s/rad, ≥ 0). The plant uses 0.1 on every joint
-    /// (DESIGN.md); the json and the controller's model have 0.
+    /// (docs/design.md §2.1); the json and the controller's model have 0.
     pub fn set_viscous_friction(&mut self, fv: Vector7) -> Result<(), ModelError> {
         if !fv.iter().all(|x| x.is_finite() && *x >= 0.0) {
             return Err(ModelError::Argument("viscous friction must be finite and >= 0"));

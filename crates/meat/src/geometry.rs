@@ -1,4 +1,4 @@
-//! Geometry of the meat block of DESIGN §2: bounds, cutting surface `y_s(x, z)`, aponeurosis layer.
+//! Geometry of the meat block of docs/design.md §2: bounds, cutting surface `y_s(x, z)`, aponeurosis layer.
 //!
 //! All lengths in metres, world frame (z up, table top at z = 0.27 m).
 
@@ -19,7 +19,7 @@ pub struct CuttingSurface {
 
 impl Default for CuttingSurface {
     fn default() -> Self {
-        // DESIGN §2: y_s(x, z) = 0.22 + 0.8·(x − 0.50)² + 0.15·(z − 0.32)
+        // docs/design.md §2: y_s(x, z) = 0.22 + 0.8·(x − 0.50)² + 0.15·(z − 0.32)
         Self { y0: 0.22, cx: 0.8, x0: 0.50, cz: 0.15, z0: 0.32 }
     }
 }

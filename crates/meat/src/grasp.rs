@@ -1,4 +1,4 @@
-//! The puller's grasp patch on muscle B (DESIGN §2): node selection, RBE3-style weights and the
+//! The puller's grasp patch on muscle B (docs/design.md §2): node selection, RBE3-style weights and the
 //! linear map from the patch's nodal displacements to its mean displacement and least-squares
 //! small rotation.
 //!
@@ -31,7 +31,7 @@ pub struct GraspPatchSpec {
 
 impl Default for GraspPatchSpec {
     fn default() -> Self {
-        // DESIGN §2: 0.06 m (x) × 0.04 m (y) around (0.50, 0.31), from the top face 0.04 m down.
+        // docs/design.md §2: 0.06 m (x) × 0.04 m (y) around (0.50, 0.31), from the top face 0.04 m down.
         Self { center_x: 0.50, center_y: 0.31, half_x: 0.03, half_y: 0.02, z_top: 0.37, depth: 0.04 }
     }
 }

@@ -1,4 +1,4 @@
-//! Deformable two-muscle meat of the cutting cell (paper §II-B, II-C; DESIGN §2), built openly:
+//! Deformable two-muscle meat of the cutting cell (paper §II-B, II-C; docs/design.md §2), built openly:
 //! the pipeline the paper ran in a commercial FE package and Adams Flex (.mnf).
 //!
 //! # Pipeline
@@ -26,7 +26,7 @@
 //! # Units, frames, limits
 //! SI throughout (m, kg, s, N, rad); world frame, z up, table top z = 0.27 m. Modal coordinates
 //! are in kg^½·m (mass-normalized shapes, modal mass 1). The model is linear and small-
-//! displacement: positions are rest position + Φ q, rotations are small-angle vectors. DESIGN §2's
+//! displacement: positions are rest position + Φ q, rotations are small-angle vectors. docs/design.md §2's
 //! load case keeps it valid (B displacements of centimetres, rotations of a few degrees, peak
 //! strain ≈ 0.09 at element centres); a free B sliding far on the table is represented by its
 //! three exact rigid in-plane modes, but its yaw is linearized, so yaw beyond ~0.1 rad distorts.

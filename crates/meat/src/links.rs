@@ -1,4 +1,4 @@
-//! Aponeurosis links (DESIGN §2): the default grid (the cell's 13 × 10, `cell_interface::grid`) of point pairs facing each other
+//! Aponeurosis links (docs/design.md §2): the default grid (the cell's 13 × 10, `cell_interface::grid`) of point pairs facing each other
 //! across the layer, and their attachment to each muscle's layer face by the face's bilinear
 //! shape functions (the face of the hexahedra is bilinear in (x, z) on the structured mesh).
 //!

@@ -15,7 +15,7 @@ pub struct Material {
 
 impl Default for Material {
     fn default() -> Self {
-        // DESIGN §2: the stiff end of raw beef.
+        // docs/design.md §2: the stiff end of raw beef.
         Self { youngs_modulus: 200e3, poisson_ratio: 0.4, density: 1050.0 }
     }
 }

@@ -1,5 +1,5 @@
 //! Structured 8-node hexahedral meshes: a generic box builder (for tests such as the cantilever)
-//! and the two muscles of DESIGN §2, conforming to the curved layer faces, with their node sets.
+//! and the two muscles of docs/design.md §2, conforming to the curved layer faces, with their node sets.
 //!
 //! Node `(i, j, k)` of an `nx × ny × nz` structured mesh has index `(k·(ny+1) + j)·(nx+1) + i`;
 //! `i` runs along x, `j` along y, `k` along z. Element nodes follow the usual hexahedron order
@@ -21,7 +21,7 @@ pub struct Resolution {
 
 impl Default for Resolution {
     fn default() -> Self {
-        // DESIGN §2: 12 × 6 × 10 elements per muscle.
+        // docs/design.md §2: 12 × 6 × 10 elements per muscle.
         Self { nx: 12, ny: 6, nz: 10 }
     }
 }
@@ -137,7 +137,7 @@ pub enum Muscle {
     B,
 }
 
-/// One muscle's mesh with the node sets of DESIGN §2.
+/// One muscle's mesh with the node sets of docs/design.md §2.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MuscleMesh {
     /// Which muscle.

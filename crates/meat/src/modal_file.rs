@@ -122,7 +122,7 @@ pub struct ModalData {
     pub a: MuscleData,
     /// Muscle B (on the table).
     pub b: MuscleData,
-    /// Links in the order of DESIGN §2.
+    /// Links in the order of docs/design.md §2.
     pub links: Vec<LinkData>,
     /// Grasp patch kept nodes of B.
     pub grasp_nodes: Vec<u32>,

@@ -10,7 +10,7 @@ use crate::mesh::{Muscle, Resolution};
 use crate::modal_file::{LinkData, ModalData, MuscleData, StoredParams};
 use crate::reduction::{patch_loads, ModeKind, MuscleFe, MuscleModes};
 
-/// Parameters of the reduction (defaults: DESIGN §2).
+/// Parameters of the reduction (defaults: docs/design.md §2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReduceParams {
     /// Block geometry.
@@ -61,7 +61,7 @@ pub struct Reduction {
     pub fe_a: MuscleFe,
     /// Muscle B full FE.
     pub fe_b: MuscleFe,
-    /// Link ends (A, B), DESIGN order.
+    /// Link ends (A, B), link order, docs/design.md §2.4.
     pub links: Vec<(Attachment, Attachment)>,
     /// Grasp patch mesh nodes of B.
     pub patch_nodes: Vec<usize>,

@@ -1,4 +1,4 @@
-//! Offline modal reduction of one muscle: assembly with the boundary conditions of DESIGN §2,
+//! Offline modal reduction of one muscle: assembly with the boundary conditions of docs/design.md §2,
 //! the generalized eigenproblem (B's three in-plane rigid modes deflated), truncation, and static
 //! correction modes for given load patterns (the grasp patch), re-orthogonalized so the reduced
 //! mass is the identity and the reduced stiffness diagonal.
@@ -103,7 +103,7 @@ impl MuscleModes {
     }
 }
 
-/// Fixed global dofs of a muscle (DESIGN §2).
+/// Fixed global dofs of a muscle (docs/design.md §2).
 pub fn fixed_dofs(mm: &MuscleMesh) -> Vec<usize> {
     match mm.muscle {
         Muscle::A => mm.clamped_nodes().iter().flat_map(|&n| [3 * n, 3 * n + 1, 3 * n + 2]).collect(),

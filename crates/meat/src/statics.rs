@@ -1,6 +1,6 @@
 //! Statics of the two muscles held together by the intact links under a pull on B's grasp
 //! patch, full FE (sparse Cholesky on all free dofs) and modal (the truncated bases); used to
-//! measure the modal convergence against DESIGN §2's prototype figures.
+//! measure the modal convergence against docs/design.md §2's prototype figures.
 //!
 //! B needs something to react the pull: the links (table friction is off in statics; B's
 //! in-plane rigid motion is restrained only by the links; its bottom stays fixed in z).
@@ -177,7 +177,7 @@ pub fn modal_statics(
     Ok(summarize(red, intact, &ua, &ub))
 }
 
-/// Intact flags with the top `cut_layers` layers of `n_layers` cut (DESIGN order).
+/// Intact flags with the top `cut_layers` layers of `n_layers` cut (link order, docs/design.md §2.4).
 pub fn top_layers_cut(n_links: usize, n_layers: usize, cut_layers: usize) -> Vec<bool> {
     (0..n_links).map(|k| k % n_layers >= cut_layers).collect()
 }

@@ -986,7 +986,7 @@ fn statics_under_pull_coarse_mesh() {
     );
 }
 
-/// Default mesh (12 × 6 × 10), DESIGN's mode counts and the effect of the mode count.
+/// Default mesh (12 × 6 × 10), the default mode counts (docs/design.md §2.3) and the effect of the mode count.
 ///
 /// Output (release, 100 N pull along y, links of the top layers cut two by two), default
 /// 60 + 60 modes with the three grasp corrections:
@@ -999,7 +999,7 @@ fn statics_under_pull_coarse_mesh() {
 /// | 52  | 4.808 | 8.00 / 8.07   | 20.81 / 19.63 | 0.110 / 0.112 | 0.053 |
 /// | 26  | 9.615 | 12.83 / 12.54 | 29.77 / 27.43 | 0.109 / 0.112 | 0.063 |
 ///
-/// DESIGN §2's prototype: grasp 12 → 14 → 17 → 21 → 30 mm, mean opening ≈ 1.9 mm intact, peak
+/// docs/design.md §2's prototype: grasp 12 → 14 → 17 → 21 → 30 mm, mean opening ≈ 1.9 mm intact, peak
 /// strain ≈ 0.15 (90 % below 7 %). The full FE matches it (12.07 → 29.77 mm; peak 0.123, p90
 /// 0.042–0.063); the mean opening is exactly F/(nk) in both models. The modal model is 4–8 % short
 /// in grasp displacement and within 1–9 % in max elongation. Effect of the mode count on the grasp

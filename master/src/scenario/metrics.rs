@@ -1,4 +1,4 @@
-//! The scenario metrics of DESIGN §6, from the recorded `results.csv`.
+//! The scenario metrics of docs/design.md §6, from the recorded `results.csv`.
 //!
 //! The guide line is measured independently of the controller, from the plant's link midpoints: the
 //! deformed aponeurosis surface y(x, z) is interpolated on the 13 × 10 grid of all link midpoints
@@ -16,8 +16,8 @@ use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
 use cell_interface::Phase;
 use std::path::Path;
 
-/// The design's ∂y_s/∂z (DESIGN §2), used only below the bottom layer.
-pub const DESIGN_DYDZ: f64 = 0.15;
+/// The design's ∂y_s/∂z (docs/design.md §2), used only below the bottom layer.
+pub const NOMINAL_DYDZ: f64 = 0.15;
 /// Half the aponeurosis thickness plus the cutting tolerance, g/2 + d (m).
 pub const LAYER_HALF_WIDTH: f64 = 0.002 + 0.002;
 /// The pulling force set point (N).
@@ -154,7 +154,7 @@ pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
         return layer_y(xs, ys, 0, x);
     }
     if z <= layer_z(bottom) {
-        return layer_y(xs, ys, bottom, x).map(|(y, s)| (y + DESIGN_DYDZ * (z - layer_z(bottom)), s));
+        return layer_y(xs, ys, bottom, x).map(|(y, s)| (y + NOMINAL_DYDZ * (z - layer_z(bottom)), s));
     }
     let l = (((grid::Z_TOP - z) / grid::Z_STEP).floor() as usize).min(bottom - 1);
     let w = (layer_z(l) - z) / grid::Z_STEP;
@@ -163,7 +163,7 @@ pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
     Some(((1.0 - w) * ya + w * yb, (1.0 - w) * sa + w * sb))
 }
 
-/// The current guide line as DESIGN §3 defines it, from the plant alone: per column the midpoint of the
+/// The current guide line as docs/design.md §3 defines it, from the plant alone: per column the midpoint of the
 /// top intact link, piecewise linear in x; (y, ∂y/∂x) at `x`. Before the first column with an intact link
 /// (in the last passage nothing intact remains behind the knife, which is at most one column spacing
 /// behind the first intact column) the first segment is continued for up to [`GUIDE_EXTRAPOLATION`];
@@ -285,7 +285,7 @@ pub struct Passage {
     pub cut_start: f64,
     pub cut_end: f64,
     pub cut_samples: usize,
-    /// To the current guide line: the top intact links' midpoints under the knife (DESIGN §3's guide line).
+    /// To the current guide line: the top intact links' midpoints under the knife (docs/design.md §3's guide line).
     pub to_guide: Dist,
     /// To the aponeurosis surface at the knife's depth (all link midpoints, interpolated in z).
     pub to_surface: Dist,

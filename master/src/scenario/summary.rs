@@ -1,4 +1,4 @@
-//! The `"scenario"` key of an experiment's `summary.json`: its metrics (DESIGN §6) and how it was run.
+//! The `"scenario"` key of an experiment's `summary.json`: its metrics (docs/design.md §6) and how it was run.
 //! Distances in mm, forces in N, positions in m, times in s; a metric without samples is `null`.
 
 use super::metrics::{Dist, Force, Metrics, Passage, LAYER_HALF_WIDTH, PULL};
@@ -108,7 +108,7 @@ pub struct ForceSummary {
 const DEFINITIONS: [(&str, &str); 7] = [
     (
         "distance_to_guide_line",
-        "perpendicular xy distance from the knife tip to the current guide line defined from the plant alone (DESIGN §3): per column the midpoint of the top intact link, piecewise linear in x, at the knife's x",
+        "perpendicular xy distance from the knife tip to the current guide line defined from the plant alone (docs/design.md §3): per column the midpoint of the top intact link, piecewise linear in x, at the knife's x",
     ),
     ("distance_to_surface_at_knife_depth", "perpendicular xy distance to the aponeurosis surface y(x, z) interpolated on all 130 link midpoints at the knife's x and z"),
     ("distance_to_controller_guide", "perpendicular xy distance to the controller's latest camera fit y = a2 x² + a1 x + a0 (guide.a*)"),

@@ -7,7 +7,7 @@ use meat::modal_file::ModalData;
 use plant::cell::{Cell, CellParams};
 use std::sync::{Mutex, OnceLock};
 
-/// The default modal data (DESIGN sizes), generated once through `xtask::plant_resources`.
+/// The default modal data (default sizes, docs/design.md §2.3), generated once through `xtask::plant_resources`.
 pub fn modal_data() -> ModalData {
     static DATA: OnceLock<ModalData> = OnceLock::new();
     static LOCK: Mutex<()> = Mutex::new(());
@@ -67,7 +67,7 @@ pub fn computed_torque(
     a * ((q_des - q) * kp + (qd_des - qd) * kd) + h
 }
 
-/// DESIGN §2's cutting surface y_s(x, z) (m).
+/// docs/design.md §2's cutting surface y_s(x, z) (m).
 pub fn y_surface(x: f64, z: f64) -> f64 {
     0.22 + 0.8 * (x - 0.5).powi(2) + 0.15 * (z - 0.32)
 }

@@ -1,4 +1,4 @@
-//! Test plant FMU `arm`: the joint interface of the cell's plant (DESIGN §4) without its physics, so the
+//! Test plant FMU `arm`: the joint interface of the cell's plant (docs/design.md §4) without its physics, so the
 //! master and third-party controllers can be tested before the real plant exists.
 //!
 //! Two 7-joint arms, `cutter` and `puller`; every joint is an independent damped rotor

@@ -1,4 +1,4 @@
-//! Test controller FMU `pd`: the joint interface of the cell's controller (DESIGN §4) with a joint-space PD
+//! Test controller FMU `pd`: the joint interface of the cell's controller (docs/design.md §4) with a joint-space PD
 //! law instead of the paper's controllers, so the master's plant–controller wiring can be run before the
 //! real controller exists.
 //!

@@ -156,7 +156,7 @@ pub struct CoSimulation {
 }
 
 impl CoSimulation {
-    /// The capabilities every FMU of this project declares (DESIGN §4).
+    /// The capabilities every FMU of this project declares (docs/design.md §4).
     pub fn ours(model_identifier: &str) -> Self {
         Self {
             model_identifier: model_identifier.to_owned(),

@@ -1,4 +1,4 @@
-//! Offline modal reduction of the meat (DESIGN §2): writes the modal file the plant ships.
+//! Offline modal reduction of the meat (docs/design.md §2): writes the modal file the plant ships.
 //!
 //! `cargo run --release -p meat --bin reduce -- --out meat.modes [--nx 12 --ny 6 --nz 10]
 //! [--modes-a 60 --modes-b 60] [--no-corrections] [--friction-stride 2]`
