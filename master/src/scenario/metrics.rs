@@ -16,7 +16,7 @@ use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
 use cell_interface::Phase;
 use std::path::Path;
 
-/// The design's ∂y_s/∂z (docs/design.md §2), used only below the bottom layer.
+/// The nominal surface's lean ∂y_s/∂z (docs/design.md §2.2), used only below the bottom layer.
 pub const NOMINAL_DYDZ: f64 = 0.15;
 /// Half the aponeurosis thickness plus the cutting tolerance, g/2 + d (m).
 pub const LAYER_HALF_WIDTH: f64 = 0.002 + 0.002;
