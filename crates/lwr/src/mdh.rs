@@ -3,9 +3,21 @@
 //! `T_{j-1,j} = Rot_x(α_j) Trans_x(d_j) Rot_z(θ_j) Trans_z(r_j)` (Khalil & Kleinfinger 1986; the paper's
 //! Table I). Its rotation is `R = Rot_x(α) Rot_z(θ)` and its translation `p = (d, −r sin α, r cos α)`,
 //! the origin of frame j in frame j−1, which does **not** depend on θ. The algorithms exploit this:
-//! every product with `R` is done as two plane rotations, by θ about z and by α about x.
+//! every product with `R` is done as two plane rotations (8 multiplications for a vector instead of 9
+//! for a general matrix, and far fewer for symmetric matrices).
 
 use crate::math::{Matrix3, Vector3};
+
+/// The twists α of Table I are all 0 or ±π/2, where `Rot_x(α)` is a signed permutation of y and z:
+/// the products with it then need no multiplication. [`Twist::General`] is any other α.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum Twist {
+    Zero,
+    HalfPi,
+    MinusHalfPi,
+    #[default]
+    General,
+}
 
 /// Constant part of one MDH joint: the twist `Rot_x(α)` and the offset `p`, precomputed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,17 +32,28 @@ pub(crate) struct MdhGeometry {
     pub p: Vector3,
     /// `p != 0`: lets the algorithms skip the translation terms of joints 1, 2, 4 and 6 of the LWR.
     pub has_offset: bool,
+    /// Which of the special twists (ca, sa) is, after the snap in [`MdhGeometry::new`].
+    pub twist: Twist,
 }
 
 impl MdhGeometry {
     pub fn new(alpha: f64, d: f64, r: f64) -> Self {
         // Snap the twists that are multiples of π/2 (all of Table I) to exact 0/±1, so that the
-        // rotations by them are exact. The change is ≤ 6e-17 per entry.
+        // products below are exact signed permutations. The change is ≤ 6e-17 per entry.
         let snap = |x: f64| if x.abs() < 1e-15 { 0.0 } else if (x.abs() - 1.0).abs() < 1e-15 { x.signum() } else { x };
         let (sa, ca) = alpha.sin_cos();
         let (ca, sa) = (snap(ca), snap(sa));
         let p = Vector3::new(d, -r * sa, r * ca);
-        Self { ca, sa, c2a: ca * ca - sa * sa, s2a: 2.0 * ca * sa, p, has_offset: p != Vector3::zeros() }
+        let twist = if ca == 1.0 && sa == 0.0 {
+            Twist::Zero
+        } else if ca == 0.0 && sa == 1.0 {
+            Twist::HalfPi
+        } else if ca == 0.0 && sa == -1.0 {
+            Twist::MinusHalfPi
+        } else {
+            Twist::General
+        };
+        Self { ca, sa, c2a: ca * ca - sa * sa, s2a: 2.0 * ca * sa, p, has_offset: p != Vector3::zeros(), twist }
     }
 }
 
@@ -46,25 +69,37 @@ pub(crate) struct MdhRotation {
     pub sq: f64,
     pub c2q: f64,
     pub s2q: f64,
+    pub twist: Twist,
 }
 
 impl MdhRotation {
     /// The rotation at θ, given `sq` = sin θ and `cq` = cos θ.
     #[inline]
     pub fn new(g: &MdhGeometry, sq: f64, cq: f64) -> Self {
-        Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq }
+        Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq, twist: g.twist }
     }
 
-    /// `Rot_x(α) (y, z)ᵀ = (ca y − sa z, sa y + ca z)`.
+    /// `Rot_x(α) (y, z)ᵀ = (ca y − sa z, sa y + ca z)`. For the special twists the same values without
+    /// the products by 0 and ±1 (exact, so equal to the general expression up to the sign of a zero).
     #[inline(always)]
     fn rot_x(&self, y: f64, z: f64) -> (f64, f64) {
-        (self.ca * y - self.sa * z, self.sa * y + self.ca * z)
+        match self.twist {
+            Twist::Zero => (y, z),
+            Twist::HalfPi => (-z, y),
+            Twist::MinusHalfPi => (z, -y),
+            Twist::General => (self.ca * y - self.sa * z, self.sa * y + self.ca * z),
+        }
     }
 
-    /// `Rot_x(α)ᵀ (y, z)ᵀ = (ca y + sa z, −sa y + ca z)`.
+    /// `Rot_x(α)ᵀ (y, z)ᵀ = (ca y + sa z, −sa y + ca z)`, special twists as in [`MdhRotation::rot_x`].
     #[inline(always)]
     fn rot_x_t(&self, y: f64, z: f64) -> (f64, f64) {
-        (self.ca * y + self.sa * z, -self.sa * y + self.ca * z)
+        match self.twist {
+            Twist::Zero => (y, z),
+            Twist::HalfPi => (z, -y),
+            Twist::MinusHalfPi => (-z, y),
+            Twist::General => (self.ca * y + self.sa * z, -self.sa * y + self.ca * z),
+        }
     }
 
     /// The 3×3 matrix `R`.
@@ -117,10 +152,15 @@ impl MdhRotation {
         let t02 = self.cq * s[(0, 2)] - self.sq * s[(1, 2)];
         let t12 = self.sq * s[(0, 2)] + self.cq * s[(1, 2)];
         let t22 = s[(2, 2)];
-        // Rot_x(α) T Rot_x(α)ᵀ: the same in the (y, z) plane by α.
+        // Rot_x(α) T Rot_x(α)ᵀ: the same in the (y, z) plane by α (2α = 0 or ±π for the special twists:
+        // c2a = ±1, s2a = 0, and the same sums as the general case).
         let a = 0.5 * (t11 + t22);
         let b = 0.5 * (t11 - t22);
-        let (u11, u22, u12) = (a + b * self.c2a - t12 * self.s2a, a - b * self.c2a + t12 * self.s2a, b * self.s2a + t12 * self.c2a);
+        let (u11, u22, u12) = match self.twist {
+            Twist::Zero => (a + b, a - b, t12),
+            Twist::HalfPi | Twist::MinusHalfPi => (a - b, a + b, -t12),
+            Twist::General => (a + b * self.c2a - t12 * self.s2a, a - b * self.c2a + t12 * self.s2a, b * self.s2a + t12 * self.c2a),
+        };
         let (u01, u02) = self.rot_x(t01, t02);
         Matrix3::new(t00, u01, u02, u01, u11, u12, u02, u12, u22)
     }
@@ -182,5 +222,28 @@ mod tests {
                 assert!((r.rotate_sym(&s) - dense * s * dense.transpose()).norm() < 1e-13);
             }
         }
+    }
+
+    #[test]
+    fn special_twists_give_the_general_products_bit_for_bit() {
+        // The permutation shortcuts against the general formulas with the same (snapped) ca, sa: equal
+        // to the bit (== also takes −0 for 0, the one difference products by exact zeros can make).
+        let v = Vector3::new(0.3, -1.2, 0.7);
+        let m = Matrix3::new(1.0, 2.0, -3.0, 0.5, -0.4, 0.9, 2.2, -1.1, 0.6);
+        let s = m + m.transpose();
+        let mut special = 0;
+        for g in geoms() {
+            for &q in &[0.0f64, 0.4, -2.1] {
+                let r = MdhRotation::new(&g, q.sin(), q.cos());
+                special += usize::from(r.twist != Twist::General);
+                let general = MdhRotation { twist: Twist::General, ..r };
+                assert_eq!(r.apply(&v), general.apply(&v));
+                assert_eq!(r.apply_t(&v), general.apply_t(&v));
+                assert_eq!(r.right_mul(&m), general.right_mul(&m));
+                assert_eq!(r.rotate(&m), general.rotate(&m));
+                assert_eq!(r.rotate_sym(&s), general.rotate_sym(&s));
+            }
+        }
+        assert_eq!(special, 9);
     }
 }
