@@ -464,6 +464,11 @@ impl Cell {
             ((Arm::Puller, Joint::Q), &s.puller.q),
             ((Arm::Puller, Joint::Qd), &s.puller.qd),
         ];
+        // Checked every step and nearly always finite: one branch-free pass (it vectorizes) before the search.
+        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        if arms.iter().all(|(_, v)| finite(v.as_slice())) && finite(&s.meat.q) && finite(&s.meat.v) {
+            return None;
+        }
         for ((robot, j), v) in arms {
             if let Some(i) = v.iter().position(|x| !x.is_finite()) {
                 return Some(names::joint(robot, j, i));

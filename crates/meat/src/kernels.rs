@@ -44,8 +44,9 @@ pub(crate) fn dot(r: &[f64], x: &[f64]) -> f64 {
 /// product. Eight rows per pass over `y`, so each element of `y` is loaded and stored once per
 /// eight rows; this is the "axpy" form, which the loop vectorizer handles without any reduction.
 /// Rows past the end of `a` (or a short last row) are ignored.
+/// Built for AVX2 when the CPU has it, like [`scatter_f32`].
 pub(crate) fn scatter(rows: &[f64], a: &[f64], y: &mut [f64]) {
-    scatter_body(rows, a, y)
+    pulp::Arch::new().dispatch(Scatter { rows, a, y })
 }
 
 /// The scatter for f64 or f32 matrices (`T`), always into an f64 `y`: a block's sum is formed in
@@ -93,25 +94,28 @@ where
 /// single precision: each block of eight (then four, then one) products is summed in f32 and the
 /// block's sum is added to the f64 `y` (see [`crate::implicit`] for the accuracy this keeps).
 ///
-/// These are the meat's per-step products, so this is the one kernel built twice: for AVX2
-/// (x86-64-v3), picked at run time when the CPU has it, and for the baseline target. The AVX2 build
-/// halves their time (eight f32 per instruction instead of four) and gives the same bits: the
-/// source fixes each element's sequence of IEEE multiplies and adds, the width only changes how
-/// many elements go through at once, and rustc forms no FMA
-/// (`kernels_are_bit_identical_across_instruction_sets`). The dispatch is pulp's, safe.
+/// These are the meat's per-step products, so the scatters are built twice: for AVX2 (x86-64-v3),
+/// picked at run time when the CPU has it, and for the baseline target. The AVX2 build halves their
+/// time (eight f32 per instruction instead of four) and gives the same bits: the source fixes each
+/// element's sequence of IEEE multiplies and adds, the width only changes how many elements go
+/// through at once, and rustc forms no FMA (`kernels_are_bit_identical_across_instruction_sets`).
+/// The dispatch is pulp's, safe.
 pub fn scatter_f32(rows: &[f32], a: &[f32], y: &mut [f64]) {
-    pulp::Arch::new().dispatch(ScatterF32 { rows, a, y })
+    pulp::Arch::new().dispatch(Scatter { rows, a, y })
 }
 
-/// [`scatter_f32`]'s arguments, for pulp to run its body with the CPU's vector features enabled
-/// (the body must be inlined into pulp's feature-enabled function, hence `inline(always)`).
-struct ScatterF32<'a> {
-    rows: &'a [f32],
-    a: &'a [f32],
+/// A scatter's arguments, for pulp to run its body with the CPU's vector features enabled (the body
+/// must be inlined into pulp's feature-enabled function, hence `inline(always)`).
+struct Scatter<'a, T> {
+    rows: &'a [T],
+    a: &'a [T],
     y: &'a mut [f64],
 }
 
-impl pulp::WithSimd for ScatterF32<'_> {
+impl<T> pulp::WithSimd for Scatter<'_, T>
+where
+    T: Copy + std::ops::Mul<Output = T> + std::ops::Add<Output = T> + Into<f64>,
+{
     type Output = ();
 
     #[inline(always)]
@@ -230,6 +234,12 @@ mod tests {
             let mut wide = y0.clone();
             scatter_f32(&rows, &a, &mut wide);
             assert!(base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline scatter differ");
+            // the same for the f64 scatter
+            let (rows, a): (Vec<f64>, Vec<f64>) = (rows.iter().map(|&x| f64::from(x) * 1.1).collect(), a.iter().map(|&x| f64::from(x)).collect());
+            let (mut base, mut wide) = (y0.clone(), y0.clone());
+            scatter_body(&rows, &a, &mut base);
+            scatter(&rows, &a, &mut wide);
+            assert!(base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline f64 scatter differ");
         }
     }
 
