@@ -32,9 +32,7 @@ fn deformed_links() -> Vec<LinkObservation> {
 fn bench(c: &mut Criterion) {
     let links = nominal_links();
     let deformed = deformed_links();
-    c.bench_function("vision: camera sample (130 links)", |b| {
-        b.iter(|| guide_line(black_box(&links), 10))
-    });
+    c.bench_function("vision: camera sample (130 links)", |b| b.iter(|| guide_line(black_box(&links), 10)));
     c.bench_function("vision: camera sample (130 links, deformed)", |b| {
         b.iter(|| guide_line(black_box(&deformed), 10))
     });
@@ -43,20 +41,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| Surface::new(black_box(pts.iter().copied())).0.num_points())
     });
 
-    let cut = CutTrajectory::new(
-        Quadratic {
-            a0: 0.42675,
-            a1: -0.8,
-            a2: 0.8,
-        },
-        0.36,
-        0.64,
-        0.35,
-        4.0,
-    );
-    c.bench_function("trajectory: cut sample", |b| {
-        b.iter(|| cut.at(black_box(1.7)))
-    });
+    let cut = CutTrajectory::new(Quadratic { a0: 0.42675, a1: -0.8, a2: 0.8 }, 0.36, 0.64, 0.35, 4.0);
+    c.bench_function("trajectory: cut sample", |b| b.iter(|| cut.at(black_box(1.7))));
     c.bench_function("trajectory: inverse arc length", |b| {
         b.iter(|| inverse_arc_length(&cut.curve, cut.xa, cut.xb, black_box(0.5 * cut.length)))
     });
@@ -80,10 +66,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| cutter.computed_torque(black_box(&qd), black_box(&w)))
     });
     cutter.update(&q, &qd);
-    let (j, wx) = (
-        cutter.data.jacobian,
-        Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2),
-    );
+    let (j, wx) = (cutter.data.jacobian, Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2));
     c.bench_function("control: redundancy resolution (J+, null space)", |b| {
         b.iter(|| joint_acceleration(black_box(&j), black_box(&wx), &qd, 10.0))
     });
@@ -91,24 +74,10 @@ fn bench(c: &mut Criterion) {
     let mut puller = RobotModel::new(Robot::Puller, 0.1, 1.0);
     let qp = Robot::Puller.initial_configuration();
     let (p, r) = (Vector3::new(0.5, 0.31, 0.37), knife_rotation(0.0));
-    let (hd, h) = (
-        Vector6::new(0.0, 100.0, 0.0, 0.0, 0.0, 0.0),
-        Vector6::new(1.0, 95.0, -2.0, 0.1, 0.0, 0.0),
-    );
+    let (hd, h) = (Vector6::new(0.0, 100.0, 0.0, 0.0, 0.0, 0.0), Vector6::new(1.0, 95.0, -2.0, 0.1, 0.0, 0.0));
     let pg = PullingGains::default();
     c.bench_function("control: pulling robot law", |b| {
-        b.iter(|| {
-            pulling_torque(
-                &mut puller,
-                black_box(&qp),
-                black_box(&qd),
-                &p,
-                &r,
-                &hd,
-                &h,
-                &pg,
-            )
-        })
+        b.iter(|| pulling_torque(&mut puller, black_box(&qp), black_box(&qd), &p, &r, &hd, &h, &pg))
     });
 
     let inp = Inputs::default();
@@ -132,10 +101,7 @@ fn bench(c: &mut Criterion) {
             ctl2.compute(black_box(n as f64 * 0.04), &inp, &mut log)
         })
     });
-    let inp_d = Inputs {
-        links: deformed.clone(),
-        ..Inputs::default()
-    };
+    let inp_d = Inputs { links: deformed.clone(), ..Inputs::default() };
     let mut n = 1u64;
     let mut ctl3 = Controller::new(Params::default());
     c.bench_function("controller step (with camera sample, deformed)", |b| {

@@ -149,7 +149,8 @@ const MAX_MOMENT: f64 = 500.0;
 /// so finiteness needs no test of its own).
 fn joints_plausible(robot: &RobotModel, q: &[f64; 7], qd: &[f64; 7]) -> bool {
     let l = robot.model.limits();
-    (0..7).all(|i| q[i] >= l.q_min[i] - Q_SLACK && q[i] <= l.q_max[i] + Q_SLACK && qd[i].abs() <= QD_FACTOR * l.qd_max[i])
+    (0..7)
+        .all(|i| q[i] >= l.q_min[i] - Q_SLACK && q[i] <= l.q_max[i] + Q_SLACK && qd[i].abs() <= QD_FACTOR * l.qd_max[i])
 }
 
 /// A finite wrench within [`MAX_FORCE`] and [`MAX_MOMENT`].
@@ -168,7 +169,8 @@ fn warning(t: f64, text: impl std::fmt::Display) -> Message {
 /// Records whether a robot's `readings` are plausible at t; logs only the changes, so a run of bad
 /// inputs gives one warning and its end one event.
 fn note_plausibility(bad: &mut bool, ok: bool, t: f64, robot: &str, readings: &str, log: &mut Vec<Message>) {
-    if *bad == !ok {
+    let unchanged = *bad != ok;
+    if unchanged {
         return;
     }
     *bad = !ok;
@@ -225,7 +227,8 @@ impl Controller {
             }
         }
 
-        let puller_ok = joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_plausible(&inp.puller_wrench);
+        let puller_ok =
+            joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_plausible(&inp.puller_wrench);
         note_plausibility(&mut self.state.puller_bad, puller_ok, t, "puller", "joint or wrench", log);
         if puller_ok {
             self.command_puller(t - t0, inp);
@@ -237,7 +240,9 @@ impl Controller {
     /// The camera's sample-and-hold of the guide line (§II-D); a failed sample keeps the last line.
     fn update_camera(&mut self, t: f64, t0: f64, links: &[LinkObservation], log: &mut Vec<Message>) {
         match self.state.camera.update(t - t0, links, LAYERS) {
-            CameraEvent::Failed { error, first: true } => log.push(warning(t, format_args!("vision: {error}; holding the last guide line"))),
+            CameraEvent::Failed { error, first: true } => {
+                log.push(warning(t, format_args!("vision: {error}; holding the last guide line")))
+            }
             CameraEvent::Recovered => log.push(event(t, "vision recovered")),
             _ => {}
         }
@@ -268,7 +273,10 @@ impl Controller {
             match e {
                 SequencerEvent::PassageStarted { passage, curve } => log.push(event(
                     t,
-                    format_args!("passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}", curve.a2, curve.a1, curve.a0),
+                    format_args!(
+                        "passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}",
+                        curve.a2, curve.a1, curve.a0
+                    ),
                 )),
                 SequencerEvent::NoGuide { passage } => {
                     log.push(warning(t, format_args!("no guide line for passage {passage}; retracting and waiting")))
@@ -303,7 +311,14 @@ impl Controller {
             let pose = lwr::kinematics::forward(&self.puller.model, &mut self.puller.data, &q);
             (pose.translation.into(), pose.rotation.into())
         });
-        let h_d = Vector6::new(0.0, pull_set_point(self.params.pull_force, self.params.pull_ramp, elapsed), 0.0, 0.0, 0.0, 0.0);
+        let h_d = Vector6::new(
+            0.0,
+            pull_set_point(self.params.pull_force, self.params.pull_ramp, elapsed),
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        );
         let (p, r, h) = (Vector3::from(p), Matrix3::from(r), Vector6::from(inp.puller_wrench));
         let c = pulling_torque(&mut self.puller, &q, &qd, &p, &r, &h_d, &h, &self.params.pulling);
         let tau = saturate(&c.tau, &self.puller.model.limits().tau_max);
@@ -334,11 +349,7 @@ impl Controller {
             Some(s) => s,
             None => return,
         };
-        let raw = match (
-            self.params.local_update,
-            seq.cut_curve(),
-            self.state.camera.curve(),
-        ) {
+        let raw = match (self.params.local_update, seq.cut_curve(), self.state.camera.curve()) {
             (true, Some(fitted), Some(current)) => {
                 let x = self.state.outputs.target[0];
                 current.y(x) - fitted.y(x)
@@ -395,7 +406,9 @@ mod tests {
         assert!(log.iter().all(|m| !m.warning), "{log:?}");
         // At rest at home and on the grasp, with no wrench and no pull yet: the torques are the gravity
         // torques of the controller's models (the knife's target is its measured pose, to rounding).
-        for (robot, q, tau) in [(Robot::Cutter, inp.cutter_q, out.cutter_tau), (Robot::Puller, inp.puller_q, out.puller_tau)] {
+        for (robot, q, tau) in
+            [(Robot::Cutter, inp.cutter_q, out.cutter_tau), (Robot::Puller, inp.puller_q, out.puller_tau)]
+        {
             let mut m = RobotModel::new(robot, c.params.friction, c.params.mass_scale);
             let g = lwr::rnea::gravity(&m.model, &mut m.data, &Vector7::from(q));
             assert!(g.amax() > 1.0 && (Vector7::from(tau) - g).amax() < 1e-6 * g.amax(), "{robot:?}: {tau:?} vs {g}");
@@ -422,8 +435,10 @@ mod tests {
         }
         let warnings = log.iter().filter(|m| m.warning).count();
         assert_eq!(warnings, 3, "{log:?}"); // cutter, puller, vision: once each
-        // Good inputs again: the outputs are, to the bit, those of a controller that never saw the bad
-        // ones (nothing of the bad run is left in the state; the held guide line is the same curve).
+                                            // Good inputs again: the outputs are, to the bit, those of a controller
+                                            // that never saw the bad
+                                            // ones (nothing of the bad run is left in the state; the held guide line is
+                                            // the same curve).
         let back = c.step(0.1, 1e-3, &good, &mut log);
         let mut fresh = Controller::new(Params::default());
         let reference = (0..=100).map(|i| fresh.step(i as f64 * 1e-3, 1e-3, &good, &mut vec![])).last();
@@ -466,7 +481,9 @@ mod tests {
         let (q, qd) = (Inputs::default().cutter_q, [0.1; 7]);
         assert!(joints_plausible(&c.cutter, &q, &qd));
         let l = *c.cutter.model.limits();
-        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, l.q_max[3] + Q_SLACK + 1e-9, l.q_min[3] - Q_SLACK - 1e-9] {
+        for bad in
+            [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, l.q_max[3] + Q_SLACK + 1e-9, l.q_min[3] - Q_SLACK - 1e-9]
+        {
             let mut b = q;
             b[3] = bad;
             assert!(!joints_plausible(&c.cutter, &b, &qd), "q = {bad}");
@@ -480,10 +497,7 @@ mod tests {
 
     #[test]
     fn compute_is_idempotent_in_time() {
-        let mut c = Controller::new(Params {
-            local_update: true,
-            ..Params::default()
-        });
+        let mut c = Controller::new(Params { local_update: true, ..Params::default() });
         let mut log = vec![];
         let inp = Inputs::default();
         let a = c.compute(0.0, &inp, &mut log);

@@ -127,11 +127,7 @@ pub struct CuttingGains {
 
 impl Default for CuttingGains {
     fn default() -> Self {
-        Self {
-            kp: 2500.0,
-            kd: 100.0,
-            kn: 10.0,
-        }
+        Self { kp: 2500.0, kd: 100.0, kn: 10.0 }
     }
 }
 
@@ -229,10 +225,7 @@ mod tests {
             let jjt = j * j.transpose();
             let cond = jjt.norm() * jjt.try_inverse().map(|m| m.norm()).unwrap_or(f64::INFINITY);
             let (w, e) = (joint_acceleration(j, &wx, &qd, 10.0), explicit(j));
-            assert!(
-                (w - e).norm() <= (1e-14 + 1e-16 * cond) * e.norm(),
-                "{w} vs {e} (cond {cond:e})"
-            );
+            assert!((w - e).norm() <= (1e-14 + 1e-16 * cond) * e.norm(), "{w} vs {e} (cond {cond:e})");
         }
         let zero = Matrix6x7::zeros();
         assert_eq!(joint_acceleration(&zero, &wx, &qd, 10.0), explicit(&zero));
@@ -248,9 +241,11 @@ mod tests {
         j.row_mut(2).fill(0.0);
         let jjt = j * j.transpose();
         assert!(cholesky_inverse_pivots(jjt).is_none() && jjt.cholesky().is_none());
-        let (wx, qd) = (Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2), Vector7::from([0.1, -0.2, 0.3, 0.05, 0.5, -0.1, 0.2]));
+        let (wx, qd) =
+            (Vector6::new(0.3, -0.2, 0.1, 0.5, -0.4, 0.2), Vector7::from([0.1, -0.2, 0.3, 0.05, 0.5, -0.1, 0.2]));
         let z = -10.0 * qd;
-        let damped = (jjt + Matrix6::identity() * 1e-6).cholesky().map(|ch| z + j.transpose() * ch.solve(&(wx - j * z)));
+        let damped =
+            (jjt + Matrix6::identity() * 1e-6).cholesky().map(|ch| z + j.transpose() * ch.solve(&(wx - j * z)));
         let w = joint_acceleration(&j, &wx, &qd, 10.0);
         assert!(damped.is_some_and(|e| (w - e).norm() <= 1e-9 * e.norm()), "{w} vs {damped:?}");
     }

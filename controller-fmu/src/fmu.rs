@@ -7,13 +7,11 @@
 //! has a logger (`fmi2DoStep`).
 
 use crate::controller::{Controller, Inputs, Message, Outputs, Params, LINKS};
-use fmi2::export::variables::RealParam;
-use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
-use fmi2::model_description::{
-    Causality, DefaultExperiment, ScalarVariable, Variability, VariableKind,
-};
 use cell_interface::names::{self, Joint, Robot};
 use cell_interface::Phase;
+use fmi2::export::variables::RealParam;
+use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
+use fmi2::model_description::{Causality, DefaultExperiment, ScalarVariable, Variability, VariableKind};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -124,7 +122,12 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     }
     for (k, l) in inputs.links.iter().enumerate() {
         for (c, axis) in names::AXES.iter().enumerate() {
-            t.real_input(&names::link_coord(k, c), l.p[c], "m", &format!("Midpoint of aponeurosis link {} (world {axis})", k + 1));
+            t.real_input(
+                &names::link_coord(k, c),
+                l.p[c],
+                "m",
+                &format!("Midpoint of aponeurosis link {} (world {axis})", k + 1),
+            );
             slots.push(Slot::LinkCoord(k, c));
         }
         t.push(
@@ -137,10 +140,16 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
         );
         slots.push(Slot::LinkIntact(k));
     }
-    for (robot, slot, eq) in [(Robot::Cutter, Slot::CutterTau as fn(usize) -> Slot, "17"), (Robot::Puller, Slot::PullerTau, "20")] {
+    for (robot, slot, eq) in
+        [(Robot::Cutter, Slot::CutterTau as fn(usize) -> Slot, "17"), (Robot::Puller, Slot::PullerTau, "20")]
+    {
         let who = if robot == Robot::Cutter { "Cutting" } else { "Pulling" };
         for i in 0..names::JOINTS {
-            t.real_output(&names::joint(robot, Joint::Tau, i), Joint::Tau.unit(), &format!("{who} robot joint torque {} (eq. {eq})", i + 1));
+            t.real_output(
+                &names::joint(robot, Joint::Tau, i),
+                Joint::Tau.unit(),
+                &format!("{who} robot joint torque {} (eq. {eq})", i + 1),
+            );
             slots.push(slot(i));
         }
     }
@@ -149,10 +158,20 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
         slots.push(Slot::Target(i));
     }
     for (i, name) in names::GUIDE.iter().enumerate() {
-        t.real_output(name, "", &format!("Coefficient a{i} of the latest camera guide line y = a2 x^2 + a1 x + a0 (eq. 7; units m^(1-{i}))"));
+        t.real_output(
+            name,
+            "",
+            &format!(
+                "Coefficient a{i} of the latest camera guide line y = a2 x^2 + a1 x + a0 (eq. 7; units m^(1-{i}))"
+            ),
+        );
         slots.push(Slot::Guide(i));
     }
-    t.real_output(names::GUIDE_DY, "m", "Filtered local update dy added to the desired y during the cut (eqs. 18-19; 0 in Experiment 1)");
+    t.real_output(
+        names::GUIDE_DY,
+        "m",
+        "Filtered local update dy added to the desired y during the cut (eqs. 18-19; 0 in Experiment 1)",
+    );
     slots.push(Slot::GuideDy);
     t.integer_output(names::PASSAGE, "Current passage, 1-based (0 before the first guide line, passages+1 when done)");
     slots.push(Slot::Passage);
@@ -254,12 +273,7 @@ impl FmuModel for ControllerFmu {
         })
     }
 
-    fn setup_experiment(
-        &mut self,
-        start_time: f64,
-        _stop_time: Option<f64>,
-        _tolerance: Option<f64>,
-    ) {
+    fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>, _tolerance: Option<f64>) {
         self.start_time = start_time;
         self.time = start_time;
     }
@@ -275,20 +289,13 @@ impl FmuModel for ControllerFmu {
             p.sequence.t_return,
         ];
         if positive.iter().any(|d| !(*d > 0.0)) {
-            return Err(ModelError::error(
-                "vision_period and every duration must be > 0",
-            ));
+            return Err(ModelError::error("vision_period and every duration must be > 0"));
         }
         if !(p.mass_scale > 0.0) || p.friction < 0.0 || p.dy_filter < 0.0 || p.pull_ramp < 0.0 {
-            return Err(ModelError::error(
-                "mass_scale must be > 0; friction, dy_filter and pull_ramp >= 0",
-            ));
+            return Err(ModelError::error("mass_scale must be > 0; friction, dy_filter and pull_ramp >= 0"));
         }
         if !(1..=5).contains(&self.passages) {
-            log.warning(&format!(
-                "passages = {} is outside 1..5; clamped",
-                self.passages
-            ));
+            log.warning(&format!("passages = {} is outside 1..5; clamped", self.passages));
         }
         self.apply_passages();
         self.controller.reset();
@@ -306,12 +313,7 @@ impl FmuModel for ControllerFmu {
         self.controller.advance(h);
         self.flush(log);
         let o = &self.controller.state.outputs;
-        if !o
-            .cutter_tau
-            .iter()
-            .chain(&o.puller_tau)
-            .all(|x| x.is_finite())
-        {
+        if !o.cutter_tau.iter().chain(&o.puller_tau).all(|x| x.is_finite()) {
             // Unreachable by construction (held commands are finite); a guard, not a behaviour.
             return Err(ModelError::error("non-finite torque"));
         }

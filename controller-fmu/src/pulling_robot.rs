@@ -95,12 +95,7 @@ pub fn pulling_torque(
     let mut wx = -data.jdot_qd;
     for i in 0..6 {
         let (lambda, kd, kf, spring) = if i == 1 {
-            (
-                g.lambda_y,
-                g.kd_y,
-                g.kf_y,
-                dead_zone_force(error[1], g.dead_zone, g.dead_zone_stiffness),
-            )
+            (g.lambda_y, g.kd_y, g.kf_y, dead_zone_force(error[1], g.dead_zone, g.dead_zone_stiffness))
         } else {
             (g.lambda, g.kd, g.kf, g.kp * error[i])
         };

@@ -77,13 +77,7 @@ pub enum SequencerEvent {
 }
 
 fn rest(p: [f64; 3], theta: f64) -> Move {
-    Move {
-        from: p,
-        from_theta: theta,
-        to: p,
-        to_theta: theta,
-        duration: 0.0,
-    }
+    Move { from: p, from_theta: theta, to: p, to_theta: theta, duration: 0.0 }
 }
 
 impl Sequencer {
@@ -156,10 +150,7 @@ impl Sequencer {
                     (Some(c), Some(_)) => {
                         let from = self.end_state(0.0);
                         self.start_passage(t, from, c, cfg);
-                        events.push(SequencerEvent::PassageStarted {
-                            passage: self.passage + 1,
-                            curve: c,
-                        });
+                        events.push(SequencerEvent::PassageStarted { passage: self.passage + 1, curve: c });
                         continue;
                     }
                     _ => break,
@@ -168,11 +159,7 @@ impl Sequencer {
             if !(t + 1e-9 >= end) {
                 break;
             }
-            let from = self.end_state(if self.phase == Phase::Cut {
-                dy
-            } else {
-                self.dy_end
-            });
+            let from = self.end_state(if self.phase == Phase::Cut { dy } else { self.dy_end });
             let (curve, z) = match (self.curve, depth) {
                 (Some(c), Some(z)) => (c, z),
                 _ => {
@@ -182,29 +169,14 @@ impl Sequencer {
             };
             let (xa, xb) = (cfg.x_start - cfg.margin, cfg.x_end + cfg.margin);
             let mv = |to: [f64; 3], to_theta: f64, duration: f64| {
-                Segment::Move(Move {
-                    from: from.p,
-                    from_theta: from.theta,
-                    to,
-                    to_theta,
-                    duration,
-                })
+                Segment::Move(Move { from: from.p, from_theta: from.theta, to, to_theta, duration })
             };
             let (phase, segment) = match self.phase {
-                Phase::Approach => (
-                    Phase::Descend,
-                    mv([from.p[0], from.p[1], z], from.theta, cfg.t_descend),
-                ),
-                Phase::Descend => (
-                    Phase::Cut,
-                    Segment::Cut(CutTrajectory::new(curve, xa, xb, z, cfg.t_cut)),
-                ),
+                Phase::Approach => (Phase::Descend, mv([from.p[0], from.p[1], z], from.theta, cfg.t_descend)),
+                Phase::Descend => (Phase::Cut, Segment::Cut(CutTrajectory::new(curve, xa, xb, z, cfg.t_cut))),
                 Phase::Cut => {
                     self.dy_end = dy;
-                    (
-                        Phase::Rise,
-                        mv([from.p[0], from.p[1], cfg.z_safe], from.theta, cfg.t_rise),
-                    )
+                    (Phase::Rise, mv([from.p[0], from.p[1], cfg.z_safe], from.theta, cfg.t_rise))
                 }
                 Phase::Rise => (Phase::Return, mv(cfg.home, 0.0, cfg.t_return)),
                 Phase::Return => {
@@ -220,10 +192,7 @@ impl Sequencer {
                     match guide {
                         Some(c) => {
                             self.start_passage(end, from, c, cfg);
-                            events.push(SequencerEvent::PassageStarted {
-                                passage: self.passage + 1,
-                                curve: c,
-                            });
+                            events.push(SequencerEvent::PassageStarted { passage: self.passage + 1, curve: c });
                         }
                         None => {
                             // Retract: rise to the safe height where we are and wait for a guide line.
@@ -235,9 +204,7 @@ impl Sequencer {
                                 to_theta: from.theta,
                                 duration: cfg.t_rise,
                             });
-                            events.push(SequencerEvent::NoGuide {
-                                passage: self.passage + 1,
-                            });
+                            events.push(SequencerEvent::NoGuide { passage: self.passage + 1 });
                         }
                     }
                     continue;
@@ -286,18 +253,9 @@ impl Sequencer {
 mod tests {
     use super::*;
 
-    const C: Quadratic = Quadratic {
-        a0: 0.42 + 0.15 * 0.045,
-        a1: -0.8,
-        a2: 0.8,
-    };
+    const C: Quadratic = Quadratic { a0: 0.42 + 0.15 * 0.045, a1: -0.8, a2: 0.8 };
 
-    fn run(
-        cfg: &SequenceConfig,
-        guide: Option<Quadratic>,
-        h: f64,
-        t_end: f64,
-    ) -> Vec<(f64, Desired, Phase, usize)> {
+    fn run(cfg: &SequenceConfig, guide: Option<Quadratic>, h: f64, t_end: f64) -> Vec<(f64, Desired, Phase, usize)> {
         let mut s = Sequencer::new(0.0, [0.36, 0.21, 0.45], 0.0);
         let mut ev = vec![];
         let n = (t_end / h).round() as usize;
@@ -333,11 +291,7 @@ mod tests {
         for w in out.windows(2) {
             let (a, b) = (&w[0].1, &w[1].1);
             let dp = ((0..3).map(|i| (a.p[i] - b.p[i]).powi(2)).sum::<f64>()).sqrt();
-            assert!(
-                dp < 1e-3 && (a.theta - b.theta).abs() < 1e-3,
-                "jump at {}",
-                w[1].0
-            );
+            assert!(dp < 1e-3 && (a.theta - b.theta).abs() < 1e-3, "jump at {}", w[1].0);
         }
         // The approach ends at the curve's heading at the start extremity (no orientation step at the cut).
         let d = at(2.5).1;
@@ -354,10 +308,7 @@ mod tests {
         assert_eq!(d.p, [0.36, 0.21, 0.45]);
         s.step(1.0, Some(C), 0.0, &cfg, &mut ev);
         assert_eq!(s.phase, Phase::Approach);
-        assert!(matches!(
-            ev[0],
-            SequencerEvent::PassageStarted { passage: 1, .. }
-        ));
+        assert!(matches!(ev[0], SequencerEvent::PassageStarted { passage: 1, .. }));
     }
 
     #[test]

@@ -73,18 +73,10 @@ pub fn arc_length(c: &Quadratic, xa: f64, x: f64) -> f64 {
 }
 
 fn gauss_legendre(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    const X: [f64; 4] = [
-        0.183_434_642_495_649_8,
-        0.525_532_409_916_329,
-        0.796_666_477_413_626_7,
-        0.960_289_856_497_536_3,
-    ];
-    const W: [f64; 4] = [
-        0.362_683_783_378_362,
-        0.313_706_645_877_887_3,
-        0.222_381_034_453_374_5,
-        0.101_228_536_290_376_3,
-    ];
+    const X: [f64; 4] =
+        [0.183_434_642_495_649_8, 0.525_532_409_916_329, 0.796_666_477_413_626_7, 0.960_289_856_497_536_3];
+    const W: [f64; 4] =
+        [0.362_683_783_378_362, 0.313_706_645_877_887_3, 0.222_381_034_453_374_5, 0.101_228_536_290_376_3];
     let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
     let mut s = 0.0;
     for (x, w) in X.iter().zip(W.iter()) {
@@ -153,21 +145,13 @@ pub struct Desired {
 
 impl Desired {
     pub fn at_rest(p: [f64; 3], theta: f64) -> Self {
-        Self {
-            p,
-            theta,
-            ..Default::default()
-        }
+        Self { p, theta, ..Default::default() }
     }
     pub fn position(&self) -> Vector3 {
         Vector3::from(self.p)
     }
     pub fn is_finite(&self) -> bool {
-        self.p
-            .iter()
-            .chain(&self.v)
-            .chain(&self.a)
-            .all(|x| x.is_finite())
+        self.p.iter().chain(&self.v).chain(&self.a).all(|x| x.is_finite())
             && self.theta.is_finite()
             && self.theta_d.is_finite()
             && self.theta_dd.is_finite()
@@ -202,7 +186,7 @@ impl CutTrajectory {
         let ypp = c.curvature_term();
         let g = (1.0 + yp * yp).sqrt(); // ds/dx (for x increasing)
         let gp = yp * ypp / g; // dg/dx
-        // s = ∫ g dx: ṡ = g ẋ, s̈ = g ẍ + g' ẋ².
+                               // s = ∫ g dx: ṡ = g ẋ, s̈ = g ẍ + g' ẋ².
         let xd = sd / g;
         let xdd = (sdd - gp * xd * xd) / g;
         let yd = yp * xd;
@@ -212,14 +196,7 @@ impl CutTrajectory {
         let theta = yp.atan();
         let theta_d = ypp * xd / den;
         let theta_dd = ypp * xdd / den - 2.0 * yp * ypp * ypp * xd * xd / (den * den);
-        Desired {
-            p: [x, c.y(x), self.z],
-            v: [xd, yd, 0.0],
-            a: [xdd, ydd, 0.0],
-            theta,
-            theta_d,
-            theta_dd,
-        }
+        Desired { p: [x, c.y(x), self.z], v: [xd, yd, 0.0], a: [xdd, ydd, 0.0], theta, theta_d, theta_dd }
     }
 }
 
@@ -255,11 +232,7 @@ impl Move {
 mod tests {
     use super::*;
 
-    const C: Quadratic = Quadratic {
-        a0: 0.42,
-        a1: -0.8,
-        a2: 0.8,
-    }; // 0.22 + 0.8 (x − 0.5)²
+    const C: Quadratic = Quadratic { a0: 0.42, a1: -0.8, a2: 0.8 }; // 0.22 + 0.8 (x − 0.5)²
 
     #[test]
     fn arc_length_closed_form_matches_quadrature() {
@@ -278,11 +251,7 @@ mod tests {
         };
         assert!((arc_length(&C, 0.36, 0.64) - fine).abs() < 1e-14);
         // A straight line: √(1+a₁²)·Δx, through both branches.
-        let line = Quadratic {
-            a0: 0.1,
-            a1: 0.3,
-            a2: 0.0,
-        };
+        let line = Quadratic { a0: 0.1, a1: 0.3, a2: 0.0 };
         assert!((arc_length(&line, 0.36, 0.64) - 0.28 * (1.09f64).sqrt()).abs() < 1e-15);
         let nearly = Quadratic { a2: 1e-9, ..line };
         assert!((arc_length(&nearly, 0.36, 0.64) - 0.28 * (1.09f64).sqrt()).abs() < 1e-9);
@@ -290,19 +259,7 @@ mod tests {
 
     #[test]
     fn inverse_arc_length_is_accurate_to_1e_9() {
-        for c in [
-            C,
-            Quadratic {
-                a0: 0.0,
-                a1: 0.2,
-                a2: -3.0,
-            },
-            Quadratic {
-                a0: 0.2,
-                a1: 0.0,
-                a2: 1e-8,
-            },
-        ] {
+        for c in [C, Quadratic { a0: 0.0, a1: 0.2, a2: -3.0 }, Quadratic { a0: 0.2, a1: 0.0, a2: 1e-8 }] {
             let total = arc_length(&c, 0.36, 0.64);
             for i in 0..=100 {
                 let x = 0.36 + 0.28 * i as f64 / 100.0;
@@ -341,21 +298,13 @@ mod tests {
             let start = cut.at(0.0);
             let end = cut.at(4.0);
             assert!((start.p[0] - xa).abs() < 1e-12 && (end.p[0] - xb).abs() < 1e-12);
-            assert!(
-                (start.p[1] - C.y(xa)).abs() < 1e-12 && start.v.iter().all(|v| v.abs() < 1e-12)
-            );
+            assert!((start.p[1] - C.y(xa)).abs() < 1e-12 && start.v.iter().all(|v| v.abs() < 1e-12));
             let h = 1e-5;
             for &t in &[0.5, 1.3, 2.0, 3.1] {
                 let (p, m, d) = (cut.at(t + h), cut.at(t - h), cut.at(t));
                 for i in 0..3 {
-                    assert!(
-                        ((p.p[i] - m.p[i]) / (2.0 * h) - d.v[i]).abs() < 1e-7,
-                        "v{i} at {t}"
-                    );
-                    assert!(
-                        ((p.v[i] - m.v[i]) / (2.0 * h) - d.a[i]).abs() < 1e-6,
-                        "a{i} at {t}"
-                    );
+                    assert!(((p.p[i] - m.p[i]) / (2.0 * h) - d.v[i]).abs() < 1e-7, "v{i} at {t}");
+                    assert!(((p.v[i] - m.v[i]) / (2.0 * h) - d.a[i]).abs() < 1e-6, "a{i} at {t}");
                 }
                 assert!(((p.theta - m.theta) / (2.0 * h) - d.theta_d).abs() < 1e-7);
                 assert!(((p.theta_d - m.theta_d) / (2.0 * h) - d.theta_dd).abs() < 1e-6);
@@ -384,13 +333,8 @@ mod tests {
 
     #[test]
     fn move_ends_at_rest() {
-        let m = Move {
-            from: [0.36, 0.21, 0.45],
-            from_theta: 0.0,
-            to: [0.36, 0.27, 0.45],
-            to_theta: -0.22,
-            duration: 1.5,
-        };
+        let m =
+            Move { from: [0.36, 0.21, 0.45], from_theta: 0.0, to: [0.36, 0.27, 0.45], to_theta: -0.22, duration: 1.5 };
         let (a, b) = (m.at(0.0), m.at(1.5));
         assert_eq!(a.p, m.from);
         assert!((b.p[1] - 0.27).abs() < 1e-15 && (b.theta + 0.22).abs() < 1e-15);

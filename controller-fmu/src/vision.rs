@@ -30,10 +30,7 @@ impl std::fmt::Display for VisionError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             VisionError::NoIntactLinks => write!(f, "no intact link with a plausible midpoint"),
-            VisionError::TooFewColumns(n) => write!(
-                f,
-                "only {n} column(s) with an intact link; a quadratic needs 3"
-            ),
+            VisionError::TooFewColumns(n) => write!(f, "only {n} column(s) with an intact link; a quadratic needs 3"),
             VisionError::BadFit(m) => write!(f, "guide line cannot be fitted: {m}"),
         }
     }
@@ -89,9 +86,7 @@ impl Surface {
         if !(x.is_finite() && z.is_finite()) {
             return None;
         }
-        self.tri
-            .barycentric()
-            .interpolate(|v| v.data().y, Point2::new(x, z))
+        self.tri.barycentric().interpolate(|v| v.data().y, Point2::new(x, z))
     }
 }
 
@@ -107,12 +102,7 @@ fn guide_heights(all: &[[f64; 3]], guide: &[(f64, f64, f64)]) -> Vec<f64> {
 fn column_tops(links: &[LinkObservation], layers: usize) -> Vec<[f64; 3]> {
     let mut tops: Vec<[f64; 3]> = links
         .chunks(layers.max(1))
-        .filter_map(|col| {
-            col.iter()
-                .filter(|l| plausible(l))
-                .max_by(|a, b| a.p[2].total_cmp(&b.p[2]))
-                .map(|l| l.p)
-        })
+        .filter_map(|col| col.iter().filter(|l| plausible(l)).max_by(|a, b| a.p[2].total_cmp(&b.p[2])).map(|l| l.p))
         .collect();
     tops.sort_by(|a, b| a[0].total_cmp(&b[0]));
     tops
@@ -166,17 +156,10 @@ pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine,
     let (x_lo, x_hi) = (tops[0][0], tops[tops.len() - 1][0]);
     let steepest = curve.slope(x_lo).abs().max(curve.slope(x_hi).abs());
     if !(steepest <= MAX_GUIDE_SLOPE) {
-        return Err(VisionError::BadFit(format!(
-            "slope {steepest:.3} exceeds {MAX_GUIDE_SLOPE}"
-        )));
+        return Err(VisionError::BadFit(format!("slope {steepest:.3} exceeds {MAX_GUIDE_SLOPE}")));
     }
     let z_top = tops.iter().map(|p| p[2]).sum::<f64>() / tops.len() as f64;
-    Ok(GuideLine {
-        points,
-        curve,
-        z_top,
-        intact: intact.len(),
-    })
+    Ok(GuideLine { points, curve, z_top, intact: intact.len() })
 }
 
 /// An intact link with a plausible midpoint.
@@ -197,10 +180,7 @@ pub fn fit_quadratic(points: &[[f64; 2]]) -> Result<Quadratic, VisionError> {
         return Err(VisionError::BadFit(format!("{n} points")));
     }
     let mean = points.iter().map(|p| p[0]).sum::<f64>() / n as f64;
-    let spread = points
-        .iter()
-        .map(|p| (p[0] - mean).abs())
-        .fold(0.0, f64::max);
+    let spread = points.iter().map(|p| (p[0] - mean).abs()).fold(0.0, f64::max);
     if !(spread > 1e-6) {
         return Err(VisionError::BadFit("all points at the same x".into()));
     }
@@ -212,15 +192,9 @@ pub fn fit_quadratic(points: &[[f64; 2]]) -> Result<Quadratic, VisionError> {
         ata += row * row.transpose();
         aty += row * p[1];
     }
-    let b = ata
-        .cholesky()
-        .map(|c| c.solve(&aty))
-        .filter(|b| b.iter().all(|x| x.is_finite()))
-        .ok_or_else(|| {
-            VisionError::BadFit(
-                "the points do not determine a quadratic (fewer than 3 distinct x)".into(),
-            )
-        })?;
+    let b = ata.cholesky().map(|c| c.solve(&aty)).filter(|b| b.iter().all(|x| x.is_finite())).ok_or_else(|| {
+        VisionError::BadFit("the points do not determine a quadratic (fewer than 3 distinct x)".into())
+    })?;
     // y = b0 + b1 u + b2 u², u = (x − m)/s.
     let (m, s) = (mean, spread);
     let a2 = b[2] / (s * s);
@@ -261,12 +235,7 @@ pub enum CameraEvent {
 
 impl Camera {
     pub fn new(period: f64) -> Self {
-        Self {
-            period: if period > 0.0 { period } else { 0.04 },
-            next: 0,
-            held: None,
-            failing: false,
-        }
+        Self { period: if period > 0.0 { period } else { 0.04 }, next: 0, held: None, failing: false }
     }
 
     /// Takes a sample if one is due at time `t` (the communication point, zero-order hold of the inputs).
@@ -342,10 +311,7 @@ mod tests {
         }
         for i in 0..50 {
             let (x, z) = (0.381 + 0.0047 * i as f64, 0.276 + 0.0017 * i as f64);
-            assert!(
-                (s.y_at(x, z).unwrap() - plane(x, z)).abs() < 1e-13,
-                "at {x} {z}"
-            );
+            assert!((s.y_at(x, z).unwrap() - plane(x, z)).abs() < 1e-13, "at {x} {z}");
         }
         assert_eq!(s.y_at(0.2, 0.3), None);
     }
@@ -361,17 +327,11 @@ mod tests {
         let bound = 1.6 * 0.02 * 0.02 / 8.0;
         let mut worst: f64 = 0.0;
         for i in 0..200 {
-            let (x, z) = (
-                0.38 + 0.24 * ((i as f64 * 0.618) % 1.0),
-                0.275 + 0.09 * ((i as f64 * 0.377) % 1.0),
-            );
+            let (x, z) = (0.38 + 0.24 * ((i as f64 * 0.618) % 1.0), 0.275 + 0.09 * ((i as f64 * 0.377) % 1.0));
             let e = (s.y_at(x, z).unwrap() - nominal_surface(x, z)).abs();
             worst = worst.max(e);
         }
-        assert!(
-            worst <= bound * (1.0 + 1e-9) && worst > 0.0,
-            "{worst} vs {bound}"
-        );
+        assert!(worst <= bound * (1.0 + 1e-9) && worst > 0.0, "{worst} vs {bound}");
     }
 
     /// A seeded xorshift generator: uniform in [-1, 1).
@@ -390,7 +350,8 @@ mod tests {
     /// points in general position (no four cocircular), as the random sets below are.
     fn brute_force_delaunay_y(pts: &[[f64; 3]], q: [f64; 2]) -> Option<f64> {
         let xz = |p: &[f64; 3]| [p[0], p[2]];
-        let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+        let cross =
+            |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
         let n = pts.len();
         for i in 0..n {
             for j in i + 1..n {
@@ -408,7 +369,8 @@ mod tests {
                     let inside = |d: [f64; 2]| {
                         let r = |p: [f64; 2]| [p[0] - d[0], p[1] - d[1], (p[0] - d[0]).powi(2) + (p[1] - d[1]).powi(2)];
                         let (a, b, c) = (r(a), r(b), r(c));
-                        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+                        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+                            + a[2] * (b[0] * c[1] - b[1] * c[0]);
                         det * area.signum() > 0.0
                     };
                     let empty = (0..n).all(|m| m == i || m == j || m == k || !inside(xz(&pts[m])));
@@ -486,22 +448,10 @@ mod tests {
 
     #[test]
     fn fit_recovers_known_coefficients() {
-        let q = Quadratic {
-            a0: 0.42,
-            a1: -0.8,
-            a2: 0.8,
-        };
-        let pts: Vec<[f64; 2]> = (0..29)
-            .map(|i| 0.36 + 0.01 * i as f64)
-            .map(|x| [x, q.y(x)])
-            .collect();
+        let q = Quadratic { a0: 0.42, a1: -0.8, a2: 0.8 };
+        let pts: Vec<[f64; 2]> = (0..29).map(|i| 0.36 + 0.01 * i as f64).map(|x| [x, q.y(x)]).collect();
         let f = fit_quadratic(&pts).unwrap();
-        assert!(
-            (f.a0 - q.a0).abs() < 1e-11
-                && (f.a1 - q.a1).abs() < 1e-11
-                && (f.a2 - q.a2).abs() < 1e-11,
-            "{f:?}"
-        );
+        assert!((f.a0 - q.a0).abs() < 1e-11 && (f.a1 - q.a1).abs() < 1e-11 && (f.a2 - q.a2).abs() < 1e-11, "{f:?}");
         assert!(fit_quadratic(&[[0.4, 0.2], [0.4, 0.3], [0.4, 0.1]]).is_err());
         assert!(fit_quadratic(&[[0.4, 0.2], [0.5, 0.3]]).is_err());
     }
@@ -513,11 +463,7 @@ mod tests {
         // The top layer z = 0.365: y = 0.22 + 0.8(x−0.5)² + 0.15·0.045 — points between columns carry the
         // linear-interpolation error (≤ 8e-5 m), so the fit is close but not exact.
         assert!((g.z_top - 0.365).abs() < 1e-12 && g.intact == 130);
-        let want = Quadratic {
-            a0: 0.42 + 0.15 * 0.045,
-            a1: -0.8,
-            a2: 0.8,
-        };
+        let want = Quadratic { a0: 0.42 + 0.15 * 0.045, a1: -0.8, a2: 0.8 };
         for x in [0.36, 0.5, 0.64] {
             assert!((g.curve.y(x) - want.y(x)).abs() < 1e-4, "x {x}");
         }
@@ -550,13 +496,8 @@ mod tests {
         assert!(guide_line(&links, 10).is_ok());
         // A wildly steep "surface" is rejected.
         let mut steep = nominal_links();
-        steep
-            .iter_mut()
-            .for_each(|l| l.p[1] = 30.0 * (l.p[0] - 0.5) * (l.p[0] - 0.5));
-        assert!(matches!(
-            guide_line(&steep, 10),
-            Err(VisionError::BadFit(_))
-        ));
+        steep.iter_mut().for_each(|l| l.p[1] = 30.0 * (l.p[0] - 0.5) * (l.p[0] - 0.5));
+        assert!(matches!(guide_line(&steep, 10), Err(VisionError::BadFit(_))));
         assert_eq!(guide_line(&[], 10), Err(VisionError::NoIntactLinks));
     }
 
@@ -570,14 +511,8 @@ mod tests {
         assert_eq!(cam.update(0.04, &links, 10), CameraEvent::Sampled);
         let mut none = links.clone();
         none.iter_mut().for_each(|l| l.intact = false);
-        assert!(matches!(
-            cam.update(0.08, &none, 10),
-            CameraEvent::Failed { first: true, .. }
-        ));
-        assert!(matches!(
-            cam.update(0.12, &none, 10),
-            CameraEvent::Failed { first: false, .. }
-        ));
+        assert!(matches!(cam.update(0.08, &none, 10), CameraEvent::Failed { first: true, .. }));
+        assert!(matches!(cam.update(0.12, &none, 10), CameraEvent::Failed { first: false, .. }));
         assert_eq!(cam.held.as_ref().map(|h| h.0), Some(0.04)); // held, not lost
         assert_eq!(cam.update(0.16, &links, 10), CameraEvent::Recovered);
     }

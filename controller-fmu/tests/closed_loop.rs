@@ -21,35 +21,19 @@ impl Arm {
         let mut model = Model::lwr4_robot(robot);
         model.set_viscous_friction(Vector7::repeat(0.1)).unwrap();
         let data = Data::new(&model);
-        Self {
-            model,
-            data,
-            q: robot.initial_configuration(),
-            qd: Vector7::zeros(),
-        }
+        Self { model, data, q: robot.initial_configuration(), qd: Vector7::zeros() }
     }
 
     /// One RK4 step of length h under constant τ and an environment wrench F(q) on the tool.
-    fn step(
-        &mut self,
-        tau: &Vector7,
-        h: f64,
-        wrench: &dyn Fn(&Model, &mut Data, &Vector7) -> Option<Vector6>,
-    ) {
+    fn step(&mut self, tau: &Vector7, h: f64, wrench: &dyn Fn(&Model, &mut Data, &Vector7) -> Option<Vector6>) {
         let mut f = |q: &Vector7, qd: &Vector7| -> Vector7 {
             let w = wrench(&self.model, &mut self.data, q);
             lwr::aba::aba(&self.model, &mut self.data, q, qd, tau, w.as_ref())
         };
         let (q, qd) = (self.q, self.qd);
         let k1 = (qd, f(&q, &qd));
-        let k2 = (
-            qd + k1.1 * (h / 2.0),
-            f(&(q + k1.0 * (h / 2.0)), &(qd + k1.1 * (h / 2.0))),
-        );
-        let k3 = (
-            qd + k2.1 * (h / 2.0),
-            f(&(q + k2.0 * (h / 2.0)), &(qd + k2.1 * (h / 2.0))),
-        );
+        let k2 = (qd + k1.1 * (h / 2.0), f(&(q + k1.0 * (h / 2.0)), &(qd + k1.1 * (h / 2.0))));
+        let k3 = (qd + k2.1 * (h / 2.0), f(&(q + k2.0 * (h / 2.0)), &(qd + k2.1 * (h / 2.0))));
         let k4 = (qd + k3.1 * h, f(&(q + k3.0 * h), &(qd + k3.1 * h)));
         self.q = q + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
         self.qd = qd + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
@@ -113,20 +97,20 @@ fn track_passage(params: Params, t_end: f64) -> ([f64; 2], [f64; 2], f64) {
 #[test]
 fn cutter_tracks_a_passage_within_half_a_millimetre_and_half_a_degree() {
     let (cut, all, peak) = track_passage(Params::default(), 9.0);
-    eprintln!("passage 1: max error during the cut {:.4} mm, {:.4} deg; whole passage {:.4} mm; peak |τ|/τ_max {:.2}", cut[0] * 1e3, cut[1].to_degrees(), all[0] * 1e3, peak);
+    eprintln!(
+        "passage 1: max error during the cut {:.4} mm, {:.4} deg; whole passage {:.4} mm; peak |τ|/τ_max {:.2}",
+        cut[0] * 1e3,
+        cut[1].to_degrees(),
+        all[0] * 1e3,
+        peak
+    );
     assert!(cut[0] < 0.5e-3 && all[0] < 0.5e-3, "{cut:?} {all:?}");
     assert!(cut[1].to_degrees() < 0.5, "{cut:?}");
 }
 
 #[test]
 fn cutter_tracks_with_ten_percent_mass_error() {
-    let (cut, all, _) = track_passage(
-        Params {
-            mass_scale: 1.1,
-            ..Params::default()
-        },
-        9.0,
-    );
+    let (cut, all, _) = track_passage(Params { mass_scale: 1.1, ..Params::default() }, 9.0);
     eprintln!(
         "mass_scale 1.1: max error during the cut {:.4} mm, {:.4} deg; whole passage {:.4} mm",
         cut[0] * 1e3,
@@ -155,16 +139,10 @@ fn law_alone_tracks_orientation_of_a_turning_move() {
         let c = cutting_torque(&mut robot, &arm.q, &arm.qd, &d, &g);
         arm.step(&c.tau, H, &no_wrench);
         let pose = arm.tool();
-        let e = lwr::math::log3(
-            &(knife_rotation(mv.at((i + 1) as f64 * H).theta) * pose.rotation.transpose()),
-        )
-        .norm();
+        let e = lwr::math::log3(&(knife_rotation(mv.at((i + 1) as f64 * H).theta) * pose.rotation.transpose())).norm();
         worst = worst.max(e);
     }
-    eprintln!(
-        "turning move: max orientation error {:.4} deg",
-        worst.to_degrees()
-    );
+    eprintln!("turning move: max orientation error {:.4} deg", worst.to_degrees());
     assert!(worst.to_degrees() < 0.5);
 }
 
@@ -183,14 +161,8 @@ fn null_space_damping_stops_self_motion() {
         };
         arm.qd = p;
         let start = arm.tool();
-        let d = Desired::at_rest(
-            start.translation.into(),
-            controller::trajectory::heading_of(&start.rotation),
-        );
-        let g = CuttingGains {
-            kn,
-            ..CuttingGains::default()
-        };
+        let d = Desired::at_rest(start.translation.into(), controller::trajectory::heading_of(&start.rotation));
+        let g = CuttingGains { kn, ..CuttingGains::default() };
         for _ in 0..1000 {
             let c = cutting_torque(&mut robot, &arm.q, &arm.qd, &d, &g);
             arm.step(&c.tau, H, &no_wrench);
@@ -198,9 +170,7 @@ fn null_space_damping_stops_self_motion() {
         arm.qd.norm() / p.norm()
     };
     let (damped, undamped) = (run(10.0), run(0.0));
-    eprintln!(
-        "self-motion after 1 s: |q̇|/|q̇₀| = {damped:.2e} with k_n = 10, {undamped:.2e} with k_n = 0"
-    );
+    eprintln!("self-motion after 1 s: |q̇|/|q̇₀| = {damped:.2e} with k_n = 10, {undamped:.2e} with k_n = 0");
     assert!(damped < 1e-3, "{damped}");
     assert!(undamped > 10.0 * damped);
 }
@@ -242,14 +212,11 @@ fn pull_against_spring(ks: f64, t_release: f64, t_end: f64) -> (Series, Series) 
 fn impedance_settles_at_100_n_within_one_percent() {
     for ks in [5e3, 2e4, 5e4] {
         let (force, _) = pull_against_spring(ks, f64::INFINITY, 2.0);
-        let settle = force
-            .iter()
-            .rev()
-            .find(|(_, f)| (f - 100.0).abs() > 1.0)
-            .map(|(t, _)| *t)
-            .unwrap_or(0.0);
+        let settle = force.iter().rev().find(|(_, f)| (f - 100.0).abs() > 1.0).map(|(t, _)| *t).unwrap_or(0.0);
         let last = force.last().unwrap().1;
-        eprintln!("K_s = {ks:.0} N/m: force settles within 1 % at t = {settle:.3} s (ramp ends at 1 s); final {last:.3} N");
+        eprintln!(
+            "K_s = {ks:.0} N/m: force settles within 1 % at t = {settle:.3} s (ramp ends at 1 s); final {last:.3} N"
+        );
         assert!(settle < 1.2, "K_s {ks}: settled only at {settle}");
         assert!((last - 100.0).abs() < 1.0);
     }
@@ -260,9 +227,13 @@ fn impedance_motion_stays_bounded_when_the_spring_is_removed() {
     let (_, pos) = pull_against_spring(2e4, 2.0, 6.0);
     let max = pos.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
     let tail: Vec<f64> = pos.iter().filter(|p| p.0 > 5.0).map(|p| p.1).collect();
-    let drift = tail.iter().cloned().fold(f64::MIN, f64::max)
-        - tail.iter().cloned().fold(f64::MAX, f64::min);
-    eprintln!("spring removed at 2 s: max travel {:.1} mm, final {:.1} mm, drift over the last second {:.3} mm", max * 1e3, pos.last().unwrap().1 * 1e3, drift * 1e3);
+    let drift = tail.iter().cloned().fold(f64::MIN, f64::max) - tail.iter().cloned().fold(f64::MAX, f64::min);
+    eprintln!(
+        "spring removed at 2 s: max travel {:.1} mm, final {:.1} mm, drift over the last second {:.3} mm",
+        max * 1e3,
+        pos.last().unwrap().1 * 1e3,
+        drift * 1e3
+    );
     // Dead zone 40 mm + 100 N / 5000 N/m = 60 mm at rest.
     assert!(max < 0.08, "{max}");
     assert!((pos.last().unwrap().1 - 0.06).abs() < 0.005);
@@ -275,9 +246,16 @@ fn impedance_motion_stays_bounded_when_the_spring_is_removed() {
 #[test]
 fn law_torque_equals_a_w_plus_h_with_the_explicit_pseudo_inverse_along_a_move() {
     let mut arm = Arm::new(Robot::Cutter);
-    let (mut robot, mut reference) = (RobotModel::new(Robot::Cutter, 0.1, 1.0), RobotModel::new(Robot::Cutter, 0.1, 1.0));
+    let (mut robot, mut reference) =
+        (RobotModel::new(Robot::Cutter, 0.1, 1.0), RobotModel::new(Robot::Cutter, 0.1, 1.0));
     let g = CuttingGains::default();
-    let mv = controller::trajectory::Move { from: [0.36, 0.21, 0.45], from_theta: 0.0, to: [0.40, 0.25, 0.35], to_theta: -0.22, duration: 1.5 };
+    let mv = controller::trajectory::Move {
+        from: [0.36, 0.21, 0.45],
+        from_theta: 0.0,
+        to: [0.40, 0.25, 0.35],
+        to_theta: -0.22,
+        duration: 1.5,
+    };
     let mut worst: f64 = 0.0;
     for i in 0..1500 {
         let d: Desired = mv.at(i as f64 * H);

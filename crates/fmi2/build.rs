@@ -3,9 +3,5 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=src/import/logger.c");
-    cc::Build::new()
-        .file("src/import/logger.c")
-        .warnings(true)
-        .extra_warnings(true)
-        .compile("fmi2rs_import_logger");
+    cc::Build::new().file("src/import/logger.c").warnings(true).extra_warnings(true).compile("fmi2rs_import_logger");
 }

@@ -10,7 +10,8 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 fn wide() -> Option<PathBuf> {
-    let p = std::env::var_os("BENCH_FMU").map(PathBuf::from).or_else(|| xtask::find("wide").ok().map(xtask::fmu_path))?;
+    let p =
+        std::env::var_os("BENCH_FMU").map(PathBuf::from).or_else(|| xtask::find("wide").ok().map(xtask::fmu_path))?;
     if p.is_file() {
         Some(p)
     } else {
@@ -35,7 +36,9 @@ fn bench(c: &mut Criterion) {
         });
     }
     g.bench_function("importer_loop", |b| {
-        b.iter_custom(|iters| Duration::from_nanos((master::bench::raw_ns_per_step(&path, iters).expect("runs") * iters as f64) as u64))
+        b.iter_custom(|iters| {
+            Duration::from_nanos((master::bench::raw_ns_per_step(&path, iters).expect("runs") * iters as f64) as u64)
+        })
     });
     g.finish();
 }

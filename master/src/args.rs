@@ -152,7 +152,9 @@ pub fn load_system(args: &SystemArgs) -> Result<(System, Option<ConnectionsFile>
         Some(path) => Some(crate::connections::read_json(path)?),
     };
     if system.components.is_empty() {
-        return Err(Error::config("no FMU given: name FMUs (PATH or NAME=PATH), --plant/--controller, or an .ssd with --connections"));
+        return Err(Error::config(
+            "no FMU given: name FMUs (PATH or NAME=PATH), --plant/--controller, or an .ssd with --connections",
+        ));
     }
     Ok((system, file, notes))
 }

@@ -20,7 +20,12 @@ pub fn chained_pair(wide: &Path, steps: u64, order: Order) -> Result<(System, Si
 
 /// The chained pair; `set_all_inputs` false skips the inputs that did not change (all of them after the first
 /// step: the values stay 0).
-pub fn chained_pair_setting(wide: &Path, steps: u64, order: Order, set_all_inputs: bool) -> Result<(System, Simulation)> {
+pub fn chained_pair_setting(
+    wide: &Path,
+    steps: u64,
+    order: Order,
+    set_all_inputs: bool,
+) -> Result<(System, Simulation)> {
     let mut system = System::default();
     system.add(Some("a"), wide)?;
     system.add(Some("b"), wide)?;
@@ -33,7 +38,14 @@ pub fn chained_pair_setting(wide: &Path, steps: u64, order: Order, set_all_input
     let conns = Connections::build(&system, Some(&ConnectionsFile { equal_names: false, connections }))?;
     let schedule = Schedule::new(0.0, steps as f64 * 1e-3, 1e-3)?;
     let logs = LogHub::new(None, true)?;
-    let options = SimOptions { schedule, tolerance: None, order, first_inputs: FirstInputs::Outputs, set_all_inputs, debug_logging: false };
+    let options = SimOptions {
+        schedule,
+        tolerance: None,
+        order,
+        first_inputs: FirstInputs::Outputs,
+        set_all_inputs,
+        debug_logging: false,
+    };
     let mut sim = Simulation::new(&system, &conns, &[], options, &logs)?;
     sim.initialize(&system, &[])?;
     Ok((system, sim))
@@ -54,7 +66,8 @@ pub fn master_ns_per_step(wide: &Path, steps: u64, order: Order, set_all_inputs:
 pub fn raw_ns_per_step(wide: &Path, steps: u64) -> Result<f64> {
     let fmu = fmi2::import::Fmu::load(wide)?;
     let md = fmu.model_description();
-    let vr = |p: &str| md.variables.iter().filter(|v| v.name.starts_with(p)).map(|v| v.value_reference).collect::<Vec<_>>();
+    let vr =
+        |p: &str| md.variables.iter().filter(|v| v.name.starts_with(p)).map(|v| v.value_reference).collect::<Vec<_>>();
     let (u, y) = (vr("u["), vr("y["));
     let mut a = fmu.instantiate("a", false, false, |_| {})?;
     let mut b = fmu.instantiate("b", false, false, |_| {})?;
@@ -85,7 +98,9 @@ pub fn run(steps: u64, wide: Option<&Path>) -> Result<()> {
     }
     let path = match wide {
         Some(p) => p.to_owned(),
-        None => crate::demo::ensure_packed(&["wide"])?.into_iter().next().ok_or_else(|| Error::config("no wide FMU"))?,
+        None => {
+            crate::demo::ensure_packed(&["wide"])?.into_iter().next().ok_or_else(|| Error::config("no wide FMU"))?
+        }
     };
     // Warm up once (page faults, caches), then take the best of three for each.
     let _ = master_ns_per_step(&path, steps.min(2000), Order::Jacobi, true)?;
@@ -100,6 +115,8 @@ pub fn run(steps: u64, wide: Option<&Path>) -> Result<()> {
     println!("  master, Gauss-Seidel       {gs:>10.0} ns/step  ({:.2}x)", gs / raw);
     println!("  master, Jacobi, unchanged inputs not set again (all of them here: the values stay 0)");
     println!("                             {skipped:>10.0} ns/step  ({:.2}x)", skipped / raw);
-    println!("compare with the C loop of crates/fmi2/benches/c_baseline (same FMU calls, plain C) for the master-vs-C ratio");
+    println!(
+        "compare with the C loop of crates/fmi2/benches/c_baseline (same FMU calls, plain C) for the master-vs-C ratio"
+    );
     Ok(())
 }

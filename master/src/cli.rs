@@ -10,7 +10,11 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 #[derive(Parser, Debug)]
-#[command(name = "master", version, about = "FMI 2.0 Co-Simulation master: load FMUs, connect by name, step, record, plot")]
+#[command(
+    name = "master",
+    version,
+    about = "FMI 2.0 Co-Simulation master: load FMUs, connect by name, step, record, plot"
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,

@@ -127,7 +127,11 @@ impl Connections {
             s.push_str(", every input connected");
         } else {
             let names: Vec<String> = self.unconnected_inputs.iter().map(|r| system.qualified(*r)).collect();
-            s.push_str(&format!("; {} unconnected input(s) keep their start values: {}", names.len(), abbreviate(&names, 12)));
+            s.push_str(&format!(
+                "; {} unconnected input(s) keep their start values: {}",
+                names.len(),
+                abbreviate(&names, 12)
+            ));
         }
         for w in &self.warnings {
             s.push_str(&format!("\nwarning: {w}"));
@@ -146,19 +150,29 @@ pub fn abbreviate(names: &[String], n: usize) -> String {
 }
 
 fn resolve_one(system: &System, spec: &ConnectionSpec) -> Result<Connection> {
-    let from = system.resolve(spec.from.trim(), false).map_err(|e| Error::config(format!("from `{}`: {e}", spec.from)))?;
+    let from =
+        system.resolve(spec.from.trim(), false).map_err(|e| Error::config(format!("from `{}`: {e}", spec.from)))?;
     let to = system.resolve(spec.to.trim(), false).map_err(|e| Error::config(format!("to `{}`: {e}", spec.to)))?;
     let (Some(fv), Some(tv)) = (system.variable(from), system.variable(to)) else {
         return Err(Error::config("internal: unresolved variable"));
     };
     if fv.causality != Causality::Output {
-        return Err(Error::config(format!("{} → {}: the source is not an output (causality {:?})", spec.from, spec.to, fv.causality)));
+        return Err(Error::config(format!(
+            "{} → {}: the source is not an output (causality {:?})",
+            spec.from, spec.to, fv.causality
+        )));
     }
     if tv.causality != Causality::Input {
-        return Err(Error::config(format!("{} → {}: the target is not an input (causality {:?})", spec.from, spec.to, tv.causality)));
+        return Err(Error::config(format!(
+            "{} → {}: the target is not an input (causality {:?})",
+            spec.from, spec.to, tv.causality
+        )));
     }
     if from.component == to.component {
-        return Err(Error::config(format!("{} → {}: an FMU's output cannot feed its own input here (no algebraic loops inside one FMU)", spec.from, spec.to)));
+        return Err(Error::config(format!(
+            "{} → {}: an FMU's output cannot feed its own input here (no algebraic loops inside one FMU)",
+            spec.from, spec.to
+        )));
     }
     Ok(Connection { from, to })
 }
@@ -167,12 +181,20 @@ fn check_types(system: &System, c: Connection, errors: &mut Vec<String>, warning
     let (Some(f), Some(t)) = (system.variable(c.from), system.variable(c.to)) else { return };
     let (fb, tb) = (f.kind.base_type(), t.kind.base_type());
     if fb != tb {
-        errors.push(format!("{} ({fb:?}) → {} ({tb:?}): type mismatch", system.qualified(c.from), system.qualified(c.to)));
+        errors.push(format!(
+            "{} ({fb:?}) → {} ({tb:?}): type mismatch",
+            system.qualified(c.from),
+            system.qualified(c.to)
+        ));
         return;
     }
     if let (Some(fu), Some(tu)) = (f.kind.unit(), t.kind.unit()) {
         if fu != tu {
-            warnings.push(format!("{} [{fu}] → {} [{tu}]: unit mismatch (values are passed unchanged)", system.qualified(c.from), system.qualified(c.to)));
+            warnings.push(format!(
+                "{} [{fu}] → {} [{tu}]: unit mismatch (values are passed unchanged)",
+                system.qualified(c.from),
+                system.qualified(c.to)
+            ));
         }
     }
 }
@@ -193,7 +215,10 @@ fn equal_names(system: &System, fed: &mut HashMap<VarRef, VarRef>, out: &mut Con
             if v.causality != Causality::Input || fed.contains_key(&to) {
                 continue;
             }
-            let sources: Vec<VarRef> = outputs.get(v.name.as_str()).map(|s| s.iter().copied().filter(|s| s.component != ci).collect()).unwrap_or_default();
+            let sources: Vec<VarRef> = outputs
+                .get(v.name.as_str())
+                .map(|s| s.iter().copied().filter(|s| s.component != ci).collect())
+                .unwrap_or_default();
             match sources.as_slice() {
                 [] => {}
                 [from] => {

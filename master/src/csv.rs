@@ -89,7 +89,16 @@ impl CsvWriter {
         file.write_all(header.as_bytes()).map_err(|e| Error::io(path, e))?;
         let ranges = vec![(f64::INFINITY, f64::NEG_INFINITY); columns.len()];
         let pending = Vec::with_capacity(2 * WRITE_BYTES);
-        Ok(CsvWriter { path: path.to_owned(), file, pending, columns, flush_every: flush_every.max(1), unflushed: 0, rows: 0, ranges })
+        Ok(CsvWriter {
+            path: path.to_owned(),
+            file,
+            pending,
+            columns,
+            flush_every: flush_every.max(1),
+            unflushed: 0,
+            rows: 0,
+            ranges,
+        })
     }
 
     /// Appends the row of time `t`.
@@ -172,9 +181,15 @@ mod tests {
         for slot in columns {
             row.push(',');
             match slot.kind {
-                BaseType::Real => row.push_str(zmij::Buffer::new().format(bus.real.get(slot.index).copied().unwrap_or(f64::NAN))),
-                BaseType::Integer => row.push_str(&bus.integer.get(slot.index).copied().unwrap_or_default().to_string()),
-                BaseType::Boolean => row.push(if bus.boolean.get(slot.index).copied().unwrap_or_default() { '1' } else { '0' }),
+                BaseType::Real => {
+                    row.push_str(zmij::Buffer::new().format(bus.real.get(slot.index).copied().unwrap_or(f64::NAN)))
+                }
+                BaseType::Integer => {
+                    row.push_str(&bus.integer.get(slot.index).copied().unwrap_or_default().to_string())
+                }
+                BaseType::Boolean => {
+                    row.push(if bus.boolean.get(slot.index).copied().unwrap_or_default() { '1' } else { '0' })
+                }
                 BaseType::String => row.push_str(&csv_field(bus.string.get(slot.index).map_or("", String::as_str))),
             }
         }
@@ -195,10 +210,33 @@ mod tests {
             seed ^= seed << 17;
             seed
         };
-        let reals = [0.0, -0.0, 1.0, 0.1, -2.2250738585072014e-308, 5e-324, f64::MAX, -1.5e16, 1e-7, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.23676999999999998];
-        let strings = ["", "plain", "a,b", "say \"hi\"", "two\nlines", "a long string of more than twenty-four bytes, the longest number"];
-        let kinds = [BaseType::Real, BaseType::Real, BaseType::Boolean, BaseType::Integer, BaseType::String, BaseType::Real];
-        let mut columns: Vec<Slot> = (0..61).map(|i| Slot { kind: kinds[i % kinds.len()], index: i / kinds.len() }).collect();
+        let reals = [
+            0.0,
+            -0.0,
+            1.0,
+            0.1,
+            -2.2250738585072014e-308,
+            5e-324,
+            f64::MAX,
+            -1.5e16,
+            1e-7,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.23676999999999998,
+        ];
+        let strings = [
+            "",
+            "plain",
+            "a,b",
+            "say \"hi\"",
+            "two\nlines",
+            "a long string of more than twenty-four bytes, the longest number",
+        ];
+        let kinds =
+            [BaseType::Real, BaseType::Real, BaseType::Boolean, BaseType::Integer, BaseType::String, BaseType::Real];
+        let mut columns: Vec<Slot> =
+            (0..61).map(|i| Slot { kind: kinds[i % kinds.len()], index: i / kinds.len() }).collect();
         columns.push(Slot { kind: BaseType::Real, index: 999 });
         columns.push(Slot { kind: BaseType::Integer, index: 999 });
         columns.push(Slot { kind: BaseType::Boolean, index: 999 });
@@ -217,8 +255,13 @@ mod tests {
             for r in 0..2000 {
                 // a random bit pattern for a third of the Reals and the last Integer choice
                 let bus = Bus {
-                    real: (0..30).map(|_| (rand(), rand())).map(|(a, b)| if a % 3 == 0 { f64::from_bits(b) } else { reals[b as usize % reals.len()] }).collect(),
-                    integer: (0..11).map(|_| [0, -1, 42, i32::MIN, i32::MAX, rand() as i32][rand() as usize % 6]).collect(),
+                    real: (0..30)
+                        .map(|_| (rand(), rand()))
+                        .map(|(a, b)| if a % 3 == 0 { f64::from_bits(b) } else { reals[b as usize % reals.len()] })
+                        .collect(),
+                    integer: (0..11)
+                        .map(|_| [0, -1, 42, i32::MIN, i32::MAX, rand() as i32][rand() as usize % 6])
+                        .collect(),
                     boolean: (0..11).map(|_| rand() % 2 == 0).collect(),
                     string: (0..11).map(|_| strings[rand() as usize % strings.len()].to_owned()).collect(),
                 };

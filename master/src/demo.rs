@@ -30,15 +30,21 @@ pub fn ensure_packed(ids: &[&str]) -> Result<Vec<PathBuf>> {
         eprintln!("master: building the FMUs {} (release) if needed", ids.join(", "));
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let mut cmd = Command::new(&cargo);
-        cmd.current_dir(&root).args(["run", "--quiet", "--release", "-p", "xtask", "--", "pack", "--if-stale"]).args(ids);
-        let status = cmd.status().map_err(|e| Error::config(format!("cannot run {}: {e}", Path::new(&cargo).display())))?;
+        cmd.current_dir(&root)
+            .args(["run", "--quiet", "--release", "-p", "xtask", "--", "pack", "--if-stale"])
+            .args(ids);
+        let status =
+            cmd.status().map_err(|e| Error::config(format!("cannot run {}: {e}", Path::new(&cargo).display())))?;
         if !status.success() {
             return Err(Error::config(format!("building and packing the FMUs {} failed ({status})", ids.join(", "))));
         }
     }
     let paths: Vec<PathBuf> = ids.iter().map(|id| fmu_path(&root, id)).collect();
     if let Some(missing) = paths.iter().find(|p| !p.is_file()) {
-        return Err(Error::config(format!("{} is missing and there is no workspace to build it from", missing.display())));
+        return Err(Error::config(format!(
+            "{} is missing and there is no workspace to build it from",
+            missing.display()
+        )));
     }
     Ok(paths)
 }

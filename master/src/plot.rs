@@ -53,7 +53,13 @@ pub struct Samples {
 impl Samples {
     pub fn new(columns: Vec<usize>) -> Samples {
         let n = columns.len();
-        Samples { columns, stride: 1, seen: 0, times: Vec::with_capacity(2 * MAX_POINTS), values: vec![Vec::with_capacity(2 * MAX_POINTS); n] }
+        Samples {
+            columns,
+            stride: 1,
+            seen: 0,
+            times: Vec::with_capacity(2 * MAX_POINTS),
+            values: vec![Vec::with_capacity(2 * MAX_POINTS); n],
+        }
     }
 
     /// Offers one row; `value(col)` gives the numeric value of a CSV column.
@@ -87,7 +93,10 @@ fn halve(v: &mut Vec<f64>) {
 }
 
 fn file_name(title: &str) -> String {
-    let s: String = title.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' || c == '.' { c } else { '_' }).collect();
+    let s: String = title
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' || c == '.' { c } else { '_' })
+        .collect();
     format!("{s}.svg")
 }
 
@@ -136,7 +145,10 @@ fn draw(path: &Path, fig: &Figure, s: &Samples) -> std::result::Result<(), Box<d
         let color = Palette99::pick(k).to_rgba();
         let data = s.series(c).unwrap_or(&[]);
         chart
-            .draw_series(LineSeries::new(s.times.iter().zip(data).filter(|(_, v)| v.is_finite()).map(|(&t, &v)| (t, v)), color.stroke_width(2)))?
+            .draw_series(LineSeries::new(
+                s.times.iter().zip(data).filter(|(_, v)| v.is_finite()).map(|(&t, &v)| (t, v)),
+                color.stroke_width(2),
+            ))?
             .label(label.clone())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
     }

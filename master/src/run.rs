@@ -12,7 +12,8 @@ use crate::plot::{self, Figure, Samples};
 use crate::progress::{self, Progress};
 use crate::stepping::{FirstInputs, Schedule, SimOptions, Simulation, Terminated};
 use crate::summary::{
-    self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, MessageCounts, Outcome, Status, Summary, Value, VariableSummary,
+    self, ConnectionsSummary, ExperimentSummary, FmuSummary, InputValues, MessageCounts, Outcome, Status, Summary,
+    Value, VariableSummary,
 };
 use crate::system::{parse_setting, Setting, System, VarRef};
 use fmi2::model_description::{BaseType, Causality};
@@ -46,7 +47,8 @@ struct Stepped {
 
 /// `master run`: everything, into the output folder (`--out`, else `results/<experiment>` or `results/run`).
 pub fn run(args: &RunArgs) -> Result<RunReport> {
-    let out = args.out.clone().unwrap_or_else(|| PathBuf::from("results").join(args.experiment.as_deref().unwrap_or("run")));
+    let out =
+        args.out.clone().unwrap_or_else(|| PathBuf::from("results").join(args.experiment.as_deref().unwrap_or("run")));
     std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
     let started = Instant::now();
     let mut summary = Summary::new(&out);
@@ -59,7 +61,15 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
     let written = summary::write(&out.join("summary.json"), &summary);
     let s = result?;
     written?;
-    Ok(RunReport { out, steps_done: s.steps_done, rows: s.rows, final_time: s.final_time, wall: s.wall, terminated: s.terminated, summary })
+    Ok(RunReport {
+        out,
+        steps_done: s.steps_done,
+        rows: s.rows,
+        final_time: s.final_time,
+        wall: s.wall,
+        terminated: s.terminated,
+        summary,
+    })
 }
 
 /// The run, filling `summary` as far as it gets.
@@ -141,8 +151,12 @@ fn settings(args: &RunArgs, system: &System) -> Result<Vec<Setting>> {
             "exp2" => true,
             other => return Err(Error::config(format!("--experiment {other}: known experiments are exp1 and exp2"))),
         };
-        let ci = system.index(cell_interface::names::CONTROLLER).ok_or_else(|| Error::config(format!("--experiment {exp} needs --controller")))?;
-        let r = system.find_in(ci, cell_interface::names::LOCAL_UPDATE).map_err(|e| Error::config(format!("--experiment {exp}: {e}")))?;
+        let ci = system
+            .index(cell_interface::names::CONTROLLER)
+            .ok_or_else(|| Error::config(format!("--experiment {exp} needs --controller")))?;
+        let r = system
+            .find_in(ci, cell_interface::names::LOCAL_UPDATE)
+            .map_err(|e| Error::config(format!("--experiment {exp}: {e}")))?;
         settings.push(Setting { target: r, value: crate::system::Value::Boolean(local_update) });
     }
     Ok(settings)
@@ -151,7 +165,8 @@ fn settings(args: &RunArgs, system: &System) -> Result<Vec<Setting>> {
 /// Start, stop and step from the arguments, else from the FMUs' DefaultExperiment (start and stop of the
 /// first FMU that has them, the smallest step), else 0, start + 1 s and 1 ms.
 fn schedule(system: &System, args: &RunArgs) -> Result<Schedule> {
-    let des: Vec<_> = system.components.iter().filter_map(|c| c.fmu.model_description().default_experiment.clone()).collect();
+    let des: Vec<_> =
+        system.components.iter().filter_map(|c| c.fmu.model_description().default_experiment.clone()).collect();
     let start = args.start.or_else(|| des.iter().find_map(|d| d.start_time)).unwrap_or(0.0);
     let stop = args.stop.or_else(|| des.iter().find_map(|d| d.stop_time)).unwrap_or(start + 1.0);
     let step = args.step.unwrap_or_else(|| des.iter().filter_map(|d| d.step_size).fold(f64::INFINITY, f64::min));

@@ -18,11 +18,11 @@ pub mod summary;
 use crate::args::{RunArgs, SystemArgs};
 use crate::error::{Error, Result};
 use crate::run::run;
-use serde::Serialize;
-use summary::{MetricsSummary, ScenarioSummary, WithScenario};
 use cell_interface::names::{self, CAMERA_PERIOD};
 use fmi2::model_description::{ModelDescription, VariableKind};
+use serde::Serialize;
 use std::path::{Path, PathBuf};
+use summary::{MetricsSummary, ScenarioSummary, WithScenario};
 
 /// Seconds simulated after the controller's last phase ends (B slides into the puller's dead zone).
 pub const STOP_MARGIN: f64 = 1.0;
@@ -37,7 +37,8 @@ pub fn record() -> Vec<String> {
         .chain([names::every_wrench(), names::every_joint(Robot::Puller, Joint::Q)])
         .chain([names::LINKS_INTACT, names::OPENING, names::MEAT_ENERGY].map(str::to_owned))
         .chain(["x", "y", names::INTACT].map(names::every_link));
-    let controller = names::TARGET.into_iter().chain(names::GUIDE).chain([names::GUIDE_DY, names::PASSAGE, names::PHASE]);
+    let controller =
+        names::TARGET.into_iter().chain(names::GUIDE).chain([names::GUIDE_DY, names::PASSAGE, names::PHASE]);
     plant.map(|n| format!("{PLANT}.{n}")).chain(controller.map(|n| format!("{CONTROLLER}.{n}"))).collect()
 }
 
@@ -62,7 +63,17 @@ pub struct Scenario {
 
 impl Scenario {
     pub fn new(plant: PathBuf, controller: PathBuf, experiment: &str, out: PathBuf) -> Scenario {
-        Scenario { plant, controller, experiment: experiment.to_owned(), out, passages: None, step: 1e-3, record_every: 10, set: Vec::new(), quiet: true }
+        Scenario {
+            plant,
+            controller,
+            experiment: experiment.to_owned(),
+            out,
+            passages: None,
+            step: 1e-3,
+            record_every: 10,
+            set: Vec::new(),
+            quiet: true,
+        }
     }
 }
 
@@ -96,12 +107,20 @@ impl Sequence {
         let real = |name: &str| -> Result<f64> {
             match md.variable(name).map(|v| &v.kind) {
                 Some(VariableKind::Real { start: Some(s), .. }) => Ok(*s),
-                _ => Err(Error::config(format!("controller {}: no Real parameter `{name}` with a start value", md.model_name))),
+                _ => Err(Error::config(format!(
+                    "controller {}: no Real parameter `{name}` with a start value",
+                    md.model_name
+                ))),
             }
         };
         let passages = match md.variable(names::PASSAGES).map(|v| &v.kind) {
             Some(VariableKind::Integer { start: Some(s), .. }) if *s > 0 => *s as u32,
-            _ => return Err(Error::config(format!("controller {}: no Integer parameter `passages` with a start value", md.model_name))),
+            _ => {
+                return Err(Error::config(format!(
+                    "controller {}: no Integer parameter `passages` with a start value",
+                    md.model_name
+                )))
+            }
         };
         Ok(Sequence {
             t_move: real(names::DURATIONS[0])?,
@@ -114,11 +133,11 @@ impl Sequence {
     }
 
     pub fn read(controller: &Path) -> Result<Sequence> {
-        let fmu = fmi2::import::Fmu::load(controller).map_err(|e| Error::config(format!("{}: {e}", controller.display())))?;
+        let fmu =
+            fmi2::import::Fmu::load(controller).map_err(|e| Error::config(format!("{}: {e}", controller.display())))?;
         Sequence::from_model_description(fmu.model_description())
     }
 }
-
 
 /// Whether the FMU has a variable of that name.
 fn has_variable(fmu: &Path, name: &str) -> Result<bool> {
@@ -141,14 +160,16 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
         seq.passages = p;
     }
     let stop = seq.duration() + STOP_MARGIN;
-    let mut set: Vec<String> = s.passages.iter().map(|p| format!("{}.{}={p}", names::CONTROLLER, names::PASSAGES)).collect();
+    let mut set: Vec<String> =
+        s.passages.iter().map(|p| format!("{}.{}={p}", names::CONTROLLER, names::PASSAGES)).collect();
     // The metrics measure the surface from the recorded link midpoints: have the plant's camera
     // take a frame at every recorded point (the controller's 40 ms samples are among them).
     if has_variable(&s.plant, CAMERA_PERIOD)? {
         set.push(format!("{}.{CAMERA_PERIOD}={}", names::PLANT, s.step * s.record_every as f64));
     }
     set.extend(s.set.iter().cloned());
-    let system = SystemArgs { plant: Some(s.plant.clone()), controller: Some(s.controller.clone()), set, ..Default::default() };
+    let system =
+        SystemArgs { plant: Some(s.plant.clone()), controller: Some(s.controller.clone()), set, ..Default::default() };
     let mut args = RunArgs::new(system, s.out.clone());
     args.experiment = Some(s.experiment.clone());
     args.stop = Some(stop);
@@ -205,10 +226,16 @@ pub fn run_paper(plant: &Path, controller: &Path, root: &Path, quiet: bool) -> R
         outcomes.push(o);
     }
     let files = figures::comparison(root, &outcomes)?;
-    let table = metrics::markdown_table(&outcomes.iter().map(|o| (o.summary.experiment.clone(), &o.metrics)).collect::<Vec<_>>());
+    let table = metrics::markdown_table(
+        &outcomes.iter().map(|o| (o.summary.experiment.clone(), &o.metrics)).collect::<Vec<_>>(),
+    );
     let path = root.join("metrics.md");
     std::fs::write(&path, &table).map_err(|e| Error::io(&path, e))?;
-    eprintln!("master: comparison: {} and {}", files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "), path.display());
+    eprintln!(
+        "master: comparison: {} and {}",
+        files.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "),
+        path.display()
+    );
     eprintln!("{table}");
     Ok(outcomes)
 }

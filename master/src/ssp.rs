@@ -37,12 +37,11 @@ pub fn parse(text: &str, base: &Path) -> Result<Ssd, String> {
     if root.tag_name().name() != "SystemStructureDescription" {
         return Err(format!("root element is <{}>, expected <ssd:SystemStructureDescription>", root.tag_name().name()));
     }
-    let system = root
-        .children()
-        .find(|n| n.is_element() && n.tag_name().name() == "System")
-        .ok_or("no <ssd:System> element")?;
+    let system =
+        root.children().find(|n| n.is_element() && n.tag_name().name() == "System").ok_or("no <ssd:System> element")?;
     let system_name = system.attribute("name").unwrap_or("system").to_owned();
-    let mut ssd = Ssd { system_name, components: Vec::new(), connections: ConnectionsFile::default(), warnings: Vec::new() };
+    let mut ssd =
+        Ssd { system_name, components: Vec::new(), connections: ConnectionsFile::default(), warnings: Vec::new() };
     for child in system.children().filter(|n| n.is_element()) {
         match child.tag_name().name() {
             "Elements" => {
@@ -51,16 +50,20 @@ pub fn parse(text: &str, base: &Path) -> Result<Ssd, String> {
                         "Component" => {
                             let line = doc.text_pos_at(e.range().start).row;
                             let name = e.attribute("name").ok_or(format!("line {line}: <Component> without name"))?;
-                            let source = e.attribute("source").ok_or(format!("line {line}: component `{name}` has no source"))?;
+                            let source = e
+                                .attribute("source")
+                                .ok_or(format!("line {line}: component `{name}` has no source"))?;
                             if let Some(t) = e.attribute("type") {
                                 if t != "application/x-fmu-sharedlibrary" {
                                     return Err(format!("line {line}: component `{name}` has type {t}; only FMUs (application/x-fmu-sharedlibrary) are supported"));
                                 }
                             }
                             let source = source.strip_prefix("file://").unwrap_or(source);
-                            let source = if Path::new(source).is_absolute() { PathBuf::from(source) } else { base.join(source) };
+                            let source =
+                                if Path::new(source).is_absolute() { PathBuf::from(source) } else { base.join(source) };
                             if e.children().any(|n| n.is_element() && n.tag_name().name() == "ParameterBindings") {
-                                ssd.warnings.push(format!("component `{name}`: parameter bindings are ignored (use --set)"));
+                                ssd.warnings
+                                    .push(format!("component `{name}`: parameter bindings are ignored (use --set)"));
                             }
                             ssd.components.push(SsdComponent { name: name.to_owned(), source });
                         }
@@ -80,7 +83,9 @@ pub fn parse(text: &str, base: &Path) -> Result<Ssd, String> {
                             "line {line}: <Connection> without startElement/endElement: connections to the system's own connectors are not supported"
                         ));
                     };
-                    ssd.connections.connections.push(ConnectionSpec { from: format!("{se}.{sc}"), to: format!("{ee}.{ec}") });
+                    ssd.connections
+                        .connections
+                        .push(ConnectionSpec { from: format!("{se}.{sc}"), to: format!("{ee}.{ec}") });
                 }
             }
             "ParameterBindings" => ssd.warnings.push("system parameter bindings are ignored (use --set)".into()),
@@ -110,7 +115,10 @@ mod tests {
   </ssd:System>
 </ssd:SystemStructureDescription>"#;
         let ssd = parse(text, Path::new("/base")).expect("parses");
-        assert_eq!(ssd.components[0], SsdComponent { name: "osc".into(), source: "/base/resources/oscillator.fmu".into() });
+        assert_eq!(
+            ssd.components[0],
+            SsdComponent { name: "osc".into(), source: "/base/resources/oscillator.fmu".into() }
+        );
         assert_eq!(ssd.components[1].source, PathBuf::from("/abs/wide.fmu"));
         assert_eq!(ssd.connections.connections[1], ConnectionSpec { from: "gain.y[1]".into(), to: "osc.F".into() });
         assert!(!ssd.connections.equal_names);
@@ -125,7 +133,10 @@ mod tests {
         assert!(ssd.components[0].source.ends_with("ssp/resources/plant.fmu"), "{:?}", ssd.components[0].source);
         assert!(ssd.warnings.is_empty(), "{:?}", ssd.warnings);
         let c = &ssd.connections.connections;
-        assert!(c.iter().all(|k| k.from.split_once('.').map(|(_, v)| v) == k.to.split_once('.').map(|(_, v)| v)), "equal names");
+        assert!(
+            c.iter().all(|k| k.from.split_once('.').map(|(_, v)| v) == k.to.split_once('.').map(|(_, v)| v)),
+            "equal names"
+        );
         assert!(c.iter().any(|k| k.from == "plant.link[130].intact" && k.to == "controller.link[130].intact"));
         assert!(c.iter().any(|k| k.from == "controller.puller.tau[7]" && k.to == "plant.puller.tau[7]"));
     }

@@ -231,14 +231,28 @@ impl<T: SameValue> Inputs<T> {
             self.set += n as u64;
             return (&self.vrs, &self.values);
         }
-        let k = changed_inputs(&self.runs, bus, missing, &self.vrs, &mut self.values, &mut self.changed_vrs, &mut self.changed);
+        let k = changed_inputs(
+            &self.runs,
+            bus,
+            missing,
+            &self.vrs,
+            &mut self.values,
+            &mut self.changed_vrs,
+            &mut self.changed,
+        );
         self.set += k as u64;
         (self.changed_vrs.get(..k).unwrap_or_default(), self.changed.get(..k).unwrap_or_default())
     }
 
     /// Gathers (see [`Inputs::gather`]) and sets what is to be set with one call of `set`, if anything;
     /// afterwards the values last set are known to be the FMU's exactly when the set succeeded.
-    fn write<E>(&mut self, bus: &[T], missing: T, all: bool, set: impl FnOnce(&[u32], &[T]) -> std::result::Result<(), E>) -> std::result::Result<(), E> {
+    fn write<E>(
+        &mut self,
+        bus: &[T],
+        missing: T,
+        all: bool,
+        set: impl FnOnce(&[u32], &[T]) -> std::result::Result<(), E>,
+    ) -> std::result::Result<(), E> {
         if self.vrs.is_empty() {
             return Ok(());
         }
@@ -258,7 +272,15 @@ const CHUNK: usize = 8;
 /// value: the compare and branch per input over the inputs that hold their value (the camera's between
 /// frames). Each run of consecutive bus slots is scanned a chunk at a time by a loop of vector compares
 /// alone ([`next_differing_chunk`]); only a chunk that differs is gathered, value by value.
-fn changed_inputs<T: SameValue>(runs: &[Run], bus: &[T], missing: T, vrs: &[u32], last: &mut [T], changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
+fn changed_inputs<T: SameValue>(
+    runs: &[Run],
+    bus: &[T],
+    missing: T,
+    vrs: &[u32],
+    last: &mut [T],
+    changed_vrs: &mut [u32],
+    changed: &mut [T],
+) -> usize {
     let mut k = 0;
     let mut keep = |x: T, last: &mut T, vr: u32| k = keep_if_changed(x, last, vr, k, changed_vrs, changed);
     for r in runs {
@@ -273,7 +295,9 @@ fn changed_inputs<T: SameValue>(runs: &[Run], bus: &[T], missing: T, vrs: &[u32]
         };
         let whole = now.len() / CHUNK * CHUNK;
         let mut from = 0;
-        while let Some(skip) = now.get(from..whole).zip(last.get(from..whole)).and_then(|(n, l)| next_differing_chunk(n, l)) {
+        while let Some(skip) =
+            now.get(from..whole).zip(last.get(from..whole)).and_then(|(n, l)| next_differing_chunk(n, l))
+        {
             let chunk = from + skip * CHUNK..from + skip * CHUNK + CHUNK;
             from = chunk.end;
             if let (Some(n), Some(l), Some(v)) = (now.get(chunk.clone()), last.get_mut(chunk.clone()), vrs.get(chunk)) {
@@ -296,14 +320,23 @@ fn changed_inputs<T: SameValue>(runs: &[Run], bus: &[T], missing: T, vrs: &[u32]
 /// without an early exit, so that it compiles to vector compares.
 #[inline(always)]
 fn next_differing_chunk<T: SameValue>(now: &[T], last: &[T]) -> Option<usize> {
-    let differ = |(n, l): (&[T], &[T])| n.iter().zip(l).fold(T::Bits::default(), |d, (x, y)| d | (x.bits() ^ y.bits())) != T::Bits::default();
+    let differ = |(n, l): (&[T], &[T])| {
+        n.iter().zip(l).fold(T::Bits::default(), |d, (x, y)| d | (x.bits() ^ y.bits())) != T::Bits::default()
+    };
     now.chunks_exact(CHUNK).zip(last.chunks_exact(CHUNK)).position(differ)
 }
 
 /// Stores `x` as the value last set of input `vr` and writes it to slot `k` of the changed buffers; returns
 /// the next slot: `k + 1` if `x` differs from the value before, else `k` (the slot is overwritten next).
 #[inline(always)]
-fn keep_if_changed<T: SameValue>(x: T, last: &mut T, vr: u32, k: usize, changed_vrs: &mut [u32], changed: &mut [T]) -> usize {
+fn keep_if_changed<T: SameValue>(
+    x: T,
+    last: &mut T,
+    vr: u32,
+    k: usize,
+    changed_vrs: &mut [u32],
+    changed: &mut [T],
+) -> usize {
     let differs = !x.same(*last);
     *last = x;
     if let (Some(cv), Some(cx)) = (changed_vrs.get_mut(k), changed.get_mut(k)) {
@@ -535,7 +568,11 @@ impl Plan {
     fn new(system: &System, connections: &Connections, record: &[VarRef]) -> Plan {
         let sources: BTreeSet<VarRef> = connections.connections.iter().map(|c| c.from).collect();
         let record_only: BTreeSet<VarRef> = record.iter().copied().filter(|r| !sources.contains(r)).collect();
-        let mut plan = Plan { bus: Bus::default(), slots: HashMap::new(), reads: (0..system.components.len()).map(|_| Default::default()).collect() };
+        let mut plan = Plan {
+            bus: Bus::default(),
+            slots: HashMap::new(),
+            reads: (0..system.components.len()).map(|_| Default::default()).collect(),
+        };
         for ci in 0..system.components.len() {
             for (which, reads) in [&sources, &record_only].into_iter().enumerate() {
                 for r in reads.iter().filter(|r| r.component == ci) {
@@ -550,7 +587,11 @@ impl Plan {
     fn add(&mut self, system: &System, r: VarRef, ci: usize, which: usize) {
         let Some(v) = system.variable(r) else { return };
         let kind = v.kind.base_type();
-        let Some(reads) = self.reads.get_mut(ci).and_then(|p| p.get_mut(which)).and_then(|p| p.get_mut(kind_index(kind))) else { return };
+        let Some(reads) =
+            self.reads.get_mut(ci).and_then(|p| p.get_mut(which)).and_then(|p| p.get_mut(kind_index(kind)))
+        else {
+            return;
+        };
         let bus = &mut self.bus;
         let index = match kind {
             BaseType::Real => push(&mut bus.real, 0.0),
@@ -569,7 +610,13 @@ impl Plan {
 impl Simulation {
     /// Instantiates every component and plans the exchange: the connections' sources are read after each
     /// step, the variables of `record` that are no source only by [`Simulation::read_recorded`] (both at `t0`).
-    pub fn new(system: &System, connections: &Connections, record: &[VarRef], options: SimOptions, logs: &Arc<LogHub>) -> Result<Simulation> {
+    pub fn new(
+        system: &System,
+        connections: &Connections,
+        record: &[VarRef],
+        options: SimOptions,
+        logs: &Arc<LogHub>,
+    ) -> Result<Simulation> {
         if options.schedule.has_short_last_step() {
             check_variable_steps(system, options.schedule)?;
         }
@@ -590,7 +637,10 @@ impl Simulation {
             };
             for conn in connections.connections.iter().filter(|k| k.to.component == ci) {
                 let (Some(v), Some(slot)) = (system.variable(conn.to), slots.get(&conn.from)) else {
-                    return Err(Error::config(format!("internal: connection {} has no bus slot", system.qualified(conn.to))));
+                    return Err(Error::config(format!(
+                        "internal: connection {} has no bus slot",
+                        system.qualified(conn.to)
+                    )));
                 };
                 node.add_input(v.value_reference, *slot);
             }
@@ -768,7 +818,15 @@ mod tests {
 
     /// What `gather` must return, value by value: the inputs whose new value differs (its `key`, the bits of a
     /// Real) from the one last set, all with `every`; updates `last`.
-    fn reference<T: Copy>(vrs: &[u32], sources: &[usize], last: &mut [T], bus: &[T], missing: T, every: bool, key: fn(T) -> u64) -> (Vec<u32>, Vec<T>) {
+    fn reference<T: Copy>(
+        vrs: &[u32],
+        sources: &[usize],
+        last: &mut [T],
+        bus: &[T],
+        missing: T,
+        every: bool,
+        key: fn(T) -> u64,
+    ) -> (Vec<u32>, Vec<T>) {
         let mut out = (Vec::new(), Vec::new());
         for ((&vr, &s), v) in vrs.iter().zip(sources).zip(last.iter_mut()) {
             let x = bus.get(s).copied().unwrap_or(missing);
@@ -800,7 +858,12 @@ mod tests {
     /// long and short runs, changes at chunk and run boundaries, frames that change every value of a range,
     /// repeated and missing bus slots, first write and `all`; for `new` values from random numbers, `frame`
     /// a change of every value.
-    fn gather_matches_reference<T: SameValue + Default>(new: fn(u64) -> T, frame: fn(T) -> T, missing: T, key: fn(T) -> u64) {
+    fn gather_matches_reference<T: SameValue + Default>(
+        new: fn(u64) -> T,
+        frame: fn(T) -> T,
+        missing: T,
+        key: fn(T) -> u64,
+    ) {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut rand = move |n: u64| {
             seed ^= seed << 13;

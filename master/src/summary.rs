@@ -177,6 +177,7 @@ impl Summary {
 
 /// Writes `value` as pretty JSON to `path` (a summary, or one with more keys).
 pub fn write(path: &Path, value: &impl Serialize) -> Result<()> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| Error::config(format!("serializing {}: {e}", path.display())))?;
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| Error::config(format!("serializing {}: {e}", path.display())))?;
     std::fs::write(path, text + "\n").map_err(|e| Error::io(path, e))
 }

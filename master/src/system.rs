@@ -43,7 +43,9 @@ pub struct System {
 /// Checks an instance name given by the user or a file.
 pub fn check_instance_name(name: &str) -> Result<()> {
     if name.is_empty() || name.contains(['.', '=']) || name.chars().any(char::is_whitespace) {
-        return Err(Error::config(format!("instance name `{name}` is not allowed: it must be non-empty, without `.`, `=` or spaces")));
+        return Err(Error::config(format!(
+            "instance name `{name}` is not allowed: it must be non-empty, without `.`, `=` or spaces"
+        )));
     }
     Ok(())
 }
@@ -56,7 +58,9 @@ impl System {
             Some(n) => {
                 check_instance_name(n)?;
                 if self.index(n).is_some() {
-                    return Err(Error::config(format!("two FMUs are named `{n}`; give each a different name (NAME=PATH)")));
+                    return Err(Error::config(format!(
+                        "two FMUs are named `{n}`; give each a different name (NAME=PATH)"
+                    )));
                 }
                 n.to_owned()
             }
@@ -156,7 +160,9 @@ impl System {
             .components
             .iter()
             .enumerate()
-            .filter_map(|(ci, c)| c.variables().iter().position(|v| v.name == name).map(|vi| VarRef { component: ci, variable: vi }))
+            .filter_map(|(ci, c)| {
+                c.variables().iter().position(|v| v.name == name).map(|vi| VarRef { component: ci, variable: vi })
+            })
             .collect();
         match hits.as_slice() {
             [one] => Ok(*one),
@@ -166,19 +172,25 @@ impl System {
                     .iter()
                     .flat_map(|c| c.variables().iter().map(move |v| format!("{}.{}", c.name, v.name)))
                     .collect();
-                let bare_hint = self
-                    .components
-                    .iter()
-                    .find_map(|c| names::suggest(name, c.variables().iter().map(|v| v.name.as_str())).map(|s| format!("{}.{s}", c.name)));
+                let bare_hint = self.components.iter().find_map(|c| {
+                    names::suggest(name, c.variables().iter().map(|v| v.name.as_str()))
+                        .map(|s| format!("{}.{s}", c.name))
+                });
                 let hint = bare_hint
                     .or_else(|| names::suggest(name, all.iter().map(String::as_str)))
                     .map(|s| format!("; did you mean `{s}`?"))
                     .unwrap_or_default();
-                Err(Error::config(format!("no FMU of this run ({}) has a variable `{name}`{hint}", self.names().join(", "))))
+                Err(Error::config(format!(
+                    "no FMU of this run ({}) has a variable `{name}`{hint}",
+                    self.names().join(", ")
+                )))
             }
             many => Err(Error::config(format!(
                 "`{name}` is a variable of several FMUs ({}); qualify it as INSTANCE.{name}",
-                many.iter().map(|r| self.components.get(r.component).map_or("?", |c| c.name.as_str())).collect::<Vec<_>>().join(", ")
+                many.iter()
+                    .map(|r| self.components.get(r.component).map_or("?", |c| c.name.as_str()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ))),
         }
     }
@@ -198,7 +210,9 @@ impl Value {
         let t = text.trim();
         match base {
             BaseType::Real => t.parse::<f64>().map(Value::Real).map_err(|_| format!("`{text}` is not a Real number")),
-            BaseType::Integer => t.parse::<i32>().map(Value::Integer).map_err(|_| format!("`{text}` is not a 32-bit Integer")),
+            BaseType::Integer => {
+                t.parse::<i32>().map(Value::Integer).map_err(|_| format!("`{text}` is not a 32-bit Integer"))
+            }
             BaseType::Boolean => match t.to_ascii_lowercase().as_str() {
                 "true" | "1" => Ok(Value::Boolean(true)),
                 "false" | "0" => Ok(Value::Boolean(false)),
@@ -232,7 +246,9 @@ pub fn parse_setting(system: &System, text: &str) -> Result<Setting> {
             if var.kind.has_start() { "" } else { ", no start value" }
         )));
     }
-    let value = Value::parse(var.kind.base_type(), value).map_err(|e| Error::config(format!("--set {text}: {e} ({} is {:?})", system.qualified(target), var.kind.base_type())))?;
+    let value = Value::parse(var.kind.base_type(), value).map_err(|e| {
+        Error::config(format!("--set {text}: {e} ({} is {:?})", system.qualified(target), var.kind.base_type()))
+    })?;
     Ok(Setting { target, value })
 }
 

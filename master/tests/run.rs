@@ -16,7 +16,9 @@ fn fmu(id: &str) -> PathBuf {
     let f = xtask::find(id).expect("a workspace FMU");
     let path = xtask::fmu_path(f);
     if !path.is_file() {
-        xtask::build(&[f]).unwrap_or_else(|e| panic!("{} is missing and building it failed ({e}); run `cargo run -p xtask -- pack`", path.display()));
+        xtask::build(&[f]).unwrap_or_else(|e| {
+            panic!("{} is missing and building it failed ({e}); run `cargo run -p xtask -- pack`", path.display())
+        });
         xtask::pack(f).unwrap_or_else(|e| panic!("packing {id}: {e}; run `cargo run -p xtask -- pack`"));
     }
     path
@@ -57,7 +59,8 @@ fn p(path: &Path) -> &str {
 fn oscillator_matches_the_closed_form() {
     let osc = fmu("oscillator");
     let out = tempfile::tempdir().expect("tempdir");
-    let o = master(&["run", p(&osc), "--stop", "3", "--step", "0.01", "--set", "oscillator.c=0.8", "--out", p(out.path())]);
+    let o =
+        master(&["run", p(&osc), "--stop", "3", "--step", "0.01", "--set", "oscillator.c=0.8", "--out", p(out.path())]);
     assert!(o.status.success(), "{}", text(&o));
     let (h, rows) = read_csv(&out.path().join("results.csv"));
     let (t, x) = (column(&h, &rows, "time"), column(&h, &rows, "oscillator.x"));
@@ -110,10 +113,20 @@ fn a_chain_wired_by_json_and_by_ssd_gives_the_same_rows() {
     std::fs::write(&json, CHAIN_JSON).expect("write");
     let ssd = dir.path().join("SystemStructure.ssd");
     std::fs::write(&ssd, chain_ssd(&osc, &wide)).expect("write");
-    let common = ["--stop", "2", "--step", "0.01", "--set", "gain.gain=-20", "--record", "osc.x", "--record", "gain.y[1]"];
+    let common =
+        ["--stop", "2", "--step", "0.01", "--set", "gain.gain=-20", "--record", "osc.x", "--record", "gain.y[1]"];
     let mut runs = Vec::new();
     for (name, order, extra) in [
-        ("json-j", "jacobi", vec![format!("osc={}", osc.display()), format!("gain={}", wide.display()), "--connections".into(), p(&json).into()]),
+        (
+            "json-j",
+            "jacobi",
+            vec![
+                format!("osc={}", osc.display()),
+                format!("gain={}", wide.display()),
+                "--connections".into(),
+                p(&json).into(),
+            ],
+        ),
         ("ssd-j", "jacobi", vec!["--connections".into(), p(&ssd).into()]),
         ("ssd-gs", "gauss-seidel", vec!["--connections".into(), p(&ssd).into()]),
     ] {
@@ -158,8 +171,24 @@ fn first_step_inputs_zero_feeds_zeros_in_the_first_step_only() {
     for first in ["outputs", "zero"] {
         let out = dir.path().join(first);
         let o = master(&[
-            "run", "--connections", p(&ssd), "--stop", "1", "--step", "0.01", "--set", "gain.gain=-20", "--record", "osc.x", "--record",
-            "gain.y[1]", "--first-step-inputs", first, "--no-plots", "--out", p(&out),
+            "run",
+            "--connections",
+            p(&ssd),
+            "--stop",
+            "1",
+            "--step",
+            "0.01",
+            "--set",
+            "gain.gain=-20",
+            "--record",
+            "osc.x",
+            "--record",
+            "gain.y[1]",
+            "--first-step-inputs",
+            first,
+            "--no-plots",
+            "--out",
+            p(&out),
         ]);
         assert!(o.status.success(), "{first}: {}", text(&o));
         assert_eq!(summary(&out)["experiment"]["first_step_inputs"], first);
@@ -184,7 +213,21 @@ fn first_step_inputs_zero_feeds_zeros_in_the_first_step_only() {
 fn arm_under_pd_reaches_the_set_points() {
     let (arm, pd) = (fmu("arm"), fmu("pd"));
     let out = tempfile::tempdir().expect("tempdir");
-    let o = master(&["run", "--plant", p(&arm), "--controller", p(&pd), "--stop", "4", "--step", "0.001", "--record-every", "100", "--out", p(out.path())]);
+    let o = master(&[
+        "run",
+        "--plant",
+        p(&arm),
+        "--controller",
+        p(&pd),
+        "--stop",
+        "4",
+        "--step",
+        "0.001",
+        "--record-every",
+        "100",
+        "--out",
+        p(out.path()),
+    ]);
     assert!(o.status.success(), "{}", text(&o));
     assert!(text(&o).contains("42 connection(s), every input connected"), "{}", text(&o));
     let (h, rows) = read_csv(&out.path().join("results.csv"));
@@ -204,14 +247,30 @@ fn an_fmu_error_mid_run_keeps_the_rows_and_names_fmu_function_and_time() {
     for (fault, status) in [("2", "fmi2Error"), ("3", "fmi2Fatal"), ("1", "fmi2Discard")] {
         let out = tempfile::tempdir().expect("tempdir");
         let o = master(&[
-            "run", "--plant", p(&arm), "--controller", p(&pd), "--stop", "1", "--step", "0.01", "--set", &format!("plant.fault={fault}"),
-            "--set", "plant.fault_time=0.5", "--out", p(out.path()),
+            "run",
+            "--plant",
+            p(&arm),
+            "--controller",
+            p(&pd),
+            "--stop",
+            "1",
+            "--step",
+            "0.01",
+            "--set",
+            &format!("plant.fault={fault}"),
+            "--set",
+            "plant.fault_time=0.5",
+            "--out",
+            p(out.path()),
         ]);
         let all = text(&o);
         assert_eq!(o.status.code(), Some(1), "{all}");
         assert!(all.contains("FMU arm (instance `plant`): fmi2DoStep"), "{all}");
         assert!(all.contains(status) && all.contains("t = 0.5 s"), "{all}");
-        assert!(all.contains("plant: [") && all.contains("injected fault"), "the FMU's own message, with its name: {all}");
+        assert!(
+            all.contains("plant: [") && all.contains("injected fault"),
+            "the FMU's own message, with its name: {all}"
+        );
         let (h, rows) = read_csv(&out.path().join("results.csv"));
         assert_eq!(rows.len(), 51, "rows from 0 to 0.5 s are kept");
         assert_eq!(column(&h, &rows, "time").last().copied(), Some(0.5));
@@ -264,12 +323,13 @@ fn broken_fmus_are_refused_with_clear_messages() {
     let so = dir.path().join("empty.so");
     let cc = Command::new("cc").args(["-shared", "-fPIC", "-o", p(&so), p(&src)]).status().expect("cc runs");
     assert!(cc.success());
-    let xml = fmi2::pack::model_description_from_library(&xtask::library(xtask::find("oscillator").expect("registered")))
-        .or_else(|_| {
-            let fmu = fmi2::import::Fmu::load(fmu("oscillator")).map_err(|e| e.to_string())?;
-            std::fs::read_to_string(fmu.directory().join("modelDescription.xml")).map_err(|e| e.to_string())
-        })
-        .expect("the oscillator's description");
+    let xml =
+        fmi2::pack::model_description_from_library(&xtask::library(xtask::find("oscillator").expect("registered")))
+            .or_else(|_| {
+                let fmu = fmi2::import::Fmu::load(fmu("oscillator")).map_err(|e| e.to_string())?;
+                std::fs::read_to_string(fmu.directory().join("modelDescription.xml")).map_err(|e| e.to_string())
+            })
+            .expect("the oscillator's description");
     let no_symbols = dir.path().join("nosym.fmu");
     fmi2::pack::write_fmu(&no_symbols, "oscillator", &xml, &so, None).expect("pack");
     fails_with(&["run", p(&no_symbols), "--out", d], &["does not export", "fmi2DoStep"]);
@@ -280,18 +340,31 @@ fn misspelt_variables_get_the_nearest_name() {
     let (osc, wide) = (fmu("oscillator"), fmu("wide"));
     let dir = tempfile::tempdir().expect("tempdir");
     let d = dir.path().join("out");
-    fails_with(&["run", p(&osc), "--set", "oscillator.kk=3", "--out", p(&d)], &["no variable named `kk`", "did you mean `oscillator.k`?"]);
+    fails_with(
+        &["run", p(&osc), "--set", "oscillator.kk=3", "--out", p(&d)],
+        &["no variable named `kk`", "did you mean `oscillator.k`?"],
+    );
     fails_with(&["run", p(&osc), "--set", "dampnig=3", "--out", p(&d)], &["no FMU of this run"]);
     fails_with(&["run", p(&osc), "--set", "oscillator.x=3", "--out", p(&d)], &["cannot be set before initialization"]);
     fails_with(&["run", p(&osc), "--set", "oscillator.m=heavy", "--out", p(&d)], &["`heavy` is not a Real number"]);
     let json = dir.path().join("c.json");
-    std::fs::write(&json, r#"[{"from": "osc.energi", "to": "gain.u[1]"}, {"from": "gain.y[1]", "to": "osc.F"}]"#).expect("write");
+    std::fs::write(&json, r#"[{"from": "osc.energi", "to": "gain.u[1]"}, {"from": "gain.y[1]", "to": "osc.F"}]"#)
+        .expect("write");
     let (o, w) = (format!("osc={}", osc.display()), format!("gain={}", wide.display()));
-    fails_with(&["run", &o, &w, "--connections", p(&json), "--out", p(&d)], &["from `osc.energi`", "did you mean `osc.energy`?"]);
+    fails_with(
+        &["run", &o, &w, "--connections", p(&json), "--out", p(&d)],
+        &["from `osc.energi`", "did you mean `osc.energy`?"],
+    );
     std::fs::write(&json, r#"[{"from": "oscc.x", "to": "gain.u[1]"}]"#).expect("write");
-    fails_with(&["run", &o, &w, "--connections", p(&json), "--out", p(&d)], &["no instance `oscc`", "did you mean `osc`?"]);
+    fails_with(
+        &["run", &o, &w, "--connections", p(&json), "--out", p(&d)],
+        &["no instance `oscc`", "did you mean `osc`?"],
+    );
     std::fs::write(&json, r#"[{"from": "osc.steps", "to": "gain.u[1]"}]"#).expect("write");
-    fails_with(&["run", &o, &w, "--connections", p(&json), "--out", p(&d)], &["osc.steps (Integer) → gain.u[1] (Real): type mismatch"]);
+    fails_with(
+        &["run", &o, &w, "--connections", p(&json), "--out", p(&d)],
+        &["osc.steps (Integer) → gain.u[1] (Real): type mismatch"],
+    );
     std::fs::write(&json, "{not json").expect("write");
     fails_with(&["run", &o, &w, "--connections", p(&json), "--out", p(&d)], &["not valid JSON"]);
 }
@@ -303,7 +376,17 @@ fn unit_mismatches_and_unconnected_inputs_are_reported() {
     let json = dir.path().join("c.json");
     std::fs::write(&json, r#"{"connections": [{"from": "osc.x", "to": "arm.cutter.tau[1]"}]}"#).expect("write");
     let out = dir.path().join("out");
-    let o = master(&["run", &format!("osc={}", osc.display()), &format!("arm={}", arm.display()), "--connections", p(&json), "--stop", "0.1", "--out", p(&out)]);
+    let o = master(&[
+        "run",
+        &format!("osc={}", osc.display()),
+        &format!("arm={}", arm.display()),
+        "--connections",
+        p(&json),
+        "--stop",
+        "0.1",
+        "--out",
+        p(&out),
+    ]);
     assert!(o.status.success(), "{}", text(&o));
     let all = text(&o);
     assert!(all.contains("osc.x [m] → arm.cutter.tau[1] [N.m]: unit mismatch"), "{all}");
@@ -361,7 +444,10 @@ const PROBE_XML: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 fn probe_pair(dir: &Path) -> (PathBuf, PathBuf) {
     let so = dir.join("probe.so");
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests").join("probe_fmu.c");
-    let cc = Command::new("cc").args(["-O1", "-shared", "-fPIC", "-fvisibility=hidden", "-o", p(&so), p(&src)]).status().expect("cc runs");
+    let cc = Command::new("cc")
+        .args(["-O1", "-shared", "-fPIC", "-fvisibility=hidden", "-o", p(&so), p(&src)])
+        .status()
+        .expect("cc runs");
     assert!(cc.success(), "compiling {}", src.display());
     let fmu = dir.join("probe.fmu");
     fmi2::pack::write_fmu(&fmu, "probe", PROBE_XML, &so, None).expect("pack");
@@ -375,7 +461,20 @@ fn run_probe_pair(dir: &Path, name: &str, stop: &str, extra: &[&str]) -> (Output
     let (fmu, json) = probe_pair(dir);
     let out = dir.join(name);
     let (a, b) = (format!("a={}", fmu.display()), format!("b={}", fmu.display()));
-    let mut args = vec!["run", &a, &b, "--connections", p(&json), "--step", "0.25", "--stop", stop, "--no-plots", "--out", p(&out)];
+    let mut args = vec![
+        "run",
+        &a,
+        &b,
+        "--connections",
+        p(&json),
+        "--step",
+        "0.25",
+        "--stop",
+        stop,
+        "--no-plots",
+        "--out",
+        p(&out),
+    ];
     args.extend_from_slice(extra);
     (master(&args), out)
 }
@@ -386,7 +485,8 @@ fn a_recorded_output_that_feeds_no_input_is_read_only_for_written_rows() {
     for order in ["jacobi", "gauss-seidel"] {
         // 100 steps, a row every 7th point and at the last one: n = 0, 7, …, 98, 100.
         let rec = ["--record", "a.y", "--record", "a.costly", "--record", "b.costly", "--record", "b.u"];
-        let (o, out) = run_probe_pair(dir.path(), order, "25", &[&rec[..], &["--record-every", "7", "--order", order]].concat());
+        let (o, out) =
+            run_probe_pair(dir.path(), order, "25", &[&rec[..], &["--record-every", "7", "--order", order]].concat());
         assert!(o.status.success(), "{order}: {}", text(&o));
         let (h, rows) = read_csv(&out.join("results.csv"));
         let n: Vec<f64> = column(&h, &rows, "time").iter().map(|t| t / 0.25).collect();
@@ -431,9 +531,14 @@ fn rows_written_every_7th_point_are_those_written_at_every_point_bit_for_bit() {
         }
         let all: Vec<&str> = csvs[0].lines().collect();
         assert_eq!(all.len(), 1 + 101, "the header and t_0 … t_100");
-        assert!(all[0].contains("osc.energy") && all[0].contains("osc.label") && all[0].contains("gain.y[2]"), "{}", all[0]);
+        assert!(
+            all[0].contains("osc.energy") && all[0].contains("osc.label") && all[0].contains("gain.y[2]"),
+            "{}",
+            all[0]
+        );
         // Every 7th: n = 0, 7, …, 98 and the last point, 100 (not a multiple of 7).
-        let picked: Vec<&str> = std::iter::once(all[0]).chain((0..=100).filter(|n| n % 7 == 0 || *n == 100).map(|n| all[1 + n])).collect();
+        let picked: Vec<&str> =
+            std::iter::once(all[0]).chain((0..=100).filter(|n| n % 7 == 0 || *n == 100).map(|n| all[1 + n])).collect();
         assert_eq!(csvs[1].lines().collect::<Vec<_>>(), picked, "{order}, first-step inputs {first}");
     }
 }
@@ -453,7 +558,10 @@ fn a_failing_getter_of_a_record_only_output_names_fmu_function_variable_and_time
     assert_eq!(column(&h, &rows, "a.costly"), vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
     let s = summary(&out);
     assert_eq!(s["status"], "failed");
-    assert!(s["error"].as_str().is_some_and(|e| e.contains("fmi2GetReal(costly) returned fmi2Error at t = 10.5 s")), "{s}");
+    assert!(
+        s["error"].as_str().is_some_and(|e| e.contains("fmi2GetReal(costly) returned fmi2Error at t = 10.5 s")),
+        "{s}"
+    );
     assert!(std::fs::read_to_string(out.join("fmu.log")).expect("log").contains("costly cannot be computed"));
 }
 
@@ -463,23 +571,41 @@ fn an_fmu_terminating_between_rows_keeps_the_rows_of_every_point_before() {
     // a asks to terminate in the step from t = 10 s (n = 40, not a row of every 7th point).
     let mut runs = Vec::new();
     for every in ["1", "7"] {
-        let extra = ["--set", "a.stop_at=10.1", "--record", "a.y", "--record", "a.costly", "--record", "b.u", "--record-every", every];
+        let extra = [
+            "--set",
+            "a.stop_at=10.1",
+            "--record",
+            "a.y",
+            "--record",
+            "a.costly",
+            "--record",
+            "b.u",
+            "--record-every",
+            every,
+        ];
         let (o, out) = run_probe_pair(dir.path(), every, "25", &extra);
         assert!(o.status.success(), "{}", text(&o));
         let s = summary(&out);
-        assert_eq!((&s["status"], &s["steps_done"], &s["final_time"]), (&"terminated".into(), &40.into(), &10.0.into()), "{s}");
+        assert_eq!(
+            (&s["status"], &s["steps_done"], &s["final_time"]),
+            (&"terminated".into(), &40.into(), &10.0.into()),
+            "{s}"
+        );
         assert_eq!(s["terminated_by"]["instance"], "a");
         assert_eq!(s["variables"]["a.y"]["final"], 41.0, "a.y feeds b.u: read at every point up to t = 10 s");
         runs.push((std::fs::read_to_string(out.join("results.csv")).expect("csv"), s));
     }
     // The rows without a.costly (which counts its reads, so it differs by design).
     let rows = |csv: &str| {
-        csv.lines().map(|l| l.split(',').enumerate().filter(|(i, _)| *i != 2).map(|(_, x)| x.to_owned()).collect()).collect::<Vec<Vec<_>>>()
+        csv.lines()
+            .map(|l| l.split(',').enumerate().filter(|(i, _)| *i != 2).map(|(_, x)| x.to_owned()).collect())
+            .collect::<Vec<Vec<_>>>()
     };
     let all = rows(&runs[0].0);
     assert_eq!(all[0], ["time", "a.y", "b.u"]);
     assert_eq!(all.len(), 1 + 41, "rows up to t = 10 s, where the run ends");
-    let picked: Vec<_> = std::iter::once(&all[0]).chain((0..=40).filter(|n| n % 7 == 0).map(|n| &all[1 + n])).cloned().collect();
+    let picked: Vec<_> =
+        std::iter::once(&all[0]).chain((0..=40).filter(|n| n % 7 == 0).map(|n| &all[1 + n])).cloned().collect();
     assert_eq!(rows(&runs[1].0), picked, "no row at t = 10 s with every 7th point, as before");
     let (h, every7) = read_csv(&dir.path().join("7").join("results.csv"));
     assert_eq!(column(&h, &every7, "a.costly"), vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0], "read for the rows only");
@@ -495,10 +621,14 @@ fn the_plan_reads_connection_sources_every_step_and_record_only_variables_for_ro
     system.add(Some("osc"), &fmu("oscillator")).expect("osc");
     system.add(Some("gain"), &fmu("wide")).expect("gain");
     let spec = |from: &str, to: &str| ConnectionSpec { from: from.into(), to: to.into() };
-    let file = ConnectionsFile { equal_names: false, connections: vec![spec("osc.x", "gain.u[1]"), spec("gain.y[1]", "osc.F")] };
+    let file = ConnectionsFile {
+        equal_names: false,
+        connections: vec![spec("osc.x", "gain.u[1]"), spec("gain.y[1]", "osc.F")],
+    };
     let connections = Connections::build(&system, Some(&file)).expect("connections");
     let r = |name: &str| system.resolve(name, false).expect(name);
-    let record: Vec<_> = ["osc.x", "osc.energy", "osc.steps", "osc.F", "gain.y[1]", "gain.y[2]"].iter().map(|n| r(n)).collect();
+    let record: Vec<_> =
+        ["osc.x", "osc.energy", "osc.steps", "osc.F", "gain.y[1]", "gain.y[2]"].iter().map(|n| r(n)).collect();
     let options = SimOptions {
         schedule: Schedule::new(0.0, 1.0, 0.01).expect("schedule"),
         tolerance: None,
@@ -565,7 +695,20 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
     ] {
         let name = format!("{order}-{first}-{set_all}");
         let out = dir.path().join(&name);
-        let mut args = vec!["run", &a, &b, "--connections", p(&json), "--step", "0.25", "--stop", "7", "--no-plots", "--out", p(&out)];
+        let mut args = vec![
+            "run",
+            &a,
+            &b,
+            "--connections",
+            p(&json),
+            "--step",
+            "0.25",
+            "--stop",
+            "7",
+            "--no-plots",
+            "--out",
+            p(&out),
+        ];
         args.extend(["--order", order, "--first-step-inputs", first]);
         for v in ["b.u", "b.r", "b.i", "b.b", "b.u_sets", "b.r_sets", "b.i_sets", "b.b_sets"] {
             args.extend(["--record", v]);
@@ -586,7 +729,8 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
                 _ => probe_slow_outputs((n + 1) as f64 * h),
             })
             .collect();
-        let (r_sets, i_sets, b_sets) = (column(&hd, &rows, "b.r_sets"), column(&hd, &rows, "b.i_sets"), column(&hd, &rows, "b.b_sets"));
+        let (r_sets, i_sets, b_sets) =
+            (column(&hd, &rows, "b.r_sets"), column(&hd, &rows, "b.i_sets"), column(&hd, &rows, "b.b_sets"));
         let (r, i, bb) = (column(&hd, &rows, "b.r"), column(&hd, &rows, "b.i"), column(&hd, &rows, "b.b"));
         let mut expected = [0.0f64; 3];
         for n in 0..steps {
@@ -597,9 +741,19 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
             for (e, c) in expected.iter_mut().zip(changed) {
                 *e += f64::from(u8::from(set_all || c));
             }
-            assert_eq!([r_sets[n + 1], i_sets[n + 1], b_sets[n + 1]], expected, "{name}: sets of b.r, b.i, b.b up to t = {}", n as f64 * h);
+            assert_eq!(
+                [r_sets[n + 1], i_sets[n + 1], b_sets[n + 1]],
+                expected,
+                "{name}: sets of b.r, b.i, b.b up to t = {}",
+                n as f64 * h
+            );
             // The input b holds is the one offered, whether it was set again or not.
-            assert!(same(r[n + 1], x.0) || (r[n + 1].is_nan() && x.0.is_nan()), "{name}, n = {n}: b.r = {} ≠ {}", r[n + 1], x.0);
+            assert!(
+                same(r[n + 1], x.0) || (r[n + 1].is_nan() && x.0.is_nan()),
+                "{name}, n = {n}: b.r = {} ≠ {}",
+                r[n + 1],
+                x.0
+            );
             assert_eq!((i[n + 1], bb[n + 1]), (f64::from(x.1), f64::from(u8::from(x.2))), "{name}, n = {n}");
         }
         // b.u is fed by a.y, a new value every step: set in every step either way.
@@ -616,7 +770,11 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
         let s = summary(&out);
         assert_eq!(s["experiment"]["set_all_inputs"], set_all, "{name}");
         let set = 2.0 * steps as f64 + expected.iter().sum::<f64>();
-        assert_eq!(s["input_values"], serde_json::json!({"offered": 5 * steps, "set": set as u64}), "{name}: a.u, b.u and b.r, b.i, b.b");
+        assert_eq!(
+            s["input_values"],
+            serde_json::json!({"offered": 5 * steps, "set": set as u64}),
+            "{name}: a.u, b.u and b.r, b.i, b.b"
+        );
     }
 }
 
@@ -627,16 +785,32 @@ fn skipping_unchanged_inputs_gives_the_rows_of_setting_all_bit_for_bit() {
     let json = dir.path().join("chain.json");
     std::fs::write(&json, CHAIN_JSON).expect("write");
     let (o, g) = (format!("osc={}", osc.display()), format!("gain={}", wide.display()));
-    let chain = ["run", &o, &g, "--connections", p(&json), "--stop", "2", "--step", "0.01", "--set", "gain.gain=-20", "--record", "osc.*"];
+    let chain = [
+        "run",
+        &o,
+        &g,
+        "--connections",
+        p(&json),
+        "--stop",
+        "2",
+        "--step",
+        "0.01",
+        "--set",
+        "gain.gain=-20",
+        "--record",
+        "osc.*",
+    ];
     let chain = [&chain[..], &["--record", "gain.*"]].concat();
-    let pair = ["run", "--plant", p(&arm), "--controller", p(&pd), "--stop", "2", "--step", "0.001", "--record-every", "10"];
+    let pair =
+        ["run", "--plant", p(&arm), "--controller", p(&pd), "--stop", "2", "--step", "0.001", "--record-every", "10"];
     for (name, base) in [("chain", &chain[..]), ("arm-pd", &pair[..])] {
         for (order, first) in [("jacobi", "outputs"), ("gauss-seidel", "outputs"), ("jacobi", "zero")] {
             let mut csvs = Vec::new();
             let mut counts = Vec::new();
             for set_all in [false, true] {
                 let out = dir.path().join(format!("{name}-{order}-{first}-{set_all}"));
-                let mut args = [base, &["--order", order, "--first-step-inputs", first, "--no-plots", "--out", p(&out)]].concat();
+                let mut args =
+                    [base, &["--order", order, "--first-step-inputs", first, "--no-plots", "--out", p(&out)]].concat();
                 if set_all {
                     args.push("--set-all-inputs");
                 }

@@ -9,7 +9,11 @@ use std::path::PathBuf;
 fn packed(id: &str) -> PathBuf {
     let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
     let path = xtask::fmu_path(f);
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` (scripts/test.sh does) before `cargo test`", path.display());
+    assert!(
+        path.is_file(),
+        "{} is missing: run `cargo run -p xtask -- pack` (scripts/test.sh does) before `cargo test`",
+        path.display()
+    );
     path
 }
 
@@ -42,20 +46,35 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
     // The pull holds 100 N ± 5 % during the cut.
     let p = &m.passages[0];
     assert!(p.cut_samples > 300, "a 4 s cut recorded every 10 ms, got {} samples", p.cut_samples);
-    assert!(p.force.max_dev <= 5.0, "pull during the cut: mean {} N, max deviation {} N", p.force.mean(), p.force.max_dev);
+    assert!(
+        p.force.max_dev <= 5.0,
+        "pull during the cut: mean {} N, max deviation {} N",
+        p.force.mean(),
+        p.force.max_dev
+    );
 
     // The knife tracks the aponeurosis surface.
-    assert!(p.to_surface.n > 200 && p.to_guide.n > 200, "{} / {} samples inside the link grid", p.to_surface.n, p.to_guide.n);
+    assert!(
+        p.to_surface.n > 200 && p.to_guide.n > 200,
+        "{} / {} samples inside the link grid",
+        p.to_surface.n,
+        p.to_guide.n
+    );
     assert!(p.to_surface.max < 4e-3, "max knife–surface distance {} mm", p.to_surface.max * 1e3);
     assert!(p.to_guide.max < 4e-3, "max knife–guide line distance {} mm", p.to_guide.max * 1e3);
     assert!(m.within_layer && m.within_open_layer);
 
     // summary.json carries the scenario metrics.
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).expect("summary")).expect("JSON");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.path().join("summary.json")).expect("summary"))
+            .expect("JSON");
     let sc = &summary["scenario"];
     assert_eq!(sc["links_intact_after_passage"][0], 104.0);
     for key in ["distance_to_guide_line", "distance_to_surface_at_knife_depth", "distance_to_controller_guide"] {
-        assert!(sc["cut"][key]["rms_mm"].is_number() && sc["cut"][key]["max_mm"].is_number(), "scenario.cut.{key} missing: {sc}");
+        assert!(
+            sc["cut"][key]["rms_mm"].is_number() && sc["cut"][key]["max_mm"].is_number(),
+            "scenario.cut.{key} missing: {sc}"
+        );
     }
     assert!(sc["cut"]["pull_force"]["mean_n"].is_number() && sc["cut"]["pull_force"]["max_deviation_n"].is_number());
     for key in ["max_excursion_mm", "within_layer", "open_layer_margin_mm", "within_open_layer"] {
@@ -76,7 +95,8 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
 #[test]
 fn both_experiments_in_full_cut_every_link_and_the_local_update_tracks_closer() {
     let out = tempfile::tempdir().expect("tempdir");
-    let outcomes = master::scenario::run_paper(&packed("plant"), &packed("controller"), out.path(), true).expect("both experiments run");
+    let outcomes = master::scenario::run_paper(&packed("plant"), &packed("controller"), out.path(), true)
+        .expect("both experiments run");
     let (e1, e2) = (&outcomes[0].metrics, &outcomes[1].metrics);
     eprintln!("exp1: {}\nexp2: {}", e1.one_line(), e2.one_line());
     for m in [e1, e2] {
@@ -92,7 +112,12 @@ fn both_experiments_in_full_cut_every_link_and_the_local_update_tracks_closer() 
         // 1-4 (in passage 5 the freed B slides away from the knife)
         assert!(m.within_open_layer, "open-layer margin {} mm", m.open_layer_margin * 1e3);
         for p in &m.passages[..4] {
-            assert!(p.to_surface.max <= LAYER_HALF_WIDTH, "passage {}: knife {} mm from the surface", p.passage, p.to_surface.max * 1e3);
+            assert!(
+                p.to_surface.max <= LAYER_HALF_WIDTH,
+                "passage {}: knife {} mm from the surface",
+                p.passage,
+                p.to_surface.max * 1e3
+            );
         }
     }
     // the local update keeps the knife closer to the current guide line, passage by passage, by a margin

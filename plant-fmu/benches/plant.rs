@@ -33,16 +33,10 @@ fn loaded_cell() -> Cell {
 fn bench(cr: &mut Criterion) {
     let cell = loaded_cell();
     cr.bench_function("plant/comm_step_1ms", |b| {
-        b.iter_batched_ref(
-            || cell.clone(),
-            |c| c.advance(black_box(1e-3)),
-            BatchSize::LargeInput,
-        )
+        b.iter_batched_ref(|| cell.clone(), |c| c.advance(black_box(1e-3)), BatchSize::LargeInput)
     });
     let mut c = cell.clone();
-    cr.bench_function("plant/comm_step_1ms_in_place", |b| {
-        b.iter(|| c.advance(black_box(1e-3)))
-    });
+    cr.bench_function("plant/comm_step_1ms_in_place", |b| b.iter(|| c.advance(black_box(1e-3))));
     // split of one internal step
     let mut c = cell.clone();
     cr.bench_function("split/robots_grasp_kinematics_and_spring", |b| b.iter(|| black_box(c.grasp_forces())));
@@ -52,22 +46,8 @@ fn bench(cr: &mut Criterion) {
     let w = c.grasp_forces();
     cr.bench_function("split/robots_two_aba", |b| {
         b.iter(|| {
-            let a = lwr::aba::aba(
-                &mp,
-                &mut dp,
-                &s.puller.q,
-                &s.puller.qd,
-                &Vector7::zeros(),
-                Some(&w.on_tool),
-            );
-            let b2 = lwr::aba::aba(
-                &mc,
-                &mut dc,
-                &s.cutter.q,
-                &s.cutter.qd,
-                &Vector7::zeros(),
-                None,
-            );
+            let a = lwr::aba::aba(&mp, &mut dp, &s.puller.q, &s.puller.qd, &Vector7::zeros(), Some(&w.on_tool));
+            let b2 = lwr::aba::aba(&mc, &mut dc, &s.cutter.q, &s.cutter.qd, &Vector7::zeros(), None);
             black_box((a, b2))
         })
     });
@@ -80,13 +60,9 @@ fn bench(cr: &mut Criterion) {
         b.iter(|| black_box(meat::modal_accelerations(&m, &s.meat, &w.on_meat, &mut ws)[0]))
     });
     cr.bench_function("split/meat_implicit_velocity_increment", |b| {
-        b.iter(|| {
-            black_box(meat::implicit_velocity_increment(&m, &s.meat, &w.on_meat, 1e-3, &mut ws)[0])
-        })
+        b.iter(|| black_box(meat::implicit_velocity_increment(&m, &s.meat, &w.on_meat, 1e-3, &mut ws)[0]))
     });
-    cr.bench_function("split/meat_grasp_patch_motion", |b| {
-        b.iter(|| black_box(meat::grasp_patch_motion(&m, &s.meat)))
-    });
+    cr.bench_function("split/meat_grasp_patch_motion", |b| b.iter(|| black_box(meat::grasp_patch_motion(&m, &s.meat))));
     let params = meat::CutParams::default();
     cr.bench_function("split/cutting_knife_above_meat", |b| {
         b.iter_batched_ref(
@@ -102,9 +78,7 @@ fn bench(cr: &mut Criterion) {
             BatchSize::SmallInput,
         )
     });
-    cr.bench_function("vision/link_midpoints_per_comm_step", |b| {
-        b.iter(|| black_box(cell.link_midpoints()))
-    });
+    cr.bench_function("vision/link_midpoints_per_comm_step", |b| b.iter(|| black_box(cell.link_midpoints())));
 }
 
 criterion_group! {

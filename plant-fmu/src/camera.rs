@@ -43,16 +43,8 @@ pub struct Camera {
 impl Camera {
     /// A camera with the given period (s, ≥ 0) whose first frame is taken from `cell` at `start`.
     pub fn new(period: f64, start: f64, cell: &Cell) -> Self {
-        let mut c = Self {
-            period,
-            start,
-            next: 0,
-            stale: true,
-            frame: Frame {
-                midpoints: Vec::new(),
-                intact: Vec::new(),
-            },
-        };
+        let mut c =
+            Self { period, start, next: 0, stale: true, frame: Frame { midpoints: Vec::new(), intact: Vec::new() } };
         c.capture(cell);
         c.next = 1;
         c

@@ -138,16 +138,10 @@ impl CellParams {
             }
         }
         if !(self.friction_velocity > 0.0 && self.friction_velocity.is_finite()) {
-            return Err(format!(
-                "table_friction_velocity = {} must be > 0",
-                self.friction_velocity
-            ));
+            return Err(format!("table_friction_velocity = {} must be > 0", self.friction_velocity));
         }
         if !(self.internal_step > 0.0 && self.internal_step <= 0.01) {
-            return Err(format!(
-                "internal_step = {} s must be in (0, 0.01]",
-                self.internal_step
-            ));
+            return Err(format!("internal_step = {} s must be in (0, 0.01]", self.internal_step));
         }
         for (robot, q) in [(Arm::Cutter, &self.cutter_q0), (Arm::Puller, &self.puller_q0)] {
             if let Some(i) = q.iter().position(|x| !x.is_finite()) {
@@ -290,7 +284,8 @@ impl Cell {
         let puller = with_joint_friction(Model::lwr4_puller(), params.joint_friction)?;
         let (mut cutter_data, mut puller_data) = (Data::new(&cutter), Data::new(&puller));
         let tool = *kinematics::forward(&puller, &mut puller_data, &v7(&params.puller_q0));
-        let rest = GraspRest { offset: tool.translation - Vector3::from(meat.grasp_reference), rotation: tool.rotation };
+        let rest =
+            GraspRest { offset: tool.translation - Vector3::from(meat.grasp_reference), rotation: tool.rotation };
         let knife = kinematics::forward(&cutter, &mut cutter_data, &v7(&params.cutter_q0)).translation;
         let state = CellState {
             cutter: ArmState { q: v7(&params.cutter_q0), qd: Vector7::zeros() },
@@ -345,12 +340,7 @@ impl Cell {
     pub fn grasp_forces(&mut self) -> GraspForces {
         let s = &self.state;
         let p = &self.params;
-        let twist = kinematics::tool_velocity(
-            &self.puller,
-            &mut self.puller_data,
-            &s.puller.q,
-            &s.puller.qd,
-        );
+        let twist = kinematics::tool_velocity(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd);
         let tool = self.puller_data.tool;
         let g = meat::grasp_patch_motion(&self.meat, &s.meat);
         let (u, th) = (Vector3::from(g.displacement), Vector3::from(g.rotation));
@@ -402,13 +392,21 @@ impl Cell {
     /// cutter under the pending knife drag impulse, spread over this step of length `h` (s).
     fn arm_accelerations(&mut self, g: &GraspForces, h: f64) -> (Vector7, Vector7) {
         let s = &mut self.state;
-        let qdd_p = aba::aba(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd, &self.puller_tau, Some(&g.on_tool));
+        let qdd_p = aba::aba(
+            &self.puller,
+            &mut self.puller_data,
+            &s.puller.q,
+            &s.puller.qd,
+            &self.puller_tau,
+            Some(&g.on_tool),
+        );
         let drag = (s.drag_impulse != [0.0; 3]).then(|| {
             let f = Vector3::from(s.drag_impulse) / h;
             Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0)
         });
         s.drag_impulse = [0.0; 3];
-        let qdd_c = aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
+        let qdd_c =
+            aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
         (qdd_p, qdd_c)
     }
 
@@ -435,9 +433,7 @@ impl Cell {
     /// restored to the start of the step and the error names the first non-finite variable.
     pub fn advance(&mut self, h: f64) -> Result<(), StepError> {
         if !(h > 0.0 && h.is_finite()) {
-            return Err(StepError {
-                message: format!("communication step size {h} must be > 0"),
-            });
+            return Err(StepError { message: format!("communication step size {h} must be > 0") });
         }
         let hi = self.params.internal_step;
         let n = (h / hi - 1e-9).ceil().max(1.0) as u64;
@@ -449,7 +445,9 @@ impl Cell {
         if let Some(name) = self.first_non_finite() {
             self.state.copy_from(&self.backup);
             return Err(StepError {
-                message: format!("{name} became non-finite during the step; the state was restored to the step's start"),
+                message: format!(
+                    "{name} became non-finite during the step; the state was restored to the step's start"
+                ),
             });
         }
         Ok(())
@@ -541,6 +539,10 @@ impl Cell {
         let vr2 = m.params.friction_velocity.powi(2);
         let dot = |r: usize| m.friction_rows[r * nb..(r + 1) * nb].iter().zip(vb).map(|(a, b)| a * b).sum::<f64>();
         let velocity = |p: usize| [dot(2 * p), dot(2 * p + 1)];
-        m.friction_normal.iter().enumerate().map(|(p, nf)| meat::dynamics::table_friction(m.params.friction, *nf, velocity(p), vr2)).collect()
+        m.friction_normal
+            .iter()
+            .enumerate()
+            .map(|(p, nf)| meat::dynamics::table_friction(m.params.friction, *nf, velocity(p), vr2))
+            .collect()
     }
 }

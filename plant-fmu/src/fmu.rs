@@ -7,12 +7,12 @@
 
 use crate::camera::Camera;
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
+use cell_interface::grid;
+use cell_interface::names::{self, Joint, Robot};
 use fmi2::export::variables::RealParam;
 use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
-use cell_interface::grid;
-use cell_interface::names::{self, Joint, Robot};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
@@ -84,10 +84,9 @@ fn build_table() -> Table {
     let mut slots = vec![];
     let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
     let d = CellParams::default();
-    for (robot, q0, slot) in [
-        (Robot::Cutter, d.cutter_q0, Slot::CutterQ0 as SlotOf),
-        (Robot::Puller, d.puller_q0, Slot::PullerQ0 as SlotOf),
-    ] {
+    for (robot, q0, slot) in
+        [(Robot::Cutter, d.cutter_q0, Slot::CutterQ0 as SlotOf), (Robot::Puller, d.puller_q0, Slot::PullerQ0 as SlotOf)]
+    {
         for (i, q) in q0.iter().enumerate() {
             t.real_parameter(
                 &names::joint(robot, Joint::Q0, i),
@@ -115,10 +114,7 @@ fn build_table() -> Table {
     }
     t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
     slots.push(Slot::CutTest);
-    for (robot, slot) in [
-        (Robot::Cutter, Slot::CutterTau as SlotOf),
-        (Robot::Puller, Slot::PullerTau as SlotOf),
-    ] {
+    for (robot, slot) in [(Robot::Cutter, Slot::CutterTau as SlotOf), (Robot::Puller, Slot::PullerTau as SlotOf)] {
         for i in 0..names::JOINTS {
             t.real_input(
                 &names::joint(robot, Joint::Tau, i),
@@ -142,16 +138,28 @@ fn build_table() -> Table {
         }
     }
     for (i, w) in names::WRENCH_COMPONENTS.iter().enumerate() {
-        t.real_output(&names::wrench(i), names::wrench_unit(i), &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"));
+        t.real_output(
+            &names::wrench(i),
+            names::wrench_unit(i),
+            &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"),
+        );
         slots.push(Slot::Wrench(i));
     }
     for k in 0..LINKS {
         for (c, axis) in names::AXES.iter().enumerate() {
-            let vr = t.real_output(&names::link_coord(k, c), "m", &format!("Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first", k + 1));
+            let vr = t.real_output(
+                &names::link_coord(k, c),
+                "m",
+                &format!(
+                    "Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
+                    k + 1
+                ),
+            );
             slots.push(Slot::LinkCoord(k, c));
             coordinate_vrs.push(vr);
         }
-        let vr = t.boolean_output(&names::link_intact(k), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
+        let vr = t
+            .boolean_output(&names::link_intact(k), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
         slots.push(Slot::LinkIntact(k));
         intact_vrs.push(vr);
     }
@@ -161,7 +169,11 @@ fn build_table() -> Table {
     }
     t.integer_output(names::LINKS_INTACT, "Number of intact aponeurosis links");
     slots.push(Slot::LinksIntact);
-    t.real_output(names::OPENING, "m", "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer");
+    t.real_output(
+        names::OPENING,
+        "m",
+        "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer",
+    );
     slots.push(Slot::Opening);
     t.real_output(names::MEAT_ENERGY, "J", "Meat mechanical energy: modal kinetic + strain + link springs");
     slots.push(Slot::Energy);
@@ -227,14 +239,13 @@ fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
         format!("{}: {e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)", path.display())
     })?;
     if data.links.len() != LINKS {
-        return Err(format!(
-            "{}: {} links, but this FMU's variables expose {LINKS}",
-            path.display(),
-            data.links.len()
-        ));
+        return Err(format!("{}: {} links, but this FMU's variables expose {LINKS}", path.display(), data.links.len()));
     }
     Ok(data)
 }
+
+/// From a slot of the held camera frame: the frame's values and their value references from that slot on.
+type HeldRun<T> = for<'a> fn(&'a mut PlantFmu, Slot) -> Option<(&'a [T], &'static [u32])>;
 
 impl PlantFmu {
     fn slot(vr: u32) -> Result<Slot, String> {
@@ -249,7 +260,7 @@ impl PlantFmu {
         vrs: &[u32],
         out: &mut [T],
         value: fn(&mut Self, u32, Slot) -> Result<T, String>,
-        held: fn(&mut Self, Slot) -> Option<(&[T], &'static [u32])>,
+        held: HeldRun<T>,
     ) -> Result<(), (usize, String)> {
         self.ensure_built().map_err(|e| (0, e))?;
         let mut i = 0;
@@ -273,7 +284,10 @@ impl PlantFmu {
     fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
         let Slot::LinkCoord(k, c) = slot else { return None };
         let first = 3 * k + c;
-        Some((self.camera.frame(&self.cell).midpoints.as_flattened().get(first..)?, table().coordinate_vrs.get(first..)?))
+        Some((
+            self.camera.frame(&self.cell).midpoints.as_flattened().get(first..)?,
+            table().coordinate_vrs.get(first..)?,
+        ))
     }
 
     /// The held intact flags from the one of `slot` on, and their value references.
@@ -360,23 +374,10 @@ impl FmuModel for PlantFmu {
         let params = CellParams::default();
         let cell = Cell::new(data.clone(), params.clone())?;
         let camera = Camera::new(params.camera_period, 0.0, &cell);
-        Ok(Self {
-            data,
-            params,
-            cell,
-            needs_rebuild: false,
-            outputs: Outputs::default(),
-            start_time: 0.0,
-            camera,
-        })
+        Ok(Self { data, params, cell, needs_rebuild: false, outputs: Outputs::default(), start_time: 0.0, camera })
     }
 
-    fn setup_experiment(
-        &mut self,
-        start_time: f64,
-        _stop_time: Option<f64>,
-        _tolerance: Option<f64>,
-    ) {
+    fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>, _tolerance: Option<f64>) {
         self.start_time = start_time;
         self.needs_rebuild = true;
     }
@@ -388,9 +389,7 @@ impl FmuModel for PlantFmu {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &Log) -> Result<(), ModelError> {
         self.stale();
-        self.cell
-            .advance(h)
-            .map_err(|e| ModelError::error(e.message))?;
+        self.cell.advance(h).map_err(|e| ModelError::error(e.message))?;
         self.camera.after_step(t + h, &self.cell);
         Ok(())
     }
@@ -560,7 +559,8 @@ mod tests {
         for period in [0.01, 0.0] {
             let mut p = moved_plant(period);
             let reals = vrs_of(BaseType::Real);
-            let (x1, z1, y2, x130, z130) = (vr("link[1].x"), vr("link[1].z"), vr("link[2].y"), vr("link[130].x"), vr("link[130].z"));
+            let (x1, z1, y2, x130, z130) =
+                (vr("link[1].x"), vr("link[1].z"), vr("link[2].y"), vr("link[130].x"), vr("link[130].z"));
             let coords: Vec<u32> = (0..LINKS as u32).flat_map(|k| [0, 1, 2].map(|c| x1 + 4 * k + c)).collect();
             let lists: Vec<Vec<u32>> = vec![
                 reals.clone(),
@@ -571,13 +571,22 @@ mod tests {
                 vec![z1, y2, x130, z130, x1],
                 vec![y2, y2, x1 + 1, x1 + 2],
                 coords.iter().rev().copied().collect(),
-                [vec![vr("cutter.q[1]"), vr("puller.wrench[6]")], coords[..5].to_vec(), vec![vr("knife.y"), vr("meat.energy")]].concat(),
+                [
+                    vec![vr("cutter.q[1]"), vr("puller.wrench[6]")],
+                    coords[..5].to_vec(),
+                    vec![vr("knife.y"), vr("meat.energy")],
+                ]
+                .concat(),
             ];
             for list in &lists {
                 let mut batch = vec![f64::NAN; list.len()];
                 p.get_reals(list, &mut batch).expect("valid references");
                 let single: Vec<f64> = list.iter().map(|&v| p.get_real(v).expect("a Real")).collect();
-                assert_eq!(batch.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), single.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "{list:?}");
+                assert_eq!(
+                    batch.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    single.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                    "{list:?}"
+                );
             }
             let frame = p.camera.frame(&p.cell).clone();
             let mut all = vec![0.0; coords.len()];
@@ -586,7 +595,13 @@ mod tests {
             assert!(frame.midpoints.iter().any(|m| m[1] != 0.0));
 
             let intact: Vec<u32> = (0..LINKS as u32).map(|k| x1 + 3 + 4 * k).collect();
-            for list in [intact.clone(), intact[1..].to_vec(), intact[..3].to_vec(), vec![intact[5], intact[4], intact[6]], vrs_of(BaseType::Boolean)] {
+            for list in [
+                intact.clone(),
+                intact[1..].to_vec(),
+                intact[..3].to_vec(),
+                vec![intact[5], intact[4], intact[6]],
+                vrs_of(BaseType::Boolean),
+            ] {
                 let mut batch = vec![false; list.len()];
                 p.get_booleans(&list, &mut batch).expect("valid references");
                 let single: Vec<bool> = list.iter().map(|&v| p.get_boolean(v).expect("a Boolean")).collect();
@@ -601,7 +616,10 @@ mod tests {
     fn a_bad_reference_inside_a_run_is_reported_at_its_index() {
         let mut p = moved_plant(0.01);
         let x1 = vr("link[1].x");
-        for (bad, message) in [(x1 + 3, format!("{} is not a Real", x1 + 3)), (100_000, "no variable with value reference 100000".to_owned())] {
+        for (bad, message) in [
+            (x1 + 3, format!("{} is not a Real", x1 + 3)),
+            (100_000, "no variable with value reference 100000".to_owned()),
+        ] {
             let list = [x1, x1 + 1, x1 + 2, bad, x1 + 4];
             let mut out = [f64::NAN; 5];
             assert_eq!(p.get_reals(&list, &mut out), Err((3, message)));

@@ -33,18 +33,11 @@ fn lwr_euler(model: &lwr::Model, q0: &Vector7, t_end: f64, h: f64) -> Vector7 {
 fn lwr_rk4(model: &lwr::Model, q0: &Vector7, t_end: f64, h: f64) -> Vector7 {
     let mut d = Data::new(model);
     let (mut q, mut qd) = (*q0, Vector7::zeros());
-    let mut f =
-        |q: &Vector7, qd: &Vector7| lwr::aba::aba(model, &mut d, q, qd, &Vector7::zeros(), None);
+    let mut f = |q: &Vector7, qd: &Vector7| lwr::aba::aba(model, &mut d, q, qd, &Vector7::zeros(), None);
     for _ in 0..(t_end / h).round() as usize {
         let k1 = (qd, f(&q, &qd));
-        let k2 = (
-            qd + k1.1 * (0.5 * h),
-            f(&(q + k1.0 * (0.5 * h)), &(qd + k1.1 * (0.5 * h))),
-        );
-        let k3 = (
-            qd + k2.1 * (0.5 * h),
-            f(&(q + k2.0 * (0.5 * h)), &(qd + k2.1 * (0.5 * h))),
-        );
+        let k2 = (qd + k1.1 * (0.5 * h), f(&(q + k1.0 * (0.5 * h)), &(qd + k1.1 * (0.5 * h))));
+        let k3 = (qd + k2.1 * (0.5 * h), f(&(q + k2.0 * (0.5 * h)), &(qd + k2.1 * (0.5 * h))));
         let k4 = (qd + k3.1 * h, f(&(q + k3.0 * h), &(qd + k3.1 * h)));
         q += (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
         qd += (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
@@ -67,24 +60,11 @@ fn arms_fall_under_gravity_as_lwr_predicts() {
         c.advance(COMM).expect("finite");
     }
     for (name, model, q0, q) in [
-        (
-            "cutter",
-            c.cutter_model().clone(),
-            Vector7::from(p.cutter_q0),
-            c.state.cutter.q,
-        ),
-        (
-            "puller",
-            c.puller_model().clone(),
-            Vector7::from(p.puller_q0),
-            c.state.puller.q,
-        ),
+        ("cutter", c.cutter_model().clone(), Vector7::from(p.cutter_q0), c.state.cutter.q),
+        ("puller", c.puller_model().clone(), Vector7::from(p.puller_q0), c.state.puller.q),
     ] {
         let same_scheme = lwr_euler(&model, &q0, 0.1, p.internal_step);
-        assert!(
-            max_abs(&(q - same_scheme)) < 1e-12,
-            "{name}: plant {q} vs lwr same scheme {same_scheme}"
-        );
+        assert!(max_abs(&(q - same_scheme)) < 1e-12, "{name}: plant {q} vs lwr same scheme {same_scheme}");
         let reference = lwr_rk4(&model, &q0, 0.1, 1e-5);
         let fall = max_abs(&(reference - q0));
         let err = max_abs(&(q - reference));
@@ -108,18 +88,16 @@ fn cutter_falls_freely_while_the_puller_holds_the_meat() {
     for _ in 0..100 {
         c.advance(COMM).expect("finite");
     }
-    let same_scheme = lwr_euler(
-        c.cutter_model(),
-        &Vector7::from(p.cutter_q0),
-        0.1,
-        p.internal_step,
-    );
+    let same_scheme = lwr_euler(c.cutter_model(), &Vector7::from(p.cutter_q0), 0.1, p.internal_step);
     assert!(max_abs(&(c.state.cutter.q - same_scheme)) < 1e-12);
     // The puller sags into the grasp spring, which carries its weight.
     let w = c.sensor_wrench();
     assert!(w[2] < -10.0, "the puller pushes down on the meat: {w:?}");
     let (e, by_definition) = (c.meat_energy(), meat_energy_by_definition(&c));
-    assert!(e > 0.0 && (e - by_definition).abs() <= 1e-6 * by_definition, "meat energy {e} vs {by_definition} J by definition");
+    assert!(
+        e > 0.0 && (e - by_definition).abs() <= 1e-6 * by_definition,
+        "meat energy {e} vs {by_definition} J by definition"
+    );
 }
 
 #[test]
@@ -134,14 +112,14 @@ fn gravity_compensation_keeps_both_arms_still() {
         c.cutter_tau = gravity(&mc, &c.state.cutter.q);
         c.puller_tau = gravity(&mp, &c.state.puller.q);
         c.advance(COMM).expect("finite");
-        max_dev = max_dev
-            .max(max_abs(&(c.state.cutter.q - q0c)))
-            .max(max_abs(&(c.state.puller.q - q0p)));
+        max_dev = max_dev.max(max_abs(&(c.state.cutter.q - q0c))).max(max_abs(&(c.state.puller.q - q0p)));
         let w = c.sensor_wrench();
         max_force = max_force.max((w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt());
     }
     let e = c.meat_energy();
-    println!("over 1 s: max joint deviation {max_dev:.2e} rad, max grasp force {max_force:.2e} N, meat energy {e:.2e} J");
+    println!(
+        "over 1 s: max joint deviation {max_dev:.2e} rad, max grasp force {max_force:.2e} N, meat energy {e:.2e} J"
+    );
     assert!(max_dev < 1e-4);
     assert!(max_force < 1e-3);
     assert!(e < 1e-9);
@@ -161,8 +139,7 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
     let w = c.sensor_wrench();
     let links = c.link_forces();
     let fric = c.friction_forces();
-    let sum =
-        |i: usize| links.iter().map(|f| f[i]).sum::<f64>() + fric.iter().map(|f| f[i]).sum::<f64>();
+    let sum = |i: usize| links.iter().map(|f| f[i]).sum::<f64>() + fric.iter().map(|f| f[i]).sum::<f64>();
     let (rx, ry) = (w[0] + sum(0), w[1] + sum(1));
     let lz: f64 = links.iter().map(|f| f[2]).sum();
     // z: the table (B's bottom constrained in z) reacts the rest.
@@ -178,22 +155,22 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
         1e3 * c.opening()
     );
     // the whole chain is in equilibrium: the robot's torques τ = g + Jᵀh give h at the sensor
-    assert!(
-        (w[1] - 30.0).abs() < 0.3,
-        "sensor y {} vs commanded 30 N",
-        w[1]
-    );
+    assert!((w[1] - 30.0).abs() < 0.3, "sensor y {} vs commanded 30 N", w[1]);
     // Newton's third law on B: in-plane, the sensor force is balanced by links and friction
-    assert!(
-        (rx * rx + ry * ry).sqrt() < 1e-3 * 30.0,
-        "residual ({rx}, {ry})"
-    );
+    assert!((rx * rx + ry * ry).sqrt() < 1e-3 * 30.0, "residual ({rx}, {ry})");
     // z: the table carries B's weight (the friction's normal forces) plus what the grasp and the links
     // push B down with: the table pushes, never pulls, and less than B's weight more
     let data = common::modal_data();
     let weight: f64 = c.meat().friction_normal.iter().sum();
-    assert!((weight - data.b.mass * data.params.gravity).abs() <= 1e-9 * weight, "normal forces {weight} N vs B's weight");
-    assert!(table_z > 0.0 && table_z < weight, "table reaction z {table_z} N on top of B's weight {weight} N (grasp {} N, links {lz} N)", -w[2]);
+    assert!(
+        (weight - data.b.mass * data.params.gravity).abs() <= 1e-9 * weight,
+        "normal forces {weight} N vs B's weight"
+    );
+    assert!(
+        table_z > 0.0 && table_z < weight,
+        "table reaction z {table_z} N on top of B's weight {weight} N (grasp {} N, links {lz} N)",
+        -w[2]
+    );
     // docs/design.md §2: the mean opening is F/(n k)
     assert!((c.opening() - w[1] / (130.0 * 400.0)).abs() < 0.05 * w[1] / (130.0 * 400.0));
 }
@@ -246,9 +223,8 @@ fn stability_margins_of_the_default_cell() {
         for (pt, nf) in m.friction_normal.iter().enumerate() {
             for c in 0..2 {
                 let r = &m.friction_rows[(2 * pt + c) * nb..(2 * pt + c + 1) * nb];
-                let s: f64 =
-                    r.iter().zip(x).map(|(a, b)| a * b).sum::<f64>() * m.params.friction * nf
-                        / m.params.friction_velocity;
+                let s: f64 = r.iter().zip(x).map(|(a, b)| a * b).sum::<f64>() * m.params.friction * nf
+                    / m.params.friction_velocity;
                 y.iter_mut().zip(r).for_each(|(v, a)| *v += s * a);
             }
         }
@@ -260,11 +236,7 @@ fn stability_margins_of_the_default_cell() {
     let j = *lwr::jacobian::tool_jacobian(c.puller_model(), &mut d, &q);
     let ainv = a.try_inverse().expect("A is SPD");
     let lam_inv: Matrix6 = j * ainv * j.transpose();
-    let g = |r: usize, s: usize| {
-        (0..nb)
-            .map(|i| m.grasp_rows[r * nb + i] * m.grasp_rows[s * nb + i])
-            .sum::<f64>()
-    };
+    let g = |r: usize, s: usize| (0..nb).map(|i| m.grasp_rows[r * nb + i] * m.grasp_rows[s * nb + i]).sum::<f64>();
     let block = |o: usize| {
         let mut b = nalgebra::Matrix3::<f64>::zeros();
         for r in 0..3 {
@@ -289,18 +261,12 @@ fn stability_margins_of_the_default_cell() {
         ("joint friction rate", d_joint),
     ];
     for (name, r) in explicit {
-        println!(
-            "{name}: {r:.1} 1/s, h·rate = {:.3} (explicit: stable below 2)",
-            h * r
-        );
+        println!("{name}: {r:.1} 1/s, h·rate = {:.3} (explicit: stable below 2)", h * r);
         assert!(h * r < 1.0, "{name}: h·rate = {}", h * r);
     }
     // implicit (meat::implicit): any rate is stable; these are why the meat's damping and the
     // friction slope are taken implicitly (an explicit step would need h < 2/rate ≈ 0.6 ms)
-    for (name, r) in [
-        ("meat modal + link damping rate", d_meat),
-        ("table friction slope rate", d_fric),
-    ] {
+    for (name, r) in [("meat modal + link damping rate", d_meat), ("table friction slope rate", d_fric)] {
         println!("{name}: {r:.1} 1/s, h·rate = {:.3} (implicit)", h * r);
         assert!(r.is_finite() && r > 0.0);
     }
@@ -308,10 +274,7 @@ fn stability_margins_of_the_default_cell() {
 
 /// The scripted cut at 0.35 m with the puller holding a 30 N pull; returns the key figures.
 fn pull_and_cut(internal_step: f64) -> (Cell, [f64; 6]) {
-    let mut c = cell(CellParams {
-        internal_step,
-        ..Default::default()
-    });
+    let mut c = cell(CellParams { internal_step, ..Default::default() });
     let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
     let script = KnifeScript::cut_at(&mc, &c.state.cutter.q.clone(), 0.35);
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
@@ -319,13 +282,7 @@ fn pull_and_cut(internal_step: f64) -> (Cell, [f64; 6]) {
         let t = i as f64 * COMM;
         let (qd, qdd) = script.desired(t);
         c.cutter_tau = computed_torque(&mc, &c.state.cutter.q, &c.state.cutter.qd, &qd, &qdd);
-        c.puller_tau = force_hold(
-            &mp,
-            &c.state.puller.q,
-            &c.state.puller.qd,
-            &(h * (t / 0.5).min(1.0)),
-            20.0,
-        );
+        c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &(h * (t / 0.5).min(1.0)), 20.0);
         c.advance(COMM).expect("finite");
     }
     let w = c.sensor_wrench();
@@ -346,28 +303,15 @@ fn halving_the_internal_step_changes_the_key_figures_by_less_than_one_percent() 
             (Vector6::from(wa).fixed_rows::<3>(0) - Vector6::from(wb).fixed_rows::<3>(0)).norm()
                 / Vector6::from(wb).fixed_rows::<3>(0).norm(),
         ),
-        (
-            "opening",
-            (a.opening() - b.opening()).abs() / b.opening().abs(),
-        ),
-        (
-            "links cut",
-            (a.links_intact() as f64 - b.links_intact() as f64).abs()
-                / (130.0 - b.links_intact() as f64),
-        ),
+        ("opening", (a.opening() - b.opening()).abs() / b.opening().abs()),
+        ("links cut", (a.links_intact() as f64 - b.links_intact() as f64).abs() / (130.0 - b.links_intact() as f64)),
     ];
     for (name, r) in figures {
         println!("{name}: relative change {r:.2e}");
         assert!(r < 0.01, "{name}: {r}");
     }
     assert_eq!(a.links_intact(), 104);
-    assert_eq!(
-        a.state.meat.intact,
-        common::layers_above(0.35)
-            .iter()
-            .map(|b| !b)
-            .collect::<Vec<_>>()
-    );
+    assert_eq!(a.state.meat.intact, common::layers_above(0.35).iter().map(|b| !b).collect::<Vec<_>>());
 }
 
 #[test]
@@ -399,7 +343,6 @@ fn two_runs_are_bit_identical_and_a_restored_state_continues_bit_identically() {
     assert_eq!(a.0, r.0);
     assert_eq!(a.1.map(f64::to_bits), r.1.map(f64::to_bits));
 }
-
 
 #[test]
 fn grasp_forces_and_knife_are_those_of_the_current_state() {
@@ -447,7 +390,11 @@ fn a_non_finite_step_is_refused_and_the_state_restored() {
     assert_eq!(c.state, before);
     // every state variable is checked, and named
     assert_eq!(c.first_non_finite(), None);
-    for (k, bad, name) in [(0, f64::NAN, "meat modal velocity 6"), (1, f64::NEG_INFINITY, "meat modal coordinate 123"), (2, f64::INFINITY, "cutter.qd[7]")] {
+    for (k, bad, name) in [
+        (0, f64::NAN, "meat modal velocity 6"),
+        (1, f64::NEG_INFINITY, "meat modal coordinate 123"),
+        (2, f64::INFINITY, "cutter.qd[7]"),
+    ] {
         let mut s = before.clone();
         match k {
             0 => s.meat.v[5] = bad,

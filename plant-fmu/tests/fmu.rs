@@ -29,16 +29,9 @@ impl Plant {
         let log = Arc::new(Mutex::new(vec![]));
         let sink = log.clone();
         let inst = fmu
-            .instantiate("plant", false, true, move |r: LogRecord| {
-                sink.lock().expect("log").push(r.message)
-            })
+            .instantiate("plant", false, true, move |r: LogRecord| sink.lock().expect("log").push(r.message))
             .expect("instantiates");
-        let vr = fmu
-            .model_description()
-            .variables
-            .iter()
-            .map(|v| (v.name.clone(), v.value_reference))
-            .collect();
+        let vr = fmu.model_description().variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
         let mut p = Self { inst, log, vr };
         p.init_with(params);
         p
@@ -51,9 +44,7 @@ impl Plant {
     fn init_with(&mut self, params: &[(&str, f64)]) {
         self.inst.setup_experiment(None, 0.0, None).expect("setup");
         for (name, value) in params {
-            self.inst
-                .set_real(&[self.vr[*name]], &[*value])
-                .expect("parameter");
+            self.inst.set_real(&[self.vr[*name]], &[*value]).expect("parameter");
         }
         self.inst.enter_initialization_mode().expect("init");
         self.inst.exit_initialization_mode().expect("exit init");
@@ -81,9 +72,7 @@ impl Plant {
 
     fn links_intact(&mut self) -> i32 {
         let mut n = [0];
-        self.inst
-            .get_integer(&[self.vr["links_intact"]], &mut n)
-            .expect("get");
+        self.inst.get_integer(&[self.vr["links_intact"]], &mut n).expect("get");
         n[0]
     }
 
@@ -100,11 +89,8 @@ impl Plant {
 
     /// Every Real output, in value-reference order.
     fn all_outputs(&mut self) -> Vec<f64> {
-        let mut names: Vec<(&String, &u32)> = self
-            .vr
-            .iter()
-            .filter(|(n, _)| !n.contains("intact") && !n.contains("q0") && !n.contains("tau"))
-            .collect();
+        let mut names: Vec<(&String, &u32)> =
+            self.vr.iter().filter(|(n, _)| !n.contains("intact") && !n.contains("q0") && !n.contains("tau")).collect();
         names.sort_by_key(|(_, v)| **v);
         let vrs: Vec<u32> = names.iter().map(|(_, v)| **v).filter(|v| *v > 30).collect();
         self.reals(&vrs)
@@ -119,23 +105,15 @@ fn the_fmu_computes_what_the_cell_model_computes() {
         p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
         c.advance(1e-3).expect("finite");
     }
-    for (name, q) in [
-        ("cutter.q", c.state.cutter.q),
-        ("puller.q", c.state.puller.q),
-        ("puller.qd", c.state.puller.qd),
-    ] {
+    for (name, q) in [("cutter.q", c.state.cutter.q), ("puller.q", c.state.puller.q), ("puller.qd", c.state.puller.qd)]
+    {
         let f = p.arm(name);
         assert!((f - q).amax() <= 1e-12, "{name}: FMU {f} vs model {q}");
     }
     let w = c.sensor_wrench();
     let fw = p.reals(&p.vrs("puller.wrench", 6));
     for i in 0..6 {
-        assert!(
-            (fw[i] - w[i]).abs() <= 1e-9 * (1.0 + w[i].abs()),
-            "wrench[{i}]: {} vs {}",
-            fw[i],
-            w[i]
-        );
+        assert!((fw[i] - w[i]).abs() <= 1e-9 * (1.0 + w[i].abs()), "wrench[{i}]: {} vs {}", fw[i], w[i]);
     }
     // the sagging puller loads the meat: the FMU's energy is the cell's, and its definition
     let e = p.reals(&[p.vr["meat.energy"]])[0];
@@ -157,33 +135,18 @@ fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
         intact_over_time.push(p.links_intact());
     }
     let expected = layers_above(0.35);
-    let vrs: Vec<u32> = (1..=130)
-        .map(|k| p.vr[&format!("link[{k}].intact")])
-        .collect();
+    let vrs: Vec<u32> = (1..=130).map(|k| p.vr[&format!("link[{k}].intact")]).collect();
     let mut intact = vec![false; 130];
     p.inst.get_boolean(&vrs, &mut intact).expect("get");
     for k in 0..130 {
-        assert_eq!(
-            intact[k],
-            !expected[k],
-            "link {} (column {}, layer {})",
-            k + 1,
-            k / 10 + 1,
-            k % 10 + 1
-        );
+        assert_eq!(intact[k], !expected[k], "link {} (column {}, layer {})", k + 1, k / 10 + 1, k % 10 + 1);
     }
     assert_eq!(p.links_intact(), 104);
     // links_intact drops monotonically, column by column, while the knife passes
     assert!(intact_over_time.windows(2).all(|w| w[1] <= w[0]));
-    assert_eq!(
-        intact_over_time[999], 130,
-        "nothing is cut before the knife reaches the block"
-    );
+    assert_eq!(intact_over_time[999], 130, "nothing is cut before the knife reaches the block");
     let knife = p.reals(&[p.vr["knife.x"], p.vr["knife.y"], p.vr["knife.z"]]);
-    assert!(
-        (knife[2] - 0.40).abs() < 2e-3,
-        "the knife rose back: {knife:?}"
-    );
+    assert!((knife[2] - 0.40).abs() < 2e-3, "the knife rose back: {knife:?}");
 }
 
 #[test]
@@ -207,25 +170,13 @@ fn an_fmu_state_saved_mid_run_continues_bit_identically() {
     // restore in place
     p.inst.set_fmu_state(&state).expect("set state");
     drive(&mut p, 50, 100);
-    assert_eq!(
-        reference,
-        p.all_outputs()
-            .iter()
-            .map(|x| x.to_bits())
-            .collect::<Vec<_>>()
-    );
+    assert_eq!(reference, p.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
     // restore from the serialized bytes into a fresh instance
     let mut q = Plant::new();
     let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
     q.inst.set_fmu_state(&s2).expect("set state");
     drive(&mut q, 50, 100);
-    assert_eq!(
-        reference,
-        q.all_outputs()
-            .iter()
-            .map(|x| x.to_bits())
-            .collect::<Vec<_>>()
-    );
+    assert_eq!(reference, q.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
 }
 
 /// Saved while the knife is cutting (links already cut, more to come), restored in place and into
@@ -244,7 +195,10 @@ fn an_fmu_state_saved_between_cuts_continues_bit_identically() {
     let bytes = p.inst.serialize_fmu_state(&state).expect("serialize");
     drive(&mut p, 1600, 2200);
     let cut_after = 130 - p.links_intact();
-    assert!(cut_at_save > 0 && cut_after > cut_at_save, "links cut before the save ({cut_at_save}) and after it ({cut_after})");
+    assert!(
+        cut_at_save > 0 && cut_after > cut_at_save,
+        "links cut before the save ({cut_at_save}) and after it ({cut_after})"
+    );
     let reference: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
     p.inst.set_fmu_state(&state).expect("set state");
     drive(&mut p, 1600, 2200);
@@ -254,7 +208,11 @@ fn an_fmu_state_saved_between_cuts_continues_bit_identically() {
     let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
     q.inst.set_fmu_state(&s2).expect("set state");
     drive(&mut q, 1600, 2200);
-    assert_eq!(same(&reference, q.all_outputs()), None, "restored from bytes into a fresh instance: first differing output");
+    assert_eq!(
+        same(&reference, q.all_outputs()),
+        None,
+        "restored from bytes into a fresh instance: first differing output"
+    );
 }
 
 #[test]
@@ -262,15 +220,7 @@ fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
     let mut p = Plant::new();
     let vr = p.vr["cutter.tau[3]"];
     assert!(p.inst.set_real(&[vr], &[f64::INFINITY]).is_err());
-    assert!(
-        p.log
-            .lock()
-            .expect("log")
-            .iter()
-            .any(|m| m.contains("cutter.tau[3]")),
-        "{:?}",
-        p.log.lock().expect("log")
-    );
+    assert!(p.log.lock().expect("log").iter().any(|m| m.contains("cutter.tau[3]")), "{:?}", p.log.lock().expect("log"));
     assert!(p.inst.set_real(&[vr], &[f64::NAN]).is_err());
     // a finite but absurd torque overflows the state: the step fails with the variable's name
     p.inst.set_real(&[vr], &[0.0]).expect("finite");
@@ -279,15 +229,7 @@ fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
     let big = p.vr["puller.tau[2]"];
     p.inst.set_real(&[big], &[f64::MAX]).expect("finite");
     assert!(p.inst.do_step(1e-3, 1e-3, true).is_err());
-    assert!(
-        p.log
-            .lock()
-            .expect("log")
-            .iter()
-            .any(|m| m.contains("puller.q")),
-        "{:?}",
-        p.log.lock().expect("log")
-    );
+    assert!(p.log.lock().expect("log").iter().any(|m| m.contains("puller.q")), "{:?}", p.log.lock().expect("log"));
     // never garbage: getters stay allowed in the Error state, and give the state at the start of the
     // failed step
     let mut after = [0.0; 7];
@@ -306,33 +248,21 @@ fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
 }
 
 fn ctx(dir: &std::path::Path) -> Context {
-    Context {
-        instance_name: "t".into(),
-        resource_dir: Some(dir.to_owned()),
-        visible: false,
-    }
+    Context { instance_name: "t".into(), resource_dir: Some(dir.to_owned()), visible: false }
 }
 
 #[test]
 fn a_missing_or_foreign_modal_file_is_a_clear_error() {
     let dir = std::env::temp_dir().join(format!("plant-res-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp");
-    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir))
-        .err()
-        .expect("missing file");
+    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir)).err().expect("missing file");
     assert!(e.contains("meat.modes") && e.contains("xtask"), "{e}");
     let mut bytes = b"MEATMODL".to_vec();
     bytes.extend_from_slice(&99u32.to_le_bytes());
     std::fs::write(dir.join("meat.modes"), &bytes).expect("write");
-    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir))
-        .err()
-        .expect("wrong version");
+    let e = plant::fmu::PlantFmu::instantiate(&ctx(&dir)).err().expect("wrong version");
     assert!(e.contains("version 99"), "{e}");
-    let no_dir = Context {
-        instance_name: "t".into(),
-        resource_dir: None,
-        visible: false,
-    };
+    let no_dir = Context { instance_name: "t".into(), resource_dir: None, visible: false };
     assert!(plant::fmu::PlantFmu::instantiate(&no_dir).is_err());
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -357,9 +287,7 @@ fn vision_outputs_are_camera_frames_held_between_frame_times() {
     };
     let mut held = Plant::with(&[("camera_period", 0.04)]);
     let mut live = Plant::with(&[("camera_period", 0.0)]);
-    let ys: Vec<u32> = (1..=130)
-        .map(|k| held.vr[&format!("link[{k}].y")])
-        .collect();
+    let ys: Vec<u32> = (1..=130).map(|k| held.vr[&format!("link[{k}].y")]).collect();
     let (mut changes, mut live_moved) = (0, 0);
     let mut last = held.reals(&ys);
     let mut saved = None;
@@ -389,10 +317,7 @@ fn vision_outputs_are_camera_frames_held_between_frame_times() {
         }
     }
     assert_eq!(changes, 5, "one new frame every 40 ms over 0.2 s");
-    assert!(
-        live_moved > 150,
-        "the meat moves, so per-step primitives differ from the held frame: {live_moved} of 195"
-    );
+    assert!(live_moved > 150, "the meat moves, so per-step primitives differ from the held frame: {live_moved} of 195");
     // restore mid-frame: the frame held at the save comes back with the state
     let (state, frame) = saved.expect("saved");
     held.inst.set_fmu_state(&state).expect("restore");

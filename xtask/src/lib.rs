@@ -25,12 +25,30 @@ pub struct FmuCrate {
 
 /// Every FMU this workspace builds.
 pub const FMUS: &[FmuCrate] = &[
-    FmuCrate { package: "oscillator-fmu", id: "oscillator", lib: "oscillator", resources: None, generate_resources: None },
+    FmuCrate {
+        package: "oscillator-fmu",
+        id: "oscillator",
+        lib: "oscillator",
+        resources: None,
+        generate_resources: None,
+    },
     FmuCrate { package: "wide-fmu", id: "wide", lib: "wide", resources: None, generate_resources: None },
     FmuCrate { package: "arm-fmu", id: "arm", lib: "arm", resources: None, generate_resources: None },
     FmuCrate { package: "pd-fmu", id: "pd", lib: "pd", resources: None, generate_resources: None },
-    FmuCrate { package: "controller-fmu", id: "controller", lib: "controller", resources: None, generate_resources: None },
-    FmuCrate { package: "plant-fmu", id: "plant", lib: "plant", resources: None, generate_resources: Some(plant_resources) },
+    FmuCrate {
+        package: "controller-fmu",
+        id: "controller",
+        lib: "controller",
+        resources: None,
+        generate_resources: None,
+    },
+    FmuCrate {
+        package: "plant-fmu",
+        id: "plant",
+        lib: "plant",
+        resources: None,
+        generate_resources: Some(plant_resources),
+    },
 ];
 
 /// The workspace root (this crate's parent folder).
@@ -169,7 +187,8 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     let dir = target_dir().join("resources").join("plant");
     let file = dir.join("meat.modes");
     let meat = workspace_root().join("crates").join("meat");
-    let sources = newest_mtime(&meat.join("src")).max(std::fs::metadata(meat.join("Cargo.toml")).and_then(|m| m.modified()).ok());
+    let sources =
+        newest_mtime(&meat.join("src")).max(std::fs::metadata(meat.join("Cargo.toml")).and_then(|m| m.modified()).ok());
     let current = std::fs::metadata(&file).and_then(|m| m.modified()).ok();
     if current.is_some() && current >= sources {
         return Ok(dir);

@@ -133,10 +133,15 @@ mod tests {
     fn literals_and_code_are_told_from_comments() {
         let src = "// \"in a comment\" unsafe\nlet a = format!(\"{x}.tau[{}]\", i); let c = '\"'; let b = r#\"raw \"q\"\"#;\n/* unsafe \"no\" */ unsafe { f::<'a>() }";
         let p = pieces(src);
-        let strs: Vec<_> = p.iter().filter_map(|p| if let Piece::Str(l, s) = p { Some((*l, s.as_str())) } else { None }).collect();
+        let strs: Vec<_> =
+            p.iter().filter_map(|p| if let Piece::Str(l, s) = p { Some((*l, s.as_str())) } else { None }).collect();
         assert_eq!(strs, vec![(2, "{x}.tau[{}]"), (2, "raw \"q\"")]);
         assert_eq!(lines_with_word(src, "unsafe"), vec![3]);
         assert_eq!(lines_with_word("/* a\nb */\n\nlet x = \"s\ns\";\nunsafe {}", "unsafe"), vec![6]);
-        assert!(!has_word("unsafe_code", "unsafe") && !has_word("not_unsafe", "unsafe") && has_word("x; unsafe {", "unsafe"));
+        assert!(
+            !has_word("unsafe_code", "unsafe")
+                && !has_word("not_unsafe", "unsafe")
+                && has_word("x; unsafe {", "unsafe")
+        );
     }
 }

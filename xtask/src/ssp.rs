@@ -79,8 +79,11 @@ pub fn system_structure(system: &str, components: &[SsdComponent], origin: &str)
     let mut x = String::new();
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     // A comment may not contain "--", so the command is named without its separator.
-    let _ =
-        writeln!(x, "<!-- Generated from {} by the xtask command `ssp` (xtask/src/ssp.rs); do not edit. -->", origin.replace("--", "- -"));
+    let _ = writeln!(
+        x,
+        "<!-- Generated from {} by the xtask command `ssp` (xtask/src/ssp.rs); do not edit. -->",
+        origin.replace("--", "- -")
+    );
     let _ = writeln!(
         x,
         r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="{}" generationTool="meat-cutting-cell xtask">"#,
@@ -98,8 +101,12 @@ pub fn system_structure(system: &str, components: &[SsdComponent], origin: &str)
         let _ = writeln!(x, "        <ssd:Connectors>");
         for (kind, causality) in [("input", Causality::Input), ("output", Causality::Output)] {
             for (name, t) in io(c, causality) {
-                let _ =
-                    writeln!(x, r#"          <ssd:Connector name="{}" kind="{kind}">{}</ssd:Connector>"#, escape(name), type_element(t));
+                let _ = writeln!(
+                    x,
+                    r#"          <ssd:Connector name="{}" kind="{kind}">{}</ssd:Connector>"#,
+                    escape(name),
+                    type_element(t)
+                );
             }
         }
         let _ = writeln!(x, "        </ssd:Connectors>");
@@ -109,7 +116,10 @@ pub fn system_structure(system: &str, components: &[SsdComponent], origin: &str)
     let _ = writeln!(x, "    <ssd:Connections>");
     for (source, name, target) in &connections {
         let (s, n, t) = (escape(source), escape(name), escape(target));
-        let _ = writeln!(x, r#"      <ssd:Connection startElement="{s}" startConnector="{n}" endElement="{t}" endConnector="{n}"/>"#);
+        let _ = writeln!(
+            x,
+            r#"      <ssd:Connection startElement="{s}" startConnector="{n}" endElement="{t}" endConnector="{n}"/>"#
+        );
     }
     let _ = writeln!(x, "    </ssd:Connections>");
     let _ = writeln!(x, "  </ssd:System>");
@@ -131,8 +141,12 @@ pub fn cell_ssd() -> Result<String, String> {
         mds.push(fmi2::model_description::read::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?);
     }
     let sources: Vec<String> = CELL.iter().map(|(_, id)| format!("resources/{id}.fmu")).collect();
-    let components: Vec<SsdComponent> =
-        CELL.iter().zip(&sources).zip(&mds).map(|(((name, _), source), md)| SsdComponent { name, source, md }).collect();
+    let components: Vec<SsdComponent> = CELL
+        .iter()
+        .zip(&sources)
+        .zip(&mds)
+        .map(|(((name, _), source), md)| SsdComponent { name, source, md })
+        .collect();
     let origin: Vec<String> = CELL.iter().map(|(_, id)| format!("modelDescription/{id}.xml")).collect();
     system_structure(SYSTEM_NAME, &components, &origin.join(" and "))
 }
@@ -173,11 +187,14 @@ mod tests {
     #[test]
     fn connects_inputs_to_outputs_of_the_same_name() {
         let a = md(A);
-        let b = md(r#"<ScalarVariable name="x[1]" valueReference="0" causality="input"><Real start="0"/></ScalarVariable>
+        let b =
+            md(r#"<ScalarVariable name="x[1]" valueReference="0" causality="input"><Real start="0"/></ScalarVariable>
             <ScalarVariable name="ok" valueReference="1" causality="input"><Boolean start="true"/></ScalarVariable>
             <ScalarVariable name="u" valueReference="2" causality="output"><Real/></ScalarVariable>"#);
-        let comps =
-            [SsdComponent { name: "a", source: "resources/a.fmu", md: &a }, SsdComponent { name: "b", source: "resources/b.fmu", md: &b }];
+        let comps = [
+            SsdComponent { name: "a", source: "resources/a.fmu", md: &a },
+            SsdComponent { name: "b", source: "resources/b.fmu", md: &b },
+        ];
         let text = system_structure("s", &comps, "test -- files").expect("generates");
         assert!(text.contains(r#"<ssd:Connector name="ok" kind="output"><ssc:Boolean/></ssd:Connector>"#), "{text}");
         assert!(!text.contains(r#"name="k""#), "parameters are not connectors");
@@ -201,7 +218,8 @@ mod tests {
         let alone = [SsdComponent { name: "a", source: "a.fmu", md: &a }];
         assert!(system_structure("s", &alone, "t").unwrap_err().contains("`a.u` has no output of the same name"));
         let b = md(r#"<ScalarVariable name="u" valueReference="0" causality="output"><Integer/></ScalarVariable>"#);
-        let typed = [SsdComponent { name: "a", source: "a.fmu", md: &a }, SsdComponent { name: "b", source: "b.fmu", md: &b }];
+        let typed =
+            [SsdComponent { name: "a", source: "a.fmu", md: &a }, SsdComponent { name: "b", source: "b.fmu", md: &b }];
         assert!(system_structure("s", &typed, "t").unwrap_err().contains("is Real but output `b.u` is Integer"));
         let c = md(r#"<ScalarVariable name="u" valueReference="0" causality="output"><Real/></ScalarVariable>"#);
         let two = [

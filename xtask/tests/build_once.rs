@@ -54,5 +54,9 @@ fn every_invocation_resolves_the_features_of_the_whole_workspace() {
             }
         }
     }
-    assert!(differ.is_empty(), "features differ between builds (add them to crates/workspace-hack/Cargo.toml):\n{}", differ.join("\n"));
+    assert!(
+        differ.is_empty(),
+        "features differ between builds (add them to crates/workspace-hack/Cargo.toml):\n{}",
+        differ.join("\n")
+    );
 }

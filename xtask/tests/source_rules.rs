@@ -45,8 +45,20 @@ fn unsafe_code_is_only_in_the_fmi_layer() {
 }
 
 /// Pieces that only a name of the interface contains.
-const PIECES: &[&str] =
-    &[".tau[", ".q[", ".qd[", ".q0[", "wrench[", "link[", "depth[", "knife.", "target.", "guide.", "duration.", "meat.energy"];
+const PIECES: &[&str] = &[
+    ".tau[",
+    ".q[",
+    ".qd[",
+    ".q0[",
+    "wrench[",
+    "link[",
+    "depth[",
+    "knife.",
+    "target.",
+    "guide.",
+    "duration.",
+    "meat.energy",
+];
 /// Names that are whole literals (optionally after `plant.` or `controller.`).
 const NAMES: &[&str] = &[
     "links_intact",
@@ -71,7 +83,9 @@ fn spells_a_name(lit: &str) -> bool {
     let unprefixed = lit.strip_prefix("plant.").or_else(|| lit.strip_prefix("controller."));
     let word = unprefixed.unwrap_or(lit);
     !lit.contains(char::is_whitespace)
-        && (PIECES.iter().any(|p| lit.contains(p)) || NAMES.contains(&word) || unprefixed.is_some_and(|w| WORD_NAMES.contains(&w)))
+        && (PIECES.iter().any(|p| lit.contains(p))
+            || NAMES.contains(&word)
+            || unprefixed.is_some_and(|w| WORD_NAMES.contains(&w)))
 }
 
 #[test]
@@ -91,15 +105,33 @@ fn the_cells_variable_names_are_spelled_only_in_the_interface_crate() {
             }
         }
     }
-    assert!(found.is_empty(), "names of the cell's interface spelled outside crates/cell-interface (use cell_interface::names):\n{}", found.join("\n"));
+    assert!(
+        found.is_empty(),
+        "names of the cell's interface spelled outside crates/cell-interface (use cell_interface::names):\n{}",
+        found.join("\n")
+    );
 }
 
 #[test]
 fn the_name_rule_tells_names_from_prose() {
-    for name in ["{robot}.tau[{}]", "plant.link[{k}].x", "controller.phase", "links_intact", "plant.puller.wrench[*]", "cutter.q0"] {
+    for name in [
+        "{robot}.tau[{}]",
+        "plant.link[{k}].x",
+        "controller.phase",
+        "links_intact",
+        "plant.puller.wrench[*]",
+        "cutter.q0",
+    ] {
         assert!(spells_a_name(name), "{name}");
     }
-    for prose in ["the opening of the layer", "link[k].x/y/z are held (0: every point)", "phase_cut", "guide", "passage", "phase"] {
+    for prose in [
+        "the opening of the layer",
+        "link[k].x/y/z are held (0: every point)",
+        "phase_cut",
+        "guide",
+        "passage",
+        "phase",
+    ] {
         assert!(!spells_a_name(prose), "{prose}");
     }
 }

@@ -160,7 +160,8 @@ pub const LOCAL_UPDATE: &str = "local_update";
 pub const PASSAGES: &str = "passages";
 /// Controller parameters: the durations of a passage's phases (s), in the order approach move,
 /// descend, cut, rise, return.
-pub const DURATIONS: [&str; 5] = ["duration.move", "duration.descend", "duration.cut", "duration.rise", "duration.return"];
+pub const DURATIONS: [&str; 5] =
+    ["duration.move", "duration.descend", "duration.cut", "duration.rise", "duration.return"];
 /// Controller parameters `depth[1..5]`: the knife-tip height of each passage (m), Table II.
 pub const DEPTHS: [&str; 5] = ["depth[1]", "depth[2]", "depth[3]", "depth[4]", "depth[5]"];
 /// Plant parameter: the simulated camera's frame period (s).

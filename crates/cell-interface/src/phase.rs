@@ -24,7 +24,8 @@ pub enum Phase {
 
 impl Phase {
     /// Every phase, in the order of their numbers.
-    pub const ALL: [Phase; 7] = [Phase::Hold, Phase::Approach, Phase::Descend, Phase::Cut, Phase::Rise, Phase::Return, Phase::Done];
+    pub const ALL: [Phase; 7] =
+        [Phase::Hold, Phase::Approach, Phase::Descend, Phase::Cut, Phase::Rise, Phase::Return, Phase::Done];
 
     /// The number the `phase` output carries.
     pub const fn number(self) -> i32 {

@@ -20,7 +20,13 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PackError + '_ {
 
 /// Writes `out` (a `.fmu`) from the model description text, the shared library and an optional folder
 /// whose files go under `resources/` (recursively, in sorted order so the archive is reproducible).
-pub fn write_fmu(out: &Path, model_identifier: &str, model_description: &str, library: &Path, resources: Option<&Path>) -> Result<(), PackError> {
+pub fn write_fmu(
+    out: &Path,
+    model_identifier: &str,
+    model_description: &str,
+    library: &Path,
+    resources: Option<&Path>,
+) -> Result<(), PackError> {
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(io(dir))?;
     }
@@ -58,10 +64,17 @@ pub fn holds_library(fmu: &Path, model_identifier: &str, library: &Path) -> bool
     entry.read_to_end(&mut packed).is_ok() && packed == lib
 }
 
-fn add_dir(zip: &mut zip::ZipWriter<File>, dir: &Path, prefix: &str, opts: SimpleFileOptions, out: &Path) -> Result<(), PackError> {
+fn add_dir(
+    zip: &mut zip::ZipWriter<File>,
+    dir: &Path,
+    prefix: &str,
+    opts: SimpleFileOptions,
+    out: &Path,
+) -> Result<(), PackError> {
     let zerr = |source| PackError::Zip { path: out.display().to_string(), source };
     zip.add_directory(format!("{prefix}/"), opts).map_err(zerr)?;
-    let mut entries: Vec<_> = std::fs::read_dir(dir).map_err(io(dir))?.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+    let mut entries: Vec<_> =
+        std::fs::read_dir(dir).map_err(io(dir))?.filter_map(|e| e.ok()).map(|e| e.path()).collect();
     entries.sort();
     for p in entries {
         let name = format!("{prefix}/{}", p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default());
@@ -85,8 +98,9 @@ pub fn model_description_from_library(library: &Path) -> Result<String, String> 
     let lib = unsafe { libloading::Library::new(library) }.map_err(|e| format!("{name}: cannot load: {e}"))?;
     let sym = crate::sys::MODEL_DESCRIPTION_SYMBOL.as_bytes();
     // SAFETY: the symbol, when present, has the signature `fmi2rsModelDescriptionTYPE` (export_fmu! defines it).
-    let f: libloading::Symbol<crate::sys::fmi2rsModelDescriptionTYPE> = unsafe { lib.get(sym) }
-        .map_err(|e| format!("{name}: no {} symbol (not built with fmi2::export_fmu!): {e}", crate::sys::MODEL_DESCRIPTION_SYMBOL))?;
+    let f: libloading::Symbol<crate::sys::fmi2rsModelDescriptionTYPE> = unsafe { lib.get(sym) }.map_err(|e| {
+        format!("{name}: no {} symbol (not built with fmi2::export_fmu!): {e}", crate::sys::MODEL_DESCRIPTION_SYMBOL)
+    })?;
     // SAFETY: returns NULL or a pointer to a NUL-terminated string that lives as long as the library.
     let p = unsafe { f() };
     if p.is_null() {

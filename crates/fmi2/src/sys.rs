@@ -108,8 +108,12 @@ pub struct fmi2CallbackFunctions {
 // the boundary as `c_int` so that a foreign FMU answering an out-of-range value cannot create an invalid enum.
 pub type fmi2GetTypesPlatformTYPE = unsafe extern "C" fn() -> *const c_char;
 pub type fmi2GetVersionTYPE = unsafe extern "C" fn() -> *const c_char;
-pub type fmi2SetDebugLoggingTYPE =
-    unsafe extern "C" fn(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> c_int;
+pub type fmi2SetDebugLoggingTYPE = unsafe extern "C" fn(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> c_int;
 pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
     instanceName: fmi2String,
     fmuType: c_int,
@@ -142,20 +146,37 @@ pub type fmi2GetStringTYPE =
     unsafe extern "C" fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> c_int;
 pub type fmi2SetRealTYPE =
     unsafe extern "C" fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> c_int;
-pub type fmi2SetIntegerTYPE =
-    unsafe extern "C" fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> c_int;
-pub type fmi2SetBooleanTYPE =
-    unsafe extern "C" fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> c_int;
-pub type fmi2SetStringTYPE =
-    unsafe extern "C" fn(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> c_int;
+pub type fmi2SetIntegerTYPE = unsafe extern "C" fn(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> c_int;
+pub type fmi2SetBooleanTYPE = unsafe extern "C" fn(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> c_int;
+pub type fmi2SetStringTYPE = unsafe extern "C" fn(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> c_int;
 pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(c: fmi2Component, state: *mut fmi2FMUstate) -> c_int;
 pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(c: fmi2Component, state: fmi2FMUstate) -> c_int;
 pub type fmi2FreeFMUstateTYPE = unsafe extern "C" fn(c: fmi2Component, state: *mut fmi2FMUstate) -> c_int;
-pub type fmi2SerializedFMUstateSizeTYPE = unsafe extern "C" fn(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> c_int;
+pub type fmi2SerializedFMUstateSizeTYPE =
+    unsafe extern "C" fn(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> c_int;
 pub type fmi2SerializeFMUstateTYPE =
     unsafe extern "C" fn(c: fmi2Component, state: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> c_int;
-pub type fmi2DeSerializeFMUstateTYPE =
-    unsafe extern "C" fn(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> c_int;
+pub type fmi2DeSerializeFMUstateTYPE = unsafe extern "C" fn(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> c_int;
 pub type fmi2GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
     c: fmi2Component,
     vUnknown_ref: *const fmi2ValueReference,

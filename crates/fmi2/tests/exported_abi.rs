@@ -28,7 +28,13 @@ fn free_response([m, k, c, x0, v0]: [f64; 5], t: f64) -> f64 {
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: null_mut() }
+    fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    }
 }
 
 fn guid() -> CString {

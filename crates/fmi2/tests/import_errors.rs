@@ -126,10 +126,15 @@ fn binary_that_is_not_a_library() {
 #[test]
 fn binary_missing_symbols_names_them_all() {
     // Any real shared library that is not an FMU: the C maths library.
-    let libm = ["/lib/x86_64-linux-gnu/libm.so.6", "/usr/lib/x86_64-linux-gnu/libm.so.6", "/lib64/libm.so.6", "/usr/lib64/libm.so.6"]
-        .into_iter()
-        .find(|p| Path::new(p).is_file())
-        .expect("libm.so.6 on this machine");
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+        "/lib64/libm.so.6",
+        "/usr/lib64/libm.so.6",
+    ]
+    .into_iter()
+    .find(|p| Path::new(p).is_file())
+    .expect("libm.so.6 on this machine");
     let bytes = std::fs::read(libm).expect("read libm");
     let (_dir, path) = zip_with(&[("modelDescription.xml", CS_XML.as_bytes()), ("binaries/linux64/x.so", &bytes)]);
     let (e, msg) = load_err(&path);
@@ -139,7 +144,10 @@ fn binary_missing_symbols_names_them_all() {
         }
         other => panic!("expected MissingSymbols, got {other:?}"),
     }
-    assert!(msg.contains("fmi2DoStep") && msg.contains("fmi2Instantiate") && msg.contains("fmi2GetStringStatus"), "{msg}");
+    assert!(
+        msg.contains("fmi2DoStep") && msg.contains("fmi2Instantiate") && msg.contains("fmi2GetStringStatus"),
+        "{msg}"
+    );
     assert!(msg.contains("broken") && msg.contains("test.fmu"), "{msg}");
 }
 

@@ -32,7 +32,6 @@ fn skip(reason: &str) {
     eprintln!("SKIPPED: {reason}");
 }
 
-
 /// The log messages an instance received.
 type Log = Arc<Mutex<Vec<LogRecord>>>;
 
@@ -240,7 +239,13 @@ fn illegal_calls_fail_and_are_logged() {
         other => panic!("{other:?}"),
     }
     let msg = err.to_string();
-    assert!(msg.contains("oscillator") && msg.contains("`early`") && msg.contains("fmi2DoStep") && msg.contains("fmi2Error"), "{msg}");
+    assert!(
+        msg.contains("oscillator")
+            && msg.contains("`early`")
+            && msg.contains("fmi2DoStep")
+            && msg.contains("fmi2Error"),
+        "{msg}"
+    );
     {
         let log = log.lock().expect("log");
         let record = log.iter().find(|r| r.message.contains("fmi2DoStep")).expect("the FMU logged the illegal call");
@@ -299,7 +304,10 @@ fn log_sink_gets_debug_messages_when_logging_is_on() {
     inst.set_debug_logging(true, &["logEvents"]).expect("one category");
     assert!(inst.set_debug_logging(true, &["noSuchCategory"]).is_err());
     let log = log.lock().expect("log");
-    assert!(log.iter().any(|r| r.category.as_deref() == Some("logEvents") && r.message.contains("initialized")), "{log:?}");
+    assert!(
+        log.iter().any(|r| r.category.as_deref() == Some("logEvents") && r.message.contains("initialized")),
+        "{log:?}"
+    );
 }
 
 #[test]

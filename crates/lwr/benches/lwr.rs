@@ -44,7 +44,9 @@ fn bench(c: &mut Criterion) {
         k = (k + 1) % 64;
         k
     };
-    g.bench_function("fk", |b| b.iter(|| black_box(kinematics::forward(&model, &mut data, &ins[next()].q).translation)));
+    g.bench_function("fk", |b| {
+        b.iter(|| black_box(kinematics::forward(&model, &mut data, &ins[next()].q).translation))
+    });
     g.bench_function("fk_jacobian", |b| {
         b.iter(|| black_box(jacobian::tool_jacobian(&model, &mut data, &ins[next()].q)[(0, 0)]))
     });

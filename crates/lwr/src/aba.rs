@@ -31,7 +31,13 @@ pub fn aba(
 /// it, e.g. [`crate::kinematics::tool_velocity`]): the joint rotations and, for a wrench, the frames already
 /// in `data` are used instead of being recomputed from q. The caller guarantees that `data` holds the
 /// kinematics of the intended q. Same arguments otherwise, same results to the bit. Stores q̈ in `data.qdd`.
-pub fn aba_from_frames(model: &Model, data: &mut Data, qd: &Vector7, tau: &Vector7, wrench_on_tool: Option<&Vector6>) -> Vector7 {
+pub fn aba_from_frames(
+    model: &Model,
+    data: &mut Data,
+    qd: &Vector7,
+    tau: &Vector7,
+    wrench_on_tool: Option<&Vector6>,
+) -> Vector7 {
     let ext = wrench_on_tool.map(|w| crate::rnea::wrench_to_frame7(model, data, w));
     compute_from_rotations(model, data, qd, tau, ext);
     data.qdd

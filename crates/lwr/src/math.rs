@@ -102,7 +102,8 @@ pub fn log3(r: &Matrix3) -> Vector3 {
         return v * (0.5 * (1.0 + theta * theta / 6.0));
     }
     if theta > std::f64::consts::PI - 1e-4 {
-        // Near π the antisymmetric part vanishes: take the axis from the symmetric part R + Rᵀ = 2 u uᵀ (1 − cos θ) + 2 cos θ 1.
+        // Near π the antisymmetric part vanishes: take the axis from the symmetric part R + Rᵀ = 2 u uᵀ (1 − cos θ) + 2
+        // cos θ 1.
         let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
         let (mut k, mut best) = (0, b[(0, 0)]);
         for i in 1..3 {

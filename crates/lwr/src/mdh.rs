@@ -40,7 +40,15 @@ impl MdhGeometry {
     pub fn new(alpha: f64, d: f64, r: f64) -> Self {
         // Snap the twists that are multiples of π/2 (all of Table I) to exact 0/±1, so that the
         // products below are exact signed permutations. The change is ≤ 6e-17 per entry.
-        let snap = |x: f64| if x.abs() < 1e-15 { 0.0 } else if (x.abs() - 1.0).abs() < 1e-15 { x.signum() } else { x };
+        let snap = |x: f64| {
+            if x.abs() < 1e-15 {
+                0.0
+            } else if (x.abs() - 1.0).abs() < 1e-15 {
+                x.signum()
+            } else {
+                x
+            }
+        };
         let (sa, ca) = alpha.sin_cos();
         let (ca, sa) = (snap(ca), snap(sa));
         let p = Vector3::new(d, -r * sa, r * ca);
@@ -76,7 +84,17 @@ impl MdhRotation {
     /// The rotation at θ, given `sq` = sin θ and `cq` = cos θ.
     #[inline]
     pub fn new(g: &MdhGeometry, sq: f64, cq: f64) -> Self {
-        Self { ca: g.ca, sa: g.sa, c2a: g.c2a, s2a: g.s2a, cq, sq, c2q: cq * cq - sq * sq, s2q: 2.0 * cq * sq, twist: g.twist }
+        Self {
+            ca: g.ca,
+            sa: g.sa,
+            c2a: g.c2a,
+            s2a: g.s2a,
+            cq,
+            sq,
+            c2q: cq * cq - sq * sq,
+            s2q: 2.0 * cq * sq,
+            twist: g.twist,
+        }
     }
 
     /// `Rot_x(α) (y, z)ᵀ = (ca y − sa z, sa y + ca z)`. For the special twists the same values without
@@ -159,7 +177,9 @@ impl MdhRotation {
         let (u11, u22, u12) = match self.twist {
             Twist::Zero => (a + b, a - b, t12),
             Twist::HalfPi | Twist::MinusHalfPi => (a - b, a + b, -t12),
-            Twist::General => (a + b * self.c2a - t12 * self.s2a, a - b * self.c2a + t12 * self.s2a, b * self.s2a + t12 * self.c2a),
+            Twist::General => {
+                (a + b * self.c2a - t12 * self.s2a, a - b * self.c2a + t12 * self.s2a, b * self.s2a + t12 * self.c2a)
+            }
         };
         let (u01, u02) = self.rot_x(t01, t02);
         Matrix3::new(t00, u01, u02, u01, u11, u12, u02, u12, u22)

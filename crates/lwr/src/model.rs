@@ -118,7 +118,8 @@ pub struct Model {
 }
 
 fn check_inertial(joint: usize, i: &Inertial) -> Result<(), ModelError> {
-    let finite = i.mass.is_finite() && i.com.iter().all(|x| x.is_finite()) && i.inertia_com.iter().all(|x| x.is_finite());
+    let finite =
+        i.mass.is_finite() && i.com.iter().all(|x| x.is_finite()) && i.inertia_com.iter().all(|x| x.is_finite());
     if !finite {
         return Err(ModelError::NotFinite { joint, what: "inertial" });
     }
@@ -270,7 +271,8 @@ impl Model {
             let c = i.com;
             self.first_moment[k] = c * i.mass;
             // Parallel-axis theorem: I_o = I_c + m (|c|² 1 − c cᵀ).
-            self.inertia_origin[k] = i.inertia_com + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * i.mass;
+            self.inertia_origin[k] =
+                i.inertia_com + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * i.mass;
         }
         self.gravity_base = self.base.rotation.transpose() * self.gravity;
     }
@@ -410,7 +412,11 @@ mod tests {
         assert!(m.scale_inertials(f64::NAN).is_err());
         assert!(m.scale_link_inertial(8, 1.1).is_err());
         assert!(m.set_viscous_friction(Vector7::repeat(-0.1)).is_err());
-        let bad = Inertial { mass: 1.0, com: Vector3::zeros(), inertia_com: Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0)) };
+        let bad = Inertial {
+            mass: 1.0,
+            com: Vector3::zeros(),
+            inertia_com: Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0)),
+        };
         assert!(matches!(m.set_inertial(3, bad), Err(ModelError::Inertia { joint: 3, .. })));
         let mut r = Matrix3::identity();
         r[(0, 0)] = 2.0;

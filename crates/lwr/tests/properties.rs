@@ -3,7 +3,9 @@
 mod common;
 
 use common::{models, Rng};
-use lwr::{aba, crba, energy, forward_dynamics, jacobian, jdot, kinematics, math, rnea, Data, Matrix7, Model, Vector6, Vector7};
+use lwr::{
+    aba, crba, energy, forward_dynamics, jacobian, jdot, kinematics, math, rnea, Data, Matrix7, Model, Vector6, Vector7,
+};
 
 const CASES: usize = 40;
 
@@ -346,7 +348,9 @@ fn gravity_is_the_gradient_of_potential_energy() {
             let g = rnea::gravity(&model, &mut data, &q);
             for k in 0..7 {
                 let e = Vector7::ith(k, h);
-                let du = (energy::potential_energy(&model, &mut data, &(q + e)) - energy::potential_energy(&model, &mut data, &(q - e))) / (2.0 * h);
+                let du = (energy::potential_energy(&model, &mut data, &(q + e))
+                    - energy::potential_energy(&model, &mut data, &(q - e)))
+                    / (2.0 * h);
                 assert!((du - g[k]).abs() < 1e-7 * g.amax().max(1.0));
             }
         }
@@ -460,7 +464,10 @@ fn aba_from_frames_equals_aba_from_q() {
             let tau = rng.uniform(&model.limits().tau_max, 0.3);
             kinematics::tool_velocity(&model, &mut kin, &q, &qd);
             for w in [Some(&f), None] {
-                assert_eq!(aba::aba_from_frames(&model, &mut kin, &qd, &tau, w), aba::aba(&model, &mut fresh, &q, &qd, &tau, w));
+                assert_eq!(
+                    aba::aba_from_frames(&model, &mut kin, &qd, &tau, w),
+                    aba::aba(&model, &mut fresh, &q, &qd, &tau, w)
+                );
             }
         }
     }
@@ -476,5 +483,8 @@ fn same_inputs_give_bit_identical_results() {
     let tau = rng.uniform(&model.limits().tau_max, 0.3);
     // Dirty d2 first with other inputs.
     aba::aba(&model, &mut d2, &qd, &q, &q, None);
-    assert_eq!(aba::aba(&model, &mut d1, &q, &qd, &tau, None).as_slice(), aba::aba(&model, &mut d2, &q, &qd, &tau, None).as_slice());
+    assert_eq!(
+        aba::aba(&model, &mut d1, &q, &qd, &tau, None).as_slice(),
+        aba::aba(&model, &mut d2, &q, &qd, &tau, None).as_slice()
+    );
 }

@@ -91,7 +91,11 @@ fn bench(c: &mut Criterion) {
             let ys = |x: f64, z: f64| BlockGeometry::default().surface.y(x, z);
             let (k0, k1) = ([0.46, ys(0.46, 0.357), 0.357], [0.4601, ys(0.4601, 0.357), 0.357]);
             c.bench_function("cut_check/60+63modes/130links/pulled", |b| {
-                b.iter_batched_ref(|| pulled.clone(), |st| cut(&model, st, k0, k1, &CutParams::default()), BatchSize::SmallInput)
+                b.iter_batched_ref(
+                    || pulled.clone(),
+                    |st| cut(&model, st, k0, k1, &CutParams::default()),
+                    BatchSize::SmallInput,
+                )
             });
             // nine links flipped at once, more than are ever downdated: K_L rebuilt from scratch
             let mut s2 = s.clone();
@@ -155,7 +159,9 @@ fn kernel_rate(c: &mut Criterion) {
         let a: Vec<f32> = (0..rows).map(|i| (i as f32 * 0.11).cos()).collect();
         let mut y = vec![0.0f64; n];
         g.throughput(criterion::Throughput::Elements((rows * n) as u64));
-        g.bench_function(format!("{rows}x{n}"), |b| b.iter(|| meat::kernels::scatter_f32(black_box(&m), black_box(&a), &mut y)));
+        g.bench_function(format!("{rows}x{n}"), |b| {
+            b.iter(|| meat::kernels::scatter_f32(black_box(&m), black_box(&a), &mut y))
+        });
     }
     g.finish();
 }

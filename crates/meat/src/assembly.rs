@@ -84,8 +84,7 @@ impl Triplets {
 
     /// Sparse CSC copy.
     pub fn to_sparse(&self) -> Result<SparseColMat<usize, f64>, MeatError> {
-        let t: Vec<Triplet<usize, usize, f64>> =
-            self.entries.iter().map(|&(r, c, v)| Triplet::new(r, c, v)).collect();
+        let t: Vec<Triplet<usize, usize, f64>> = self.entries.iter().map(|&(r, c, v)| Triplet::new(r, c, v)).collect();
         SparseColMat::try_new_from_triplets(self.n, self.n, &t).map_err(|e| MeatError::Sparse(format!("{e:?}")))
     }
 

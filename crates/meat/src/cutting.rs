@@ -123,14 +123,17 @@ fn closest_parameter(p0: P2, p1: P2, a: P2, b: P2, dist: &dyn Fn(f64) -> f64) ->
     // otherwise the minimum is at a segment end or at a foot of perpendicular from a link end
     let l2 = dot(r, r);
     let foot = |e: P2| if l2 > 0.0 { (dot(sub(e, p0), r) / l2).clamp(0.0, 1.0) } else { 0.0 };
-    [0.0, 1.0, foot(a), foot(b)].into_iter().fold((f64::INFINITY, 0.0), |(bd, bs), s| {
-        let v = dist(s);
-        if v < bd {
-            (v, s)
-        } else {
-            (bd, bs)
-        }
-    }).1
+    [0.0, 1.0, foot(a), foot(b)]
+        .into_iter()
+        .fold((f64::INFINITY, 0.0), |(bd, bs), s| {
+            let v = dist(s);
+            if v < bd {
+                (v, s)
+            } else {
+                (bd, bs)
+            }
+        })
+        .1
 }
 
 /// The paper's instantaneous test at knife position `k`, eqs. (3)-(6) as documented.
@@ -140,7 +143,8 @@ pub fn instantaneous_cuts(k: [f64; 3], a: [f64; 3], b: [f64; 3], d: f64) -> bool
         return false;
     }
     // eqs. (4), (5), box grown by d
-    if k[0] < a[0].min(b[0]) - d || k[0] > a[0].max(b[0]) + d || k[1] < a[1].min(b[1]) - d || k[1] > a[1].max(b[1]) + d {
+    if k[0] < a[0].min(b[0]) - d || k[0] > a[0].max(b[0]) + d || k[1] < a[1].min(b[1]) - d || k[1] > a[1].max(b[1]) + d
+    {
         return false;
     }
     // eq. (6), y_k → y_c, normalized: distance from the knife to the link's line
@@ -272,7 +276,20 @@ impl BroadPhase {
         let z_lo = order.iter().map(|&l| rest_a[l][2].min(rest_b[l][2])).collect();
         let x_norm_max = [0, 3, 6, 9, 12].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
         let z_norm_max = [2, 5, 8, 11, 14].map(|k| norms.iter().map(|nl| nl[k]).fold(0.0, f64::max));
-        Self { order, x_lo, x_extent, z_lo, norms, x_norm_max, z_norm_max, omega_a, ones_a, omega_b_el, mask_b_el, rigid_b }
+        Self {
+            order,
+            x_lo,
+            x_extent,
+            z_lo,
+            norms,
+            x_norm_max,
+            z_norm_max,
+            omega_a,
+            ones_a,
+            omega_b_el,
+            mask_b_el,
+            rigid_b,
+        }
     }
 }
 
@@ -283,7 +300,13 @@ const BOUND_MARGIN: f64 = 1.0 + 1e-9;
 /// (m, world); returns how many were cut now. Deterministic: each link's test depends only on the
 /// state and the knife path, never on the others' outcome, so the cut set does not depend on the
 /// visiting order (the broad phase visits the links by rest x).
-pub fn cut(model: &MeatModel, state: &mut MeatState, knife_prev: [f64; 3], knife_now: [f64; 3], params: &CutParams) -> usize {
+pub fn cut(
+    model: &MeatModel,
+    state: &mut MeatState,
+    knife_prev: [f64; 3],
+    knife_now: [f64; 3],
+    params: &CutParams,
+) -> usize {
     let d = params.tolerance;
     let na = model.n_a;
     let bp = &model.broad;

@@ -38,7 +38,11 @@ pub fn update_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorks
     };
     let removed: Vec<usize> = match &old {
         // only clearings, some links left: a cut
-        Some(o) if o.len() == intact.len() && o.iter().zip(intact).all(|(&was, &now)| was || !now) && intact.contains(&true) => {
+        Some(o)
+            if o.len() == intact.len()
+                && o.iter().zip(intact).all(|(&was, &now)| was || !now)
+                && intact.contains(&true) =>
+        {
             (0..intact.len()).filter(|&l| o[l] && !intact[l]).collect()
         }
         _ => Vec::new(),
@@ -58,9 +62,7 @@ fn build_link_matrix(model: &MeatModel, intact: &[bool], ws: &mut MeatWorkspace)
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
     let k = model.params.link_stiffness;
-    let links: Vec<usize> = (0..model.n_links())
-        .filter(|&l| intact.get(l).copied().unwrap_or(false))
-        .collect();
+    let links: Vec<usize> = (0..model.n_links()).filter(|&l| intact.get(l).copied().unwrap_or(false)).collect();
     let m = 3 * links.len();
     // Gᵀ, n × m row-major: column r = 3·(intact link) + direction
     let gt = &mut ws.link_rows_t;
@@ -164,27 +166,27 @@ pub(crate) fn modal_forces(
     update_link_matrix(model, &state.intact, ws);
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
-    let tau = if model.params.link_stiffness != 0.0 {
-        model.params.link_damping / model.params.link_stiffness
-    } else {
-        0.0
-    };
+    let tau =
+        if model.params.link_stiffness != 0.0 { model.params.link_damping / model.params.link_stiffness } else { 0.0 };
     // acc = −ω² q − 2ζω q̇ − K_L (q + τ q̇): because the link damping is τ K_L, one product with
     // K_L gives both link terms. K_L is stored by columns, so the product is a scatter of its
     // columns, fed −(q + τ q̇) so that it adds.
     for ((x, q), v) in ws.tmp.iter_mut().zip(&state.q).zip(&state.v) {
         *x = -(q + tau * v);
     }
-    for (((a, k), d), (q, v)) in ws
-        .acc
-        .iter_mut()
-        .zip(&model.stiffness)
-        .zip(&model.damping)
-        .zip(state.q.iter().zip(&state.v))
+    for (((a, k), d), (q, v)) in
+        ws.acc.iter_mut().zip(&model.stiffness).zip(&model.damping).zip(state.q.iter().zip(&state.v))
     {
         *a = -k * q - d * v;
     }
-    scatter_in(products, &ws.link_matrix[..n * n], &ws.link_matrix32[..n * n], &ws.tmp[..n], &mut ws.tmp32, &mut ws.acc[..n]);
+    scatter_in(
+        products,
+        &ws.link_matrix[..n * n],
+        &ws.link_matrix32[..n * n],
+        &ws.tmp[..n],
+        &mut ws.tmp32,
+        &mut ws.acc[..n],
+    );
     let vb = &state.v[na..];
     let acc_b = &mut ws.acc[na..];
     // table friction on B: in-plane point velocities v_p = R_p q̇_B (scatter of the transposed
@@ -214,13 +216,18 @@ pub fn energy(model: &MeatModel, state: &MeatState, ws: &mut MeatWorkspace) -> f
     let n = model.n_modes();
     let mut e = 0.0;
     for i in 0..n {
-        e += 0.5
-            * (state.v[i] * state.v[i] / model.inv_mass[i]
-                + model.stiffness[i] * state.q[i] * state.q[i]);
+        e += 0.5 * (state.v[i] * state.v[i] / model.inv_mass[i] + model.stiffness[i] * state.q[i] * state.q[i]);
     }
     // K_L q into `tmp` (the column scatter), then ½ qᵀ (K_L q)
     ws.tmp[..n].iter_mut().for_each(|x| *x = 0.0);
-    scatter_in(Products::Single, &ws.link_matrix[..n * n], &ws.link_matrix32[..n * n], &state.q[..n], &mut ws.tmp32, &mut ws.tmp[..n]);
+    scatter_in(
+        Products::Single,
+        &ws.link_matrix[..n * n],
+        &ws.link_matrix32[..n * n],
+        &state.q[..n],
+        &mut ws.tmp32,
+        &mut ws.tmp[..n],
+    );
     e + 0.5 * kernels::dot(&ws.tmp[..n], &state.q[..n])
 }
 
@@ -283,12 +290,7 @@ pub fn link_end_displacements(model: &MeatModel, q: &[f64], k: usize) -> ([f64; 
 
 /// Coordinate `c` (0 x, 1 y, 2 z) of link `k`'s two ends (A end, B end) (m, world); the same
 /// arithmetic as [`link_end_positions`], so the same bits, for one component.
-pub(crate) fn link_end_coordinate(
-    model: &MeatModel,
-    state: &MeatState,
-    k: usize,
-    c: usize,
-) -> (f64, f64) {
+pub(crate) fn link_end_coordinate(model: &MeatModel, state: &MeatState, k: usize, c: usize) -> (f64, f64) {
     let (na, nb) = (model.n_a, model.n_b);
     let ua = row_dot(&model.link_rows_a, na, 3 * k + c, &state.q[..na]);
     let ub = row_dot(&model.link_rows_b, nb, 3 * k + c, &state.q[na..]);
@@ -300,10 +302,7 @@ pub fn link_end_positions(model: &MeatModel, state: &MeatState, k: usize) -> ([f
     let (ua, ub) = link_end_displacements(model, &state.q, k);
     let pa = model.link_rest_a[k];
     let pb = model.link_rest_b[k];
-    (
-        [pa[0] + ua[0], pa[1] + ua[1], pa[2] + ua[2]],
-        [pb[0] + ub[0], pb[1] + ub[1], pb[2] + ub[2]],
-    )
+    ([pa[0] + ua[0], pa[1] + ua[1], pa[2] + ua[2]], [pb[0] + ub[0], pb[1] + ub[1], pb[2] + ub[2]])
 }
 
 /// Force of each link on its B end (N, world; A's end gets the opposite); zero for cut links.
@@ -341,17 +340,12 @@ pub fn mean_opening_fast(model: &MeatModel, state: &MeatState, ws: &mut MeatWork
     if ws.opening_for.as_deref() != Some(&state.intact[..]) {
         let (na, nb) = (model.n_a, model.n_b);
         let any = state.intact.iter().any(|&b| b);
-        let links: Vec<usize> = (0..model.n_links())
-            .filter(|&l| !any || state.intact.get(l).copied().unwrap_or(false))
-            .collect();
+        let links: Vec<usize> =
+            (0..model.n_links()).filter(|&l| !any || state.intact.get(l).copied().unwrap_or(false)).collect();
         let row = &mut ws.opening_row;
         row.clear();
         row.resize(na + nb, 0.0);
-        let w = if links.is_empty() {
-            0.0
-        } else {
-            1.0 / links.len() as f64
-        };
+        let w = if links.is_empty() { 0.0 } else { 1.0 / links.len() as f64 };
         for &l in &links {
             let ra = &model.link_rows_a[(3 * l + 1) * na..(3 * l + 2) * na];
             let rb = &model.link_rows_b[(3 * l + 1) * nb..(3 * l + 2) * nb];

@@ -139,16 +139,6 @@ pub fn strain(x: &[[f64; 3]; 8], u: &[[f64; 3]; 8], xi: [f64; 3]) -> Option<[f64
 
 /// Largest absolute principal strain of a Voigt strain (engineering shear).
 pub fn max_principal_strain(e: &[f64; 6]) -> f64 {
-    let t = Matrix3::new(
-        e[0],
-        0.5 * e[3],
-        0.5 * e[5],
-        0.5 * e[3],
-        e[1],
-        0.5 * e[4],
-        0.5 * e[5],
-        0.5 * e[4],
-        e[2],
-    );
+    let t = Matrix3::new(e[0], 0.5 * e[3], 0.5 * e[5], 0.5 * e[3], e[1], 0.5 * e[4], 0.5 * e[5], 0.5 * e[4], e[2]);
     t.symmetric_eigenvalues().iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }

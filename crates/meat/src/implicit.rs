@@ -30,7 +30,8 @@
 //! here, run on single-precision copies of the matrices and inputs, with blocks of eight products
 //! summed in f32 and accumulated in f64 (`kernels::scatter_f32`): twice the elements per
 //! instruction of f64, half the cache footprint. What that costs in accuracy: each product is
-//! within ≈ 3·10⁻⁷ of the sum of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed matrix,
+//! within ≈ 3·10⁻⁷ of the sum of its terms' magnitudes. For `W⁻¹ F` that is a 10⁻⁷-relative perturbation of a fixed
+//! matrix,
 //! which leaves the equilibria exact (F = 0 gives Δq̇ = 0 whatever the operator's rounding); for
 //! the link forces it is a perturbation of the same order of the link stiffness. Against an f64
 //! LU solve of `h W⁻¹ F` the increment differs by 1.3·10⁻⁷ of its largest component, B shifted
@@ -202,11 +203,7 @@ pub fn implicit_velocity_increment<'w>(
 ) -> &'w [f64] {
     // the forces first: they bring the link matrix (and the operators, at a cut) up to date
     modal_forces(model, state, grasp_wrench, Products::Single, ws);
-    let k = match ws
-        .implicit
-        .iter()
-        .position(|op| op.h == h && op.intact == state.intact)
-    {
+    let k = match ws.implicit.iter().position(|op| op.h == h && op.intact == state.intact) {
         Some(k) => k,
         None => {
             let op = build(model, h, &state.intact, &ws.link_matrix);

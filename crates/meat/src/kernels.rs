@@ -68,7 +68,8 @@ where
         let (r0, r1, r2, r3, r4, r5, r6, r7) = (r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7]);
         let (c0, c1, c2, c3, c4, c5, c6, c7) = (c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
         for j in 0..n {
-            let s = ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3)) + ((r4[j] * c4 + r5[j] * c5) + (r6[j] * c6 + r7[j] * c7));
+            let s = ((r0[j] * c0 + r1[j] * c1) + (r2[j] * c2 + r3[j] * c3))
+                + ((r4[j] * c4 + r5[j] * c5) + (r6[j] * c6 + r7[j] * c7));
             y[j] += s.into();
         }
     }
@@ -195,7 +196,8 @@ mod tests {
             let mut a = vec![0.0; n * n];
             for i in 0..n {
                 for j in 0..n {
-                    a[i * n + j] = (0..n).map(|k| b[i * n + k] * b[j * n + k]).sum::<f64>() + if i == j { n as f64 } else { 0.0 };
+                    a[i * n + j] =
+                        (0..n).map(|k| b[i * n + k] * b[j * n + k]).sum::<f64>() + if i == j { n as f64 } else { 0.0 };
                 }
             }
             let mut inv = a.clone();
@@ -225,30 +227,43 @@ mod tests {
         }
         // sizes of the meat (123 modes, 63 of B, 390 midpoint coordinates) and awkward remainders
         for (n, m) in [(123, 123), (390, 123), (63, 56), (56, 63), (6, 63), (7, 13), (1, 9), (5, 3)] {
-            let rows: Vec<f32> = (0..m * n).map(|k| (((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)) as f32).collect();
-            let a: Vec<f32> = (0..m).map(|k| (((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)) as f32).collect();
+            let rows: Vec<f32> = (0..m * n)
+                .map(|k| (((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)) as f32)
+                .collect();
+            let a: Vec<f32> =
+                (0..m).map(|k| (((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)) as f32).collect();
             let y0: Vec<f64> = (0..n).map(|k| (k as f64).sin()).collect();
             // the test function has no target features: this is the baseline build
             let mut base = y0.clone();
             scatter_body(&rows, &a, &mut base);
             let mut wide = y0.clone();
             scatter_f32(&rows, &a, &mut wide);
-            assert!(base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline scatter differ");
+            assert!(
+                base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "n {n} m {m}: AVX2 and baseline scatter differ"
+            );
             // the same for the f64 scatter
-            let (rows, a): (Vec<f64>, Vec<f64>) = (rows.iter().map(|&x| f64::from(x) * 1.1).collect(), a.iter().map(|&x| f64::from(x)).collect());
+            let (rows, a): (Vec<f64>, Vec<f64>) =
+                (rows.iter().map(|&x| f64::from(x) * 1.1).collect(), a.iter().map(|&x| f64::from(x)).collect());
             let (mut base, mut wide) = (y0.clone(), y0.clone());
             scatter_body(&rows, &a, &mut base);
             scatter(&rows, &a, &mut wide);
-            assert!(base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()), "n {n} m {m}: AVX2 and baseline f64 scatter differ");
+            assert!(
+                base.iter().zip(&wide).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "n {n} m {m}: AVX2 and baseline f64 scatter differ"
+            );
         }
     }
 
     #[test]
     fn single_precision_scatter_matches_f64() {
         for (n, m) in [(123, 123), (63, 56), (7, 13), (1, 9), (5, 3)] {
-            let rows: Vec<f64> = (0..m * n).map(|k| ((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0)).collect();
+            let rows: Vec<f64> = (0..m * n)
+                .map(|k| ((k * 7919 % 1009) as f64 / 1009.0 - 0.5) * 1e3_f64.powf((k % 7) as f64 / 7.0))
+                .collect();
             let a: Vec<f64> = (0..m).map(|k| ((k * 104_729 % 997) as f64 / 997.0 - 0.5) / (1.0 + k as f64)).collect();
-            let (rows32, a32): (Vec<f32>, Vec<f32>) = (rows.iter().map(|&x| x as f32).collect(), a.iter().map(|&x| x as f32).collect());
+            let (rows32, a32): (Vec<f32>, Vec<f32>) =
+                (rows.iter().map(|&x| x as f32).collect(), a.iter().map(|&x| x as f32).collect());
             let mut want = vec![0.0; n];
             scatter(&rows, &a, &mut want);
             let mut got = vec![0.0; n];
@@ -263,18 +278,14 @@ mod tests {
     }
 
     fn naive_matvec(rows: &[f64], x: &[f64]) -> Vec<f64> {
-        rows.chunks_exact(x.len())
-            .map(|r| r.iter().zip(x).map(|(a, b)| a * b).sum())
-            .collect()
+        rows.chunks_exact(x.len()).map(|r| r.iter().zip(x).map(|(a, b)| a * b).sum()).collect()
     }
 
     #[test]
     fn kernels_match_naive_for_all_remainders() {
         for n in 1..11 {
             for m in 1..20 {
-                let rows: Vec<f64> = (0..m * n)
-                    .map(|k| ((k * 37 % 11) as f64 - 5.0) * 0.25)
-                    .collect();
+                let rows: Vec<f64> = (0..m * n).map(|k| ((k * 37 % 11) as f64 - 5.0) * 0.25).collect();
                 let x: Vec<f64> = (0..n).map(|k| 1.0 + k as f64 * 0.5).collect();
                 let want = naive_matvec(&rows, &x);
                 for (r, w) in rows.chunks_exact(n).zip(&want) {

@@ -79,8 +79,8 @@ pub mod statics;
 
 pub use cutting::{cut, CutParams, CutTest};
 pub use dynamics::{
-    energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening,
-    modal_accelerations, GraspMotion,
+    energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
+    GraspMotion,
 };
 pub use error::{MeatError, ModalFileError};
 pub use implicit::implicit_velocity_increment;

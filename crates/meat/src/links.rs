@@ -1,4 +1,5 @@
-//! Aponeurosis links (docs/design.md §2): the default grid (the cell's 13 × 10, `cell_interface::grid`) of point pairs facing each other
+//! Aponeurosis links (docs/design.md §2): the default grid (the cell's 13 × 10, `cell_interface::grid`) of point pairs
+//! facing each other
 //! across the layer, and their attachment to each muscle's layer face by the face's bilinear
 //! shape functions (the face of the hexahedra is bilinear in (x, z) on the structured mesh).
 //!
@@ -26,7 +27,14 @@ pub struct LinkGrid {
 impl Default for LinkGrid {
     fn default() -> Self {
         use cell_interface::grid;
-        Self { x_first: grid::X_FIRST, x_step: grid::X_STEP, n_columns: grid::COLUMNS, z_top: grid::Z_TOP, z_step: grid::Z_STEP, n_layers: grid::LAYERS }
+        Self {
+            x_first: grid::X_FIRST,
+            x_step: grid::X_STEP,
+            n_columns: grid::COLUMNS,
+            z_top: grid::Z_TOP,
+            z_step: grid::Z_STEP,
+            n_layers: grid::LAYERS,
+        }
     }
 }
 

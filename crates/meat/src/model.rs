@@ -84,10 +84,7 @@ fn end_rows(m: &MuscleData, end: &[(u32, f64)]) -> Vec<f64> {
     let mut rows = vec![0.0; 3 * n];
     for &(node, w) in end {
         for c in 0..3 {
-            for (r, s) in rows[c * n..(c + 1) * n]
-                .iter_mut()
-                .zip(m.row(node as usize, c))
-            {
+            for (r, s) in rows[c * n..(c + 1) * n].iter_mut().zip(m.row(node as usize, c)) {
                 *r += w * s;
             }
         }
@@ -129,16 +126,10 @@ impl MeatModel {
             for i in 0..m.n_modes() {
                 let mm = m.modal_mass[i];
                 if !(mm > 0.0) {
-                    return Err(ModalFileError::Corrupt(format!(
-                        "modal mass {mm} of mode {i}"
-                    )));
+                    return Err(ModalFileError::Corrupt(format!("modal mass {mm} of mode {i}")));
                 }
                 let w = m.omega[i];
-                let zeta = if m.kind[i] == crate::reduction::ModeKind::Rigid {
-                    0.0
-                } else {
-                    params.damping_ratio
-                };
+                let zeta = if m.kind[i] == crate::reduction::ModeKind::Rigid { 0.0 } else { params.damping_ratio };
                 stiffness.push(w * w);
                 damping.push(2.0 * zeta * w);
                 inv_mass.push(1.0 / mm);
@@ -156,11 +147,7 @@ impl MeatModel {
             link_rest_a.push(end_position(&data.a, &l.a));
             link_rest_b.push(end_position(&data.b, &l.b));
         }
-        let pos: Vec<[f64; 3]> = data
-            .grasp_nodes
-            .iter()
-            .map(|&n| data.b.positions[n as usize])
-            .collect();
+        let pos: Vec<[f64; 3]> = data.grasp_nodes.iter().map(|&n| data.b.positions[n as usize]).collect();
         let cols = motion_map(&pos, &data.grasp_weights)
             .ok_or_else(|| ModalFileError::Corrupt("grasp patch nodes are collinear".into()))?;
         let mut grasp_rows = vec![0.0; 6 * n_b];
@@ -181,18 +168,16 @@ impl MeatModel {
             friction_rows.extend_from_slice(data.b.row(node as usize, 1));
         }
         let n_rows = 2 * data.table_nodes.len();
-        let friction_cols: Vec<f64> = (0..n_b * n_rows)
-            .map(|k| friction_rows[(k % n_rows) * n_b + k / n_rows])
-            .collect();
+        let friction_cols: Vec<f64> =
+            (0..n_b * n_rows).map(|k| friction_rows[(k % n_rows) * n_b + k / n_rows]).collect();
         // the friction's slope at rest, b_p = μ N_p / v_reg per point: its Jacobian ∂f/∂q̇_B at q̇ = 0
         // projected on B's modes, Σ_p b_p R_pᵀ R_p (the stiffest rate of the meat, see `implicit`)
         let mut friction_slope = vec![0.0; n_b * n_b];
         for (p, nf) in data.table_normal.iter().enumerate() {
             let b = params.friction * nf / params.friction_velocity;
-            for r in [
-                &friction_rows[(2 * p) * n_b..(2 * p + 1) * n_b],
-                &friction_rows[(2 * p + 1) * n_b..(2 * p + 2) * n_b],
-            ] {
+            for r in
+                [&friction_rows[(2 * p) * n_b..(2 * p + 1) * n_b], &friction_rows[(2 * p + 1) * n_b..(2 * p + 2) * n_b]]
+            {
                 for (i, ri) in r.iter().enumerate() {
                     for (c, rj) in friction_slope[i * n_b..(i + 1) * n_b].iter_mut().zip(r) {
                         *c += b * ri * rj;
@@ -208,13 +193,9 @@ impl MeatModel {
                 *x = (0.5 * v) as f32;
             }
         }
-        let midpoint_rest = (0..3 * n_l).map(|kc| 0.5 * (link_rest_a[kc / 3][kc % 3] + link_rest_b[kc / 3][kc % 3])).collect();
-        let rigid: Vec<bool> = data
-            .b
-            .kind
-            .iter()
-            .map(|k| *k == crate::reduction::ModeKind::Rigid)
-            .collect();
+        let midpoint_rest =
+            (0..3 * n_l).map(|kc| 0.5 * (link_rest_a[kc / 3][kc % 3] + link_rest_b[kc / 3][kc % 3])).collect();
+        let rigid: Vec<bool> = data.b.kind.iter().map(|k| *k == crate::reduction::ModeKind::Rigid).collect();
         let omega: Vec<f64> = data.a.omega.iter().chain(&data.b.omega).copied().collect();
         let broad = crate::cutting::BroadPhase::new(
             n_a,

@@ -132,13 +132,15 @@ impl Reduction {
     }
 
     /// Truncated modal bases with the given counts (B's count includes its rigid modes).
-    pub fn modes(&self, modes_a: usize, modes_b: usize, corrections: bool) -> Result<(MuscleModes, MuscleModes), MeatError> {
+    pub fn modes(
+        &self,
+        modes_a: usize,
+        modes_b: usize,
+        corrections: bool,
+    ) -> Result<(MuscleModes, MuscleModes), MeatError> {
         let ma = self.fe_a.modes(modes_a, &[])?;
-        let loads = if corrections {
-            patch_loads(&self.fe_b.dofs, &self.patch_nodes, &self.patch_weights)
-        } else {
-            Vec::new()
-        };
+        let loads =
+            if corrections { patch_loads(&self.fe_b.dofs, &self.patch_nodes, &self.patch_weights) } else { Vec::new() };
         let mb = self.fe_b.modes(modes_b, &loads)?;
         Ok((ma, mb))
     }

@@ -17,11 +17,7 @@ pub struct MeatState {
 impl MeatState {
     /// At rest, all links intact.
     pub fn new(model: &MeatModel) -> Self {
-        Self {
-            q: vec![0.0; model.n_modes()],
-            v: vec![0.0; model.n_modes()],
-            intact: vec![true; model.n_links()],
-        }
+        Self { q: vec![0.0; model.n_modes()], v: vec![0.0; model.n_modes()], intact: vec![true; model.n_links()] }
     }
     /// Number of intact links.
     pub fn links_intact(&self) -> usize {
@@ -99,7 +95,11 @@ impl MeatWorkspace {
     /// A copy of the link operators (≈ 120 kB per cached step length and 120 kB for `K_L` at the
     /// default size).
     pub fn link_operators(&self) -> LinkOperators {
-        LinkOperators { built_for: self.built_for.clone(), link_matrix: self.link_matrix.clone(), implicit: self.implicit.clone() }
+        LinkOperators {
+            built_for: self.built_for.clone(),
+            link_matrix: self.link_matrix.clone(),
+            implicit: self.implicit.clone(),
+        }
     }
 
     /// The cached implicit operator `(M + h C₀)⁻¹` for step length `h` and the intact flags the link

@@ -74,7 +74,8 @@ fn first_bending_frequency_converges_to_euler_bernoulli() {
 
 /// Mean z displacement (m) of the tip face (x = L) under a total tip load `p` (N) along −z, full FE.
 fn tip_deflection(b: &Beam, p: f64) -> f64 {
-    let tip: Vec<usize> = b.mesh.nodes.iter().enumerate().filter(|(_, x)| (x[0] - L).abs() < 1e-12).map(|(n, _)| n).collect();
+    let tip: Vec<usize> =
+        b.mesh.nodes.iter().enumerate().filter(|(_, x)| (x[0] - L).abs() < 1e-12).map(|(n, _)| n).collect();
     let mut f = vec![0.0; b.dofs.n_free];
     for &n in &tip {
         f[b.dofs.get(n, 2).expect("free")] = -p / tip.len() as f64;

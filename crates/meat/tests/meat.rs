@@ -8,7 +8,8 @@ use std::sync::OnceLock;
 
 use meat::cutting::{cut, instantaneous_cuts, swept_cuts, CutParams, CutTest};
 use meat::dynamics::{
-    energy, grasp_patch_motion, link_end_displacements, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
+    energy, grasp_patch_motion, integrate_verlet, link_end_displacements, link_forces, link_midpoints, mean_opening,
+    modal_accelerations,
 };
 use meat::error::ModalFileError;
 use meat::implicit::implicit_velocity_increment;
@@ -31,11 +32,7 @@ fn coarse() -> &'static Coarse {
     static C: OnceLock<Coarse> = OnceLock::new();
     C.get_or_init(|| {
         let params = ReduceParams {
-            resolution: Resolution {
-                nx: 6,
-                ny: 3,
-                nz: 5,
-            },
+            resolution: Resolution { nx: 6, ny: 3, nz: 5 },
             modes_a: 20,
             modes_b: 20,
             ..Default::default()
@@ -51,38 +48,19 @@ fn coarse() -> &'static Coarse {
 fn b_rigid_modes_are_zero_frequency_and_rigid_in_plane() {
     let c = coarse();
     let fe = &c.red.fe_b;
-    assert_eq!(
-        &c.mb.kind[..4],
-        &[
-            ModeKind::Rigid,
-            ModeKind::Rigid,
-            ModeKind::Rigid,
-            ModeKind::Elastic
-        ]
-    );
+    assert_eq!(&c.mb.kind[..4], &[ModeKind::Rigid, ModeKind::Rigid, ModeKind::Rigid, ModeKind::Elastic]);
     let w1 = c.mb.omega[3];
     for i in 0..3 {
-        assert!(
-            fe.rigid_omega[i].abs() < 1e-6 * w1,
-            "rigid ω {} vs first elastic {w1}",
-            fe.rigid_omega[i]
-        );
+        assert!(fe.rigid_omega[i].abs() < 1e-6 * w1, "rigid ω {} vs first elastic {w1}", fe.rigid_omega[i]);
     }
     // the unprojected dense solver agrees that K has exactly three zero modes
-    let raw =
-        meat::eigen::GeneralizedEigen::solve(&fe.k.to_dense(), &fe.m.to_dense(), &[]).expect("eig");
-    assert!(
-        raw.eigenvalues[2].abs() < 1e-8 * raw.eigenvalues[3],
-        "{:?}",
-        &raw.eigenvalues[..4]
-    );
+    let raw = meat::eigen::GeneralizedEigen::solve(&fe.k.to_dense(), &fe.m.to_dense(), &[]).expect("eig");
+    assert!(raw.eigenvalues[2].abs() < 1e-8 * raw.eigenvalues[3], "{:?}", &raw.eigenvalues[..4]);
     // each rigid mode is a combination of x, y, yaw and has no z motion
     let nodes = fe.mesh.mesh.nodes.len();
     let basis: Vec<Vec<[f64; 3]>> = in_plane_rigid_motions(&fe.mesh);
     for i in 0..3 {
-        let u: Vec<[f64; 3]> = (0..nodes)
-            .map(|n| c.mb.node_shape(&fe.dofs, n)[i])
-            .collect();
+        let u: Vec<[f64; 3]> = (0..nodes).map(|n| c.mb.node_shape(&fe.dofs, n)[i]).collect();
         // least squares fit on the 3 rigid fields
         let mut ata = nalgebra::Matrix3::<f64>::zeros();
         let mut atb = nalgebra::Vector3::<f64>::zeros();
@@ -116,9 +94,7 @@ fn modes_are_mass_normalized_and_diagonalize_k() {
     let c = coarse();
     for (fe, m) in [(&c.red.fe_a, &c.ma), (&c.red.fe_b, &c.mb)] {
         let n = m.len();
-        let cols: Vec<Vec<f64>> = (0..n)
-            .map(|j| (0..fe.dofs.n_free).map(|i| m.shapes[(i, j)]).collect())
-            .collect();
+        let cols: Vec<Vec<f64>> = (0..n).map(|j| (0..fe.dofs.n_free).map(|i| m.shapes[(i, j)]).collect()).collect();
         for i in 0..n {
             let mi = fe.m.mul_vec(&cols[i]);
             let ki = fe.k.mul_vec(&cols[i]);
@@ -129,10 +105,7 @@ fn modes_are_mass_normalized_and_diagonalize_k() {
                 let want_k = if i == j { m.omega[i].powi(2) } else { 0.0 };
                 assert!((mij - want_m).abs() < 1e-8, "M[{i},{j}] = {mij}");
                 let scale = m.omega[n - 1].powi(2);
-                assert!(
-                    (kij - want_k).abs() < 1e-8 * scale,
-                    "K[{i},{j}] = {kij} want {want_k}"
-                );
+                assert!((kij - want_k).abs() < 1e-8 * scale, "K[{i},{j}] = {kij} want {want_k}");
             }
         }
     }
@@ -147,15 +120,9 @@ fn modal_file_round_trips_and_rejects_bad_input() {
     wrong[8] = 99;
     assert!(matches!(
         ModalData::from_bytes(&wrong),
-        Err(ModalFileError::UnsupportedVersion {
-            found: 99,
-            supported: 1
-        })
+        Err(ModalFileError::UnsupportedVersion { found: 99, supported: 1 })
     ));
-    assert!(matches!(
-        ModalData::from_bytes(b"NOTMEAT!xxxx"),
-        Err(ModalFileError::BadMagic)
-    ));
+    assert!(matches!(ModalData::from_bytes(b"NOTMEAT!xxxx"), Err(ModalFileError::BadMagic)));
     for cut_at in [4, 12, 20, bytes.len() / 2, bytes.len() - 1] {
         assert!(matches!(
             ModalData::from_bytes(&bytes[..cut_at]),
@@ -167,10 +134,7 @@ fn modal_file_round_trips_and_rejects_bad_input() {
     let m = MeatModel::load(&dir).expect("load");
     assert_eq!(m.n_links(), 130);
     let _ = std::fs::remove_file(&dir);
-    assert!(matches!(
-        MeatModel::load(std::path::Path::new("/nonexistent/meat.modes")),
-        Err(ModalFileError::Io(_))
-    ));
+    assert!(matches!(MeatModel::load(std::path::Path::new("/nonexistent/meat.modes")), Err(ModalFileError::Io(_))));
 }
 
 #[test]
@@ -194,10 +158,7 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     for (l, fl) in f.iter().enumerate() {
         for (cmp, &fc) in fl.iter().enumerate() {
             let k = 3 * l + cmp;
-            let (ra, rb) = (
-                k * model.n_a..(k + 1) * model.n_a,
-                k * model.n_b..(k + 1) * model.n_b,
-            );
+            let (ra, rb) = (k * model.n_a..(k + 1) * model.n_a, k * model.n_b..(k + 1) * model.n_b);
             let (qa, qb) = q_link.split_at_mut(model.n_a);
             for (qi, r) in qa.iter_mut().zip(&model.link_rows_a[ra]) {
                 *qi -= r * fc;
@@ -209,37 +170,23 @@ fn link_forces_vanish_at_rest_and_match_stiffness() {
     }
     for i in 0..model.n_modes() {
         let want = -model.stiffness[i] * s.q[i] + q_link[i];
-        assert!(
-            (acc[i] - want).abs() < 1e-9 * (1.0 + want.abs()),
-            "mode {i}: {} vs {want}",
-            acc[i]
-        );
+        assert!((acc[i] - want).abs() < 1e-9 * (1.0 + want.abs()), "mode {i}: {} vs {want}", acc[i]);
     }
     // mean opening equals the y relative displacement for a pure y translation of B
     let mut s2 = MeatState::new(&model);
     s2.q[model.n_a + 1] = 1e-3;
     let g = grasp_patch_motion(&model, &s2);
-    assert!(
-        (mean_opening(&model, &s2) - g.displacement[1]).abs() < 1e-9,
-        "rigid shift: opening = patch y"
-    );
+    assert!((mean_opening(&model, &s2) - g.displacement[1]).abs() < 1e-9, "rigid shift: opening = patch y");
 }
 
 /// A straightforward evaluation (column updates, serial sums), the reference for the kernels: they
 /// may differ from it at rounding level only.
-fn reference_accelerations(
-    model: &MeatModel,
-    s: &MeatState,
-    w: &[f64; 6],
-    ws: &mut MeatWorkspace,
-) -> Vec<f64> {
+fn reference_accelerations(model: &MeatModel, s: &MeatState, w: &[f64; 6], ws: &mut MeatWorkspace) -> Vec<f64> {
     meat::dynamics::update_link_matrix(model, &s.intact, ws);
     let (na, nb) = (model.n_a, model.n_b);
     let n = na + nb;
     let tau = model.params.link_damping / model.params.link_stiffness;
-    let mut acc: Vec<f64> = (0..n)
-        .map(|i| -model.stiffness[i] * s.q[i] - model.damping[i] * s.v[i])
-        .collect();
+    let mut acc: Vec<f64> = (0..n).map(|i| -model.stiffness[i] * s.q[i] - model.damping[i] * s.v[i]).collect();
     for j in 0..n {
         let xj = s.q[j] + tau * s.v[j];
         for (a, kij) in acc.iter_mut().zip(&ws.link_matrix[j * n..(j + 1) * n]) {
@@ -262,10 +209,7 @@ fn reference_accelerations(
             acc[na + i] += model.grasp_rows[r * nb + i] * wr;
         }
     }
-    acc.iter()
-        .zip(&model.inv_mass)
-        .map(|(a, m)| a * m)
-        .collect()
+    acc.iter().zip(&model.inv_mass).map(|(a, m)| a * m).collect()
 }
 
 #[test]
@@ -280,10 +224,7 @@ fn optimized_accelerations_match_reference_and_are_deterministic() {
         let got = modal_accelerations(&model, &s, &w, &mut ws).to_vec();
         let scale = want.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         for (i, (g, r)) in got.iter().zip(&want).enumerate() {
-            assert!(
-                (g - r).abs() <= 1e-12 * scale,
-                "seed {seed} mode {i}: {g} vs {r}"
-            );
+            assert!((g - r).abs() <= 1e-12 * scale, "seed {seed} mode {i}: {g} vs {r}");
         }
         // same bits with a fresh workspace and on a repeated call
         let mut ws2 = MeatWorkspace::new(&model);
@@ -350,16 +291,9 @@ fn released_predeformation_conserves_energy_to_second_order() {
     };
     let e1 = run(1e-4, &mut ws);
     let e2 = run(5e-5, &mut ws);
-    println!(
-        "relative energy error: h = 0.1 ms {e1:.3e}, h = 0.05 ms {e2:.3e}, ratio {:.2}",
-        e1 / e2
-    );
+    println!("relative energy error: h = 0.1 ms {e1:.3e}, h = 0.05 ms {e2:.3e}, ratio {:.2}", e1 / e2);
     assert!(e1 < 1e-2);
-    assert!(
-        e1 / e2 > 3.5 && e1 / e2 < 4.5,
-        "second order: ratio {}",
-        e1 / e2
-    );
+    assert!(e1 / e2 > 3.5 && e1 / e2 < 4.5, "second order: ratio {}", e1 / e2);
 }
 
 #[test]
@@ -397,18 +331,12 @@ fn implicit_increment_is_consistent_to_first_order() {
     let scale = acc.iter().fold(0.0f64, |m, a| m.max(a.abs()));
     let gap = |h: f64, ws: &mut MeatWorkspace| {
         let dv = implicit_velocity_increment(&model, &s, &w, h, ws);
-        dv.iter()
-            .zip(&acc)
-            .fold(0.0f64, |m, (d, a)| m.max((d / h - a).abs()))
-            / scale
+        dv.iter().zip(&acc).fold(0.0f64, |m, (d, a)| m.max((d / h - a).abs())) / scale
     };
     let (g1, g2, g3) = (gap(1e-5, &mut ws), gap(5e-6, &mut ws), gap(2.5e-6, &mut ws));
     println!("relative gap to the explicit acceleration: {g1:.3e}, {g2:.3e}, {g3:.3e}");
     assert!(g1 < 0.2, "{g1}");
-    assert!(
-        (1.8..2.2).contains(&(g1 / g2)) && (1.8..2.2).contains(&(g2 / g3)),
-        "not first order: {g1} {g2} {g3}"
-    );
+    assert!((1.8..2.2).contains(&(g1 / g2)) && (1.8..2.2).contains(&(g2 / g3)), "not first order: {g1} {g2} {g3}");
 }
 
 /// Damping rates far beyond 2/h (links and table friction 100× stiffer than the defaults): the
@@ -426,9 +354,7 @@ fn implicit_damping_and_friction_are_stable_beyond_the_explicit_limit() {
     meat::dynamics::update_link_matrix(&model, &vec![true; model.n_links()], &mut ws);
     let omega2 = (0..n)
         .map(|i| {
-            model.inv_mass[i]
-                * (model.stiffness[i]
-                    + (0..n).map(|j| ws.link_matrix[j * n + i].abs()).sum::<f64>())
+            model.inv_mass[i] * (model.stiffness[i] + (0..n).map(|j| ws.link_matrix[j * n + i].abs()).sum::<f64>())
         })
         .fold(0.0f64, f64::max);
     let h = 1.0 / omega2.sqrt();
@@ -458,13 +384,8 @@ fn implicit_damping_and_friction_are_stable_beyond_the_explicit_limit() {
         }
     }
     let e_imp = energy(&model, &imp, &mut ws);
-    println!(
-        "h = {h:.3e} s: explicit blew up {exp_blew_up}; implicit energy {e0:.3e} -> {e_imp:.3e} J"
-    );
-    assert!(
-        exp_blew_up,
-        "the explicit scheme should be unstable here, else the test proves nothing"
-    );
+    println!("h = {h:.3e} s: explicit blew up {exp_blew_up}; implicit energy {e0:.3e} -> {e_imp:.3e} J");
+    assert!(exp_blew_up, "the explicit scheme should be unstable here, else the test proves nothing");
     assert!(e_imp < 0.1 * e0, "implicit: {e0} -> {e_imp}");
 }
 
@@ -521,7 +442,8 @@ fn cut_downdates_match_a_fresh_build() {
     let mut full = MeatWorkspace::new(&model);
     meat::dynamics::update_link_matrix(&model, &s.intact, &mut full);
     let k_scale = max_abs(&full.link_matrix);
-    let (mut done, mut event, mut worst_k, mut worst_op, mut worst_dv, mut link_share) = (0, 0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let (mut done, mut event, mut worst_k, mut worst_op, mut worst_dv, mut link_share) =
+        (0, 0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     while done < nl {
         let take = if event % 5 == 4 { 2 } else { 1 };
         for &l in order.iter().skip(done).take(take) {
@@ -551,7 +473,10 @@ fn cut_downdates_match_a_fresh_build() {
     assert!(worst_k <= 1e-12, "K_L drifted {worst_k:e}");
     assert!(worst_op <= 1e-12, "W⁻¹ drifted {worst_op:e}");
     assert!(worst_dv <= 1e-5, "increments differ by {worst_dv:e}");
-    assert!(link_share > 1e3 * worst_op.max(1e-15), "the links' share of W⁻¹ ({link_share:e}) must dwarf the drift, else this proves nothing");
+    assert!(
+        link_share > 1e3 * worst_op.max(1e-15),
+        "the links' share of W⁻¹ ({link_share:e}) must dwarf the drift, else this proves nothing"
+    );
 }
 
 /// The single-precision midpoint map against the f64 link end positions: within a nanometre
@@ -562,7 +487,9 @@ fn link_midpoints_match_the_link_end_positions() {
     let model = MeatModel::new(c.data.clone()).expect("model");
     let mut states: Vec<MeatState> = [3, 8].iter().map(|&seed| seeded_state(&model, seed, 0.0)).collect();
     let mut shifted = MeatState::new(&model);
-    let softest = (0..model.n_b).min_by(|&i, &j| model.stiffness[model.n_a + i].total_cmp(&model.stiffness[model.n_a + j])).expect("B has modes");
+    let softest = (0..model.n_b)
+        .min_by(|&i, &j| model.stiffness[model.n_a + i].total_cmp(&model.stiffness[model.n_a + j]))
+        .expect("B has modes");
     shifted.q[model.n_a + softest] = 0.03 / model.inv_mass[model.n_a + softest].sqrt();
     states.push(shifted);
     let mut worst = 0.0f64;
@@ -596,13 +523,15 @@ fn single_precision_increment_matches_an_f64_solve() {
     let mut states: Vec<MeatState> = [1, 7, 42].iter().map(|&seed| seeded_state(&model, seed, 0.2)).collect();
     // B shifted ≈ 30 mm along one rigid mode (its softest), 2 mm of relative motion in A
     let mut shifted = MeatState::new(&model);
-    let rigid_y = (0..nb).min_by(|&i, &j| model.stiffness[na + i].total_cmp(&model.stiffness[na + j])).expect("B has modes");
+    let rigid_y =
+        (0..nb).min_by(|&i, &j| model.stiffness[na + i].total_cmp(&model.stiffness[na + j])).expect("B has modes");
     shifted.q[na + rigid_y] = 0.03 / model.inv_mass[na + rigid_y].sqrt();
     shifted.q[0] = 2e-3;
     states.push(shifted);
     for s in &states {
         let mut ws = MeatWorkspace::new(&model);
-        let f: Vec<f64> = modal_accelerations(&model, s, &w, &mut ws).iter().zip(&model.inv_mass).map(|(a, im)| a / im).collect();
+        let f: Vec<f64> =
+            modal_accelerations(&model, s, &w, &mut ws).iter().zip(&model.inv_mass).map(|(a, im)| a / im).collect();
         for h in [1e-3, 2.5e-4] {
             let wm = nalgebra::DMatrix::from_fn(n, n, |i, j| {
                 let mut cij = tau * ws.link_matrix[j * n + i];
@@ -660,7 +589,11 @@ fn saved_link_operators_resume_bit_identically() {
     let mut ws3 = MeatWorkspace::new(&model);
     let mut s3 = saved.clone();
     (100..200).for_each(|i| step(&mut s3, &mut ws3, i));
-    assert_ne!(bits(&ws3.link_matrix), bits(&ws.link_matrix), "a fresh K_L should differ in its last bits from the downdated one");
+    assert_ne!(
+        bits(&ws3.link_matrix),
+        bits(&ws.link_matrix),
+        "a fresh K_L should differ in its last bits from the downdated one"
+    );
 
     // operators of another model size are refused, and leave the workspace as it was
     let (ma, mb) = c.red.modes(10, 10, true).expect("modes");
@@ -700,57 +633,21 @@ fn cut_crossing() {
 }
 #[test]
 fn cut_grazing_an_endpoint() {
-    assert!(swept_cuts(
-        [0.45, 0.222, 0.29],
-        [0.55, 0.222, 0.29],
-        A,
-        B,
-        D
-    ));
-    assert!(swept_cuts(
-        [0.45, 0.222 + 0.99 * D, 0.29],
-        [0.55, 0.222 + 0.99 * D, 0.29],
-        A,
-        B,
-        D
-    ));
-    assert!(!swept_cuts(
-        [0.45, 0.222 + 1.01 * D, 0.29],
-        [0.55, 0.222 + 1.01 * D, 0.29],
-        A,
-        B,
-        D
-    ));
+    assert!(swept_cuts([0.45, 0.222, 0.29], [0.55, 0.222, 0.29], A, B, D));
+    assert!(swept_cuts([0.45, 0.222 + 0.99 * D, 0.29], [0.55, 0.222 + 0.99 * D, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.222 + 1.01 * D, 0.29], [0.55, 0.222 + 1.01 * D, 0.29], A, B, D));
 }
 #[test]
 fn cut_parallel_to_the_link() {
     // along the link's own line: passes through it
     assert!(swept_cuts([0.5, 0.20, 0.29], [0.5, 0.24, 0.29], A, B, D));
     // parallel, 1.5 mm aside: inside tolerance; 2.5 mm: outside
-    assert!(swept_cuts(
-        [0.5015, 0.20, 0.29],
-        [0.5015, 0.24, 0.29],
-        A,
-        B,
-        D
-    ));
-    assert!(!swept_cuts(
-        [0.5025, 0.20, 0.29],
-        [0.5025, 0.24, 0.29],
-        A,
-        B,
-        D
-    ));
+    assert!(swept_cuts([0.5015, 0.20, 0.29], [0.5015, 0.24, 0.29], A, B, D));
+    assert!(!swept_cuts([0.5025, 0.20, 0.29], [0.5025, 0.24, 0.29], A, B, D));
 }
 #[test]
 fn cut_not_above_the_link() {
-    assert!(!swept_cuts(
-        [0.45, 0.22, 0.301],
-        [0.55, 0.22, 0.301],
-        A,
-        B,
-        D
-    ));
+    assert!(!swept_cuts([0.45, 0.22, 0.301], [0.55, 0.22, 0.301], A, B, D));
     // exactly at the link's height counts as below (eq. 3 is ≤)
     assert!(swept_cuts([0.45, 0.22, 0.3], [0.55, 0.22, 0.3], A, B, D));
     // descending through the link's height before reaching it: cut; after passing it: not
@@ -759,35 +656,11 @@ fn cut_not_above_the_link() {
 #[test]
 fn cut_inside_and_just_outside_tolerance() {
     // path along x passing 1.9 mm beyond the B end: inside; 2.1 mm: outside
-    assert!(swept_cuts(
-        [0.45, 0.2239, 0.29],
-        [0.55, 0.2239, 0.29],
-        A,
-        B,
-        D
-    ));
-    assert!(!swept_cuts(
-        [0.45, 0.2241, 0.29],
-        [0.55, 0.2241, 0.29],
-        A,
-        B,
-        D
-    ));
+    assert!(swept_cuts([0.45, 0.2239, 0.29], [0.55, 0.2239, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.2241, 0.29], [0.55, 0.2241, 0.29], A, B, D));
     // a path ending 1.9 mm before the link: inside; 2.1 mm: outside
-    assert!(swept_cuts(
-        [0.45, 0.22, 0.29],
-        [0.4981, 0.22, 0.29],
-        A,
-        B,
-        D
-    ));
-    assert!(!swept_cuts(
-        [0.45, 0.22, 0.29],
-        [0.4979, 0.22, 0.29],
-        A,
-        B,
-        D
-    ));
+    assert!(swept_cuts([0.45, 0.22, 0.29], [0.4981, 0.22, 0.29], A, B, D));
+    assert!(!swept_cuts([0.45, 0.22, 0.29], [0.4979, 0.22, 0.29], A, B, D));
 }
 #[test]
 fn paper_instantaneous_test_option() {
@@ -795,10 +668,7 @@ fn paper_instantaneous_test_option() {
     assert!(!instantaneous_cuts([0.5005, 0.22, 0.31], A, B, D));
     assert!(!instantaneous_cuts([0.503, 0.22, 0.29], A, B, D));
     // a fast knife jumps over the link between two samples: the instantaneous test misses it
-    assert!(
-        !instantaneous_cuts([0.45, 0.22, 0.29], A, B, D)
-            && !instantaneous_cuts([0.55, 0.22, 0.29], A, B, D)
-    );
+    assert!(!instantaneous_cuts([0.45, 0.22, 0.29], A, B, D) && !instantaneous_cuts([0.55, 0.22, 0.29], A, B, D));
     assert!(swept_cuts([0.45, 0.22, 0.29], [0.55, 0.22, 0.29], A, B, D));
 }
 
@@ -820,13 +690,7 @@ fn cut_set_is_independent_of_sampling() {
         let mut prev = path(0.0);
         for i in 1..=n {
             let now = path(i as f64 / n as f64);
-            cut(
-                &model,
-                &mut st,
-                prev,
-                now,
-                &CutParams { tolerance: D, test },
-            );
+            cut(&model, &mut st, prev, now, &CutParams { tolerance: D, test });
             prev = now;
         }
         st.intact
@@ -836,13 +700,8 @@ fn cut_set_is_independent_of_sampling() {
     let n_cut = fine.iter().filter(|b| !**b).count();
     assert!(n_cut >= 13 * 2, "cut {n_cut}");
     assert_eq!(fine, coarse5);
-    let n_inst = run(5e-3, CutTest::Instantaneous)
-        .iter()
-        .filter(|b| !**b)
-        .count();
-    println!(
-        "swept cuts {n_cut} links at any sampling; instantaneous at 5 mm sampling cuts {n_inst}"
-    );
+    let n_inst = run(5e-3, CutTest::Instantaneous).iter().filter(|b| !**b).count();
+    println!("swept cuts {n_cut} links at any sampling; instantaneous at 5 mm sampling cuts {n_inst}");
     // determinism: same bits twice
     assert_eq!(run(5e-3, CutTest::Swept), coarse5);
 }
@@ -859,13 +718,7 @@ fn cut_broad_phase_matches_brute_force() {
     let mut pulled = MeatState::new(&model);
     let mut ws = MeatWorkspace::new(&model);
     for _ in 0..400 {
-        integrate_verlet(
-            &model,
-            &mut pulled,
-            &[0.0, 100.0, 0.0, 0.0, 0.0, 0.0],
-            2.5e-4,
-            &mut ws,
-        );
+        integrate_verlet(&model, &mut pulled, &[0.0, 100.0, 0.0, 0.0, 0.0, 0.0], 2.5e-4, &mut ws);
     }
     states.push(pulled.clone());
     pulled.q[model.n_a] += 0.02; // slide B along its first rigid mode
@@ -877,11 +730,7 @@ fn cut_broad_phase_matches_brute_force() {
             let x = 0.36 + 0.28 * step as f64 / 59.0;
             let z = 0.37 - 0.1 * ((step * 7) % 11) as f64 / 10.0;
             let k0 = [x, g.surface.y(x, z), z];
-            let k1 = [
-                x + 0.004,
-                g.surface.y(x + 0.004, z - 0.003) + 0.001,
-                z - 0.003,
-            ];
+            let k1 = [x + 0.004, g.surface.y(x + 0.004, z - 0.003) + 0.001, z - 0.003];
             for test in [CutTest::Swept, CutTest::Instantaneous] {
                 let p = CutParams { tolerance: D, test };
                 let mut s = s0.clone();
@@ -944,25 +793,20 @@ fn statics_table(
             md.peak_strain,
             fe.strain_p90
         );
-        assert!(
-            (fe.mean_opening - exact).abs() < 1e-9 * exact,
-            "FE mean opening must be F/(nk)"
-        );
-        assert!(
-            (md.mean_opening - exact).abs() < 1e-6 * exact,
-            "modal mean opening must be F/(nk)"
-        );
+        assert!((fe.mean_opening - exact).abs() < 1e-9 * exact, "FE mean opening must be F/(nk)");
+        assert!((md.mean_opening - exact).abs() < 1e-6 * exact, "modal mean opening must be F/(nk)");
         if n == 130 {
-            assert!(
-                fe.mean_opening < 3e-3 && md.mean_opening < 3e-3,
-                "mean opening with all links intact"
-            );
+            assert!(fe.mean_opening < 3e-3 && md.mean_opening < 3e-3, "mean opening with all links intact");
         }
         let rel = |modal: f64, full: f64| (modal - full).abs() / full.abs();
         let grasp = rel(md.grasp_displacement[1], fe.grasp_displacement[1]);
         assert!(grasp <= tol.grasp, "{label}, {n} links: modal grasp y {:.1} % off the full FE", 100.0 * grasp);
         let elongation = rel(md.max_elongation, fe.max_elongation);
-        assert!(elongation <= tol.elongation, "{label}, {n} links: modal max elongation {:.1} % off", 100.0 * elongation);
+        assert!(
+            elongation <= tol.elongation,
+            "{label}, {n} links: modal max elongation {:.1} % off",
+            100.0 * elongation
+        );
         if let Some(t) = tol.peak_strain {
             let strain = rel(md.peak_strain, fe.peak_strain);
             assert!(strain <= t, "{label}, {n} links: modal peak strain {:.1} % off", 100.0 * strain);
@@ -979,11 +823,7 @@ fn statics_under_pull_coarse_mesh() {
     let c = coarse();
     let tol = StaticsTolerance { grasp: 0.13, elongation: 0.13, peak_strain: Some(0.06) };
     let g = statics_table(&c.red, &c.ma, &c.mb, "coarse mesh 6x3x5, 20+20(+3) modes", tol);
-    assert!(
-        g[4].0 - g[0].0 >= 0.015,
-        "grasp moves {} mm more with 26 links",
-        1e3 * (g[4].0 - g[0].0)
-    );
+    assert!(g[4].0 - g[0].0 >= 0.015, "grasp moves {} mm more with 26 links", 1e3 * (g[4].0 - g[0].0));
 }
 
 /// Default mesh (12 × 6 × 10), the default mode counts (docs/design.md §2.3) and the effect of the mode count.

@@ -46,8 +46,7 @@ fn rigid_motions_have_zero_elastic_energy() {
         let (k, _) = assemble(mesh, &mat, &dofs).expect("assemble");
         let energy = |u: &[f64]| 0.5 * u.iter().zip(k.mul_vec(u)).map(|(a, b)| a * b).sum::<f64>();
         // reference: a uniform 1e-3 stretch along x
-        let stretch: Vec<f64> =
-            mesh.nodes.iter().flat_map(|p| [1e-3 * p[0], 0.0, 0.0]).collect();
+        let stretch: Vec<f64> = mesh.nodes.iter().flat_map(|p| [1e-3 * p[0], 0.0, 0.0]).collect();
         let e_ref = energy(&stretch);
         let omega = [1e-3, -2e-3, 1.5e-3];
         let t = [1e-3, 2e-3, -1e-3];
@@ -77,9 +76,7 @@ fn total_mass_is_density_times_volume() {
         let (_, m) = assemble(mesh, &mat, &dofs).expect("assemble");
         let ones: Vec<f64> = (0..mesh.nodes.len()).flat_map(|_| [1.0, 0.0, 0.0]).collect();
         let mass: f64 = ones.iter().zip(m.mul_vec(&ones)).map(|(a, b)| a * b).sum();
-        let vol: f64 = (0..mesh.elements.len())
-            .map(|e| element::volume(&element_nodes(mesh, e)).expect("valid"))
-            .sum();
+        let vol: f64 = (0..mesh.elements.len()).map(|e| element::volume(&element_nodes(mesh, e)).expect("valid")).sum();
         assert!((mass - mat.density * vol).abs() < 1e-12 * mass, "{mass} vs {}", mat.density * vol);
         // Against the exact volume of the curved block: the mesh interpolates the parabola in x
         // linearly (trapezoid rule), so it differs by O(dx²).

@@ -65,9 +65,12 @@ pub fn chart(area: &Area, title: &str, x_desc: &str, y_desc: &str, lines: &[Line
     c.configure_mesh().x_desc(x_desc).y_desc(y_desc).x_labels(6).y_labels(6).draw()?;
     for l in lines {
         let style = l.color.stroke_width(l.width);
-        c.draw_series(LineSeries::new(l.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()), style))?
-            .label(l.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+        c.draw_series(LineSeries::new(
+            l.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()),
+            style,
+        ))?
+        .label(l.label.clone())
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
     }
     if lines.len() > 1 {
         c.configure_series_labels()
@@ -118,8 +121,14 @@ pub fn passage_lines(d: &Data, p: u32) -> Vec<Line> {
         })
         .collect();
     let planned = rows.iter().map(|&i| (mm(d.target[0][i]), mm(d.target[1][i]))).collect();
-    let surface = rows.iter().filter_map(|&i| metrics::surface_distance(d, i).map(|(ys, _, _)| (mm(d.knife[0][i]), mm(ys)))).collect();
-    let current = rows.iter().filter_map(|&i| metrics::top_guide_distance(d, i).map(|(yg, _)| (mm(d.knife[0][i]), mm(yg)))).collect();
+    let surface = rows
+        .iter()
+        .filter_map(|&i| metrics::surface_distance(d, i).map(|(ys, _, _)| (mm(d.knife[0][i]), mm(ys))))
+        .collect();
+    let current = rows
+        .iter()
+        .filter_map(|&i| metrics::top_guide_distance(d, i).map(|(yg, _)| (mm(d.knife[0][i]), mm(yg))))
+        .collect();
     let initial_top: Vec<(f64, f64)> = (0..=120)
         .filter_map(|k| {
             let x = 0.37 + 0.26 * k as f64 / 120.0;
@@ -140,13 +149,26 @@ pub fn passage_lines(d: &Data, p: u32) -> Vec<Line> {
 
 /// Distance to the current guide line (mm) against x (mm) for passage `p`.
 pub fn distance_vs_x(d: &Data, p: u32) -> Vec<(f64, f64)> {
-    cut_rows(d, p).into_iter().filter_map(|i| metrics::top_guide_distance(d, i).map(|(_, dist)| (mm(d.knife[0][i]), mm(dist)))).collect()
+    cut_rows(d, p)
+        .into_iter()
+        .filter_map(|i| metrics::top_guide_distance(d, i).map(|(_, dist)| (mm(d.knife[0][i]), mm(dist))))
+        .collect()
 }
 
-const PASSAGE_COLORS: [RGBColor; 5] = [RGBColor(200, 30, 30), RGBColor(230, 140, 0), RGBColor(20, 150, 60), RGBColor(30, 90, 200), RGBColor(130, 40, 160)];
+const PASSAGE_COLORS: [RGBColor; 5] = [
+    RGBColor(200, 30, 30),
+    RGBColor(230, 140, 0),
+    RGBColor(20, 150, 60),
+    RGBColor(30, 90, 200),
+    RGBColor(130, 40, 160),
+];
 
 /// An SVG of `size` pixels at `path`, drawn by `draw` on a white background.
-fn svg(path: &Path, size: (u32, u32), draw: impl FnOnce(&Area) -> std::result::Result<(), Dyn>) -> std::result::Result<(), Dyn> {
+fn svg(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&Area) -> std::result::Result<(), Dyn>,
+) -> std::result::Result<(), Dyn> {
     let root = SVGBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE)?;
     draw(&root)?;
@@ -170,8 +192,9 @@ fn draw_paths(root: &Area, exp: &str, d: &Data, m: &Metrics) -> std::result::Res
         chart(area, &format!("passage {p} (z = {z:.3} m)"), "x (mm)", "y (mm)", &passage_lines(d, p))?;
     }
     if let Some(area) = panels.get(5) {
-        let lines: Vec<Line> =
-            (1..=m.passages.len().min(5) as u32).map(|p| line(&format!("passage {p}"), PASSAGE_COLORS[(p - 1) as usize], 2, distance_vs_x(d, p))).collect();
+        let lines: Vec<Line> = (1..=m.passages.len().min(5) as u32)
+            .map(|p| line(&format!("passage {p}"), PASSAGE_COLORS[(p - 1) as usize], 2, distance_vs_x(d, p)))
+            .collect();
         chart(area, "knife to current guide line during the cuts", "x (mm)", "distance (mm)", &lines)?;
     }
     Ok(())
@@ -179,9 +202,16 @@ fn draw_paths(root: &Area, exp: &str, d: &Data, m: &Metrics) -> std::result::Res
 
 /// The pulling force, and the puller's tool y with the layer opening (paper Fig. 9).
 fn draw_force(root: &Area, exp: &str, d: &Data) -> std::result::Result<(), Dyn> {
-    let root = root.titled(&format!("{exp}: pulling force and position in y (cf. paper Fig. 9)"), ("sans-serif", 20))?;
+    let root =
+        root.titled(&format!("{exp}: pulling force and position in y (cf. paper Fig. 9)"), ("sans-serif", 20))?;
     let (top, bottom) = root.split_vertically(400);
-    chart(&top, "force the puller exerts on the meat, y (puller.wrench[2])", "time (s)", "f_y (N)", &[line("f_y", KNIFE, 2, d.t.iter().copied().zip(d.fy.iter().copied()).collect())])?;
+    chart(
+        &top,
+        "force the puller exerts on the meat, y (puller.wrench[2])",
+        "time (s)",
+        "f_y (N)",
+        &[line("f_y", KNIFE, 2, d.t.iter().copied().zip(d.fy.iter().copied()).collect())],
+    )?;
     let py = d.puller_y();
     let y0 = py.first().copied().unwrap_or(0.0);
     chart(
@@ -191,7 +221,12 @@ fn draw_force(root: &Area, exp: &str, d: &Data) -> std::result::Result<(), Dyn> 
         "mm",
         &[
             line("puller tool y − y(0)", INITIAL, 2, d.t.iter().zip(&py).map(|(&t, &y)| (t, mm(y - y0))).collect()),
-            line("opening (mean over intact links)", CURRENT, 2, d.t.iter().zip(&d.opening).map(|(&t, &o)| (t, mm(o))).collect()),
+            line(
+                "opening (mean over intact links)",
+                CURRENT,
+                2,
+                d.t.iter().zip(&d.opening).map(|(&t, &o)| (t, mm(o))).collect(),
+            ),
         ],
     )
 }
@@ -204,14 +239,28 @@ fn draw_links(root: &Area, exp: &str, d: &Data) -> std::result::Result<(), Dyn> 
         "time (s)",
         "links intact",
         &[
-            line(cell_interface::names::LINKS_INTACT, KNIFE, 2, d.t.iter().copied().zip(d.links_intact.iter().copied()).collect()),
-            line("controller passage × 20", PLANNED, 1, d.t.iter().zip(&d.passage).map(|(&t, &p)| (t, 20.0 * p)).collect()),
+            line(
+                cell_interface::names::LINKS_INTACT,
+                KNIFE,
+                2,
+                d.t.iter().copied().zip(d.links_intact.iter().copied()).collect(),
+            ),
+            line(
+                "controller passage × 20",
+                PLANNED,
+                1,
+                d.t.iter().zip(&d.passage).map(|(&t, &p)| (t, 20.0 * p)).collect(),
+            ),
         ],
     )
 }
 
 fn draw_experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> std::result::Result<Vec<PathBuf>, Dyn> {
-    let files = [out.join(format!("{exp}-paths.svg")), out.join(format!("{exp}-force.svg")), out.join(format!("{exp}-links.svg"))];
+    let files = [
+        out.join(format!("{exp}-paths.svg")),
+        out.join(format!("{exp}-force.svg")),
+        out.join(format!("{exp}-links.svg")),
+    ];
     let [paths, force, links] = &files;
     svg(paths, (1500, 900), |root| draw_paths(root, exp, d, m))?;
     svg(force, (1000, 800), |root| draw_force(root, exp, d))?;
@@ -226,14 +275,22 @@ pub fn experiment(out: &Path, exp: &str, d: &Data, m: &Metrics) -> Result<Vec<Pa
 
 fn bars(area: &Area, title: &str, y_desc: &str, groups: &[(String, Vec<f64>)]) -> std::result::Result<(), Dyn> {
     let n = groups.iter().map(|g| g.1.len()).max().unwrap_or(0);
-    let top = groups.iter().flat_map(|g| g.1.iter().copied()).filter(|v| v.is_finite()).fold(0.0f64, f64::max).max(1e-3) * 1.15;
+    let top =
+        groups.iter().flat_map(|g| g.1.iter().copied()).filter(|v| v.is_finite()).fold(0.0f64, f64::max).max(1e-3)
+            * 1.15;
     let mut c = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))
         .margin(10)
         .x_label_area_size(36)
         .y_label_area_size(60)
         .build_cartesian_2d(0.5..(n as f64 + 0.5), 0.0..top)?;
-    c.configure_mesh().x_desc(cell_interface::names::PASSAGE).y_desc(y_desc).x_labels(n.max(1)).x_label_formatter(&|x| format!("{x:.0}")).disable_x_mesh().draw()?;
+    c.configure_mesh()
+        .x_desc(cell_interface::names::PASSAGE)
+        .y_desc(y_desc)
+        .x_labels(n.max(1))
+        .x_label_formatter(&|x| format!("{x:.0}"))
+        .disable_x_mesh()
+        .draw()?;
     let w = 0.8 / groups.len().max(1) as f64;
     for (g, (name, vals)) in groups.iter().enumerate() {
         let color = [KNIFE, INITIAL, CURRENT][g % 3];
@@ -252,10 +309,16 @@ fn draw_comparison(root: &Area, outcomes: &[Outcome]) -> std::result::Result<(),
     let root = root.titled("Experiment 1 vs 2 per passage: knife tip to the current guide line and to the surface at its depth; links left", ("sans-serif", 20))?;
     let panels = root.split_evenly((1, 4));
     let name = |o: &Outcome| o.summary.experiment.clone();
-    let rms: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.rms())).collect())).collect();
-    let max: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.max)).collect())).collect();
-    let links: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| p.links_intact_after).collect())).collect();
-    let depth: Vec<(String, Vec<f64>)> = outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_surface.rms())).collect())).collect();
+    let rms: Vec<(String, Vec<f64>)> =
+        outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.rms())).collect())).collect();
+    let max: Vec<(String, Vec<f64>)> =
+        outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_guide.max)).collect())).collect();
+    let links: Vec<(String, Vec<f64>)> =
+        outcomes.iter().map(|o| (name(o), o.metrics.passages.iter().map(|p| p.links_intact_after).collect())).collect();
+    let depth: Vec<(String, Vec<f64>)> = outcomes
+        .iter()
+        .map(|o| (name(o), o.metrics.passages.iter().map(|p| mm(p.to_surface.rms())).collect()))
+        .collect();
     bars(&panels[0], "to guide line (top intact links): RMS", "mm", &rms)?;
     bars(&panels[1], "to guide line: max", "mm", &max)?;
     bars(&panels[2], "to surface at knife depth: RMS", "mm", &depth)?;
@@ -265,6 +328,7 @@ fn draw_comparison(root: &Area, outcomes: &[Outcome]) -> std::result::Result<(),
 /// The comparison figure of the experiments, `root/comparison.svg`.
 pub fn comparison(root: &Path, outcomes: &[Outcome]) -> Result<Vec<PathBuf>> {
     let path = root.join("comparison.svg");
-    svg(&path, (1600, 450), |root| draw_comparison(root, outcomes)).map_err(|e| Error::config(format!("drawing {}: {e}", path.display())))?;
+    svg(&path, (1600, 450), |root| draw_comparison(root, outcomes))
+        .map_err(|e| Error::config(format!("drawing {}: {e}", path.display())))?;
     Ok(vec![path])
 }

@@ -69,12 +69,17 @@ impl Data {
         let mut lines = text.lines();
         let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
         let col = |name: &str| -> Result<usize> {
-            header.iter().position(|h| *h == name).ok_or_else(|| Error::config(format!("{}: no column `{name}`", path.display())))
+            header
+                .iter()
+                .position(|h| *h == name)
+                .ok_or_else(|| Error::config(format!("{}: no column `{name}`", path.display())))
         };
         let c_t = col("time")?;
         let plant = |name: &str| col(&format!("{PLANT}.{name}"));
         let controller = |name: &str| col(&format!("{CONTROLLER}.{name}"));
-        let three = |f: &dyn Fn(&str) -> Result<usize>, names: [&str; 3]| -> Result<[usize; 3]> { Ok([f(names[0])?, f(names[1])?, f(names[2])?]) };
+        let three = |f: &dyn Fn(&str) -> Result<usize>, names: [&str; 3]| -> Result<[usize; 3]> {
+            Ok([f(names[0])?, f(names[1])?, f(names[2])?])
+        };
         let c_k = three(&plant, names::KNIFE)?;
         let c_tg = three(&controller, names::TARGET)?;
         let c_g = three(&controller, names::GUIDE)?;
@@ -84,7 +89,8 @@ impl Data {
         let c_fy = plant(&names::wrench(1))?;
         let c_nl = plant(names::LINKS_INTACT)?;
         let c_op = plant(names::OPENING)?;
-        let c_q: Vec<usize> = (0..names::JOINTS).map(|i| plant(&names::joint(Robot::Puller, Joint::Q, i))).collect::<Result<_>>()?;
+        let c_q: Vec<usize> =
+            (0..names::JOINTS).map(|i| plant(&names::joint(Robot::Puller, Joint::Q, i))).collect::<Result<_>>()?;
         let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 0))).collect::<Result<_>>()?;
         let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 1))).collect::<Result<_>>()?;
         let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_intact(k))).collect::<Result<_>>()?;
@@ -99,7 +105,13 @@ impl Data {
                 fields.push(f.parse::<f64>().unwrap_or(f64::NAN));
             }
             if fields.len() != header.len() {
-                return Err(Error::config(format!("{}: row {} has {} fields, the header {}", path.display(), n + 2, fields.len(), header.len())));
+                return Err(Error::config(format!(
+                    "{}: row {} has {} fields, the header {}",
+                    path.display(),
+                    n + 2,
+                    fields.len(),
+                    header.len()
+                )));
             }
             d.t.push(fields[c_t]);
             for i in 0..3 {
@@ -130,7 +142,10 @@ impl Data {
     pub fn puller_y(&self) -> Vec<f64> {
         let model = lwr::Model::lwr4_puller();
         let mut data = lwr::Data::new(&model);
-        self.puller_q.iter().map(|q| lwr::kinematics::forward(&model, &mut data, &lwr::Vector7::from_column_slice(q)).translation.y).collect()
+        self.puller_q
+            .iter()
+            .map(|q| lwr::kinematics::forward(&model, &mut data, &lwr::Vector7::from_column_slice(q)).translation.y)
+            .collect()
     }
 }
 
@@ -245,7 +260,11 @@ impl Dist {
     }
 
     pub fn rms(&self) -> f64 {
-        if self.n == 0 { f64::NAN } else { (self.sum_sq / self.n as f64).sqrt() }
+        if self.n == 0 {
+            f64::NAN
+        } else {
+            (self.sum_sq / self.n as f64).sqrt()
+        }
     }
 }
 
@@ -271,7 +290,11 @@ impl Force {
     }
 
     pub fn mean(&self) -> f64 {
-        if self.n == 0 { f64::NAN } else { self.sum / self.n as f64 }
+        if self.n == 0 {
+            f64::NAN
+        } else {
+            self.sum / self.n as f64
+        }
     }
 }
 
@@ -338,7 +361,13 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
     };
     for p in 1..=seq.passages {
         let pf = p as f64;
-        let mut q = Passage { passage: p, cut_start: f64::NAN, cut_end: f64::NAN, open_layer_margin: f64::NEG_INFINITY, ..Default::default() };
+        let mut q = Passage {
+            passage: p,
+            cut_start: f64::NAN,
+            cut_end: f64::NAN,
+            open_layer_margin: f64::NEG_INFINITY,
+            ..Default::default()
+        };
         #[allow(clippy::needless_range_loop)] // i indexes a dozen columns and the link rows
         for i in 0..n {
             if d.passage[i] == pf {
@@ -413,7 +442,9 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
         s.push_str("---|");
     }
     s.push('\n');
-    let per = |m: &Metrics, f: &dyn Fn(&Passage) -> f64| m.passages.iter().map(|p| format!("{:.2}", f(p))).collect::<Vec<_>>().join(" / ");
+    let per = |m: &Metrics, f: &dyn Fn(&Passage) -> f64| {
+        m.passages.iter().map(|p| format!("{:.2}", f(p))).collect::<Vec<_>>().join(" / ")
+    };
     let mut row = |label: &str, f: &dyn Fn(&Metrics) -> String| {
         s.push_str(&format!("| {label} |"));
         for (_, m) in exps {
@@ -421,23 +452,50 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
         }
         s.push('\n');
     };
-    row("links intact after each passage", &|m| m.passages.iter().map(|p| format!("{}", p.links_intact_after)).collect::<Vec<_>>().join(" → "));
+    row("links intact after each passage", &|m| {
+        m.passages.iter().map(|p| format!("{}", p.links_intact_after)).collect::<Vec<_>>().join(" → ")
+    });
     row("knife–guide line (top intact links) RMS per passage (mm)", &|m| per(m, &|p| p.to_guide.rms() * 1e3));
     row("knife–guide line max per passage (mm)", &|m| per(m, &|p| p.to_guide.max * 1e3));
-    row("knife–guide line RMS / max, all cuts (mm)", &|m| format!("{:.2} / {:.2}", m.to_guide.rms() * 1e3, m.to_guide.max * 1e3));
+    row("knife–guide line RMS / max, all cuts (mm)", &|m| {
+        format!("{:.2} / {:.2}", m.to_guide.rms() * 1e3, m.to_guide.max * 1e3)
+    });
     row("knife–surface at knife depth RMS per passage (mm)", &|m| per(m, &|p| p.to_surface.rms() * 1e3));
     row("knife–surface at knife depth max per passage (mm)", &|m| per(m, &|p| p.to_surface.max * 1e3));
-    row("knife–controller's guide curve RMS / max (mm)", &|m| format!("{:.2} / {:.2}", m.to_controller.rms() * 1e3, m.to_controller.max * 1e3));
-    row("within layer ± d, closed (max ≤ 4 mm)", &|m| format!("{} (max {:.2} mm)", if m.within_layer { "yes" } else { "no" }, m.max_excursion * 1e3));
-    row("within the opened layer (g/2 + opening/2 + d)", &|m| format!("{} (margin {:+.2} mm)", if m.within_open_layer { "yes" } else { "no" }, m.open_layer_margin * 1e3));
+    row("knife–controller's guide curve RMS / max (mm)", &|m| {
+        format!("{:.2} / {:.2}", m.to_controller.rms() * 1e3, m.to_controller.max * 1e3)
+    });
+    row("within layer ± d, closed (max ≤ 4 mm)", &|m| {
+        format!("{} (max {:.2} mm)", if m.within_layer { "yes" } else { "no" }, m.max_excursion * 1e3)
+    });
+    row("within the opened layer (g/2 + opening/2 + d)", &|m| {
+        format!("{} (margin {:+.2} mm)", if m.within_open_layer { "yes" } else { "no" }, m.open_layer_margin * 1e3)
+    });
     row("pull during cuts: mean per passage (N)", &|m| per(m, &|p| p.force.mean()));
     row("pull during cuts: max abs(f − 100 N) per passage (N)", &|m| per(m, &|p| p.force.max_dev));
-    row("pull, cuts before the last: mean, max dev (N)", &|m| format!("{:.2}, {:.2} ({:.1} %)", m.force_before_last.mean(), m.force_before_last.max_dev, m.force_before_last.max_dev / PULL * 100.0));
+    row("pull, cuts before the last: mean, max dev (N)", &|m| {
+        format!(
+            "{:.2}, {:.2} ({:.1} %)",
+            m.force_before_last.mean(),
+            m.force_before_last.max_dev,
+            m.force_before_last.max_dev / PULL * 100.0
+        )
+    });
     row("final opening (mm)", &|m| format!("{:.1}", m.final_opening * 1e3));
     row("puller tool y − y(0) after each passage, and at the end (mm)", &|m| {
-        format!("{} ; {:.1}", m.passages.iter().map(|p| format!("{:.1}", (p.puller_y_after - m.puller_y_initial) * 1e3)).collect::<Vec<_>>().join(" → "), (m.puller_y_final - m.puller_y_initial) * 1e3)
+        format!(
+            "{} ; {:.1}",
+            m.passages
+                .iter()
+                .map(|p| format!("{:.1}", (p.puller_y_after - m.puller_y_initial) * 1e3))
+                .collect::<Vec<_>>()
+                .join(" → "),
+            (m.puller_y_final - m.puller_y_initial) * 1e3
+        )
     });
-    row("simulated / wall time (s), real-time factor", &|m| format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor));
+    row("simulated / wall time (s), real-time factor", &|m| {
+        format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor)
+    });
     s
 }
 

@@ -53,13 +53,7 @@ pub fn force_hold(model: &Model, q: &Vector7, qd: &Vector7, h: &Vector6, kd: f64
 }
 
 /// Joint-space computed torque τ = A (q̈_d + K_p e + K_d ė) + H, ω = 50 rad/s, ζ = 1.
-pub fn computed_torque(
-    model: &Model,
-    q: &Vector7,
-    qd: &Vector7,
-    q_des: &Vector7,
-    qd_des: &Vector7,
-) -> Vector7 {
+pub fn computed_torque(model: &Model, q: &Vector7, qd: &Vector7, q_des: &Vector7, qd_des: &Vector7) -> Vector7 {
     let mut d = Data::new(model);
     let a = *lwr::crba::mass_matrix(model, &mut d, q);
     let h = lwr::rnea::nonlinear_effects(model, &mut d, q, qd);
@@ -96,8 +90,7 @@ impl KnifeScript {
         let mut q = *q_home;
         for (t, p) in targets {
             let target = lwr::Placement::new(r_init, lwr::Vector3::from(p));
-            let sol = lwr::ik::solve(model, &mut d, &target, &q, &lwr::ik::IkOptions::default())
-                .expect("IK converges");
+            let sol = lwr::ik::solve(model, &mut d, &target, &q, &lwr::ik::IkOptions::default()).expect("IK converges");
             q = sol.q;
             waypoints.push((t, q));
         }
@@ -113,18 +106,13 @@ impl KnifeScript {
                 return (q0 + (q1 - q0) * s, (q1 - q0) / (t1 - t0));
             }
         }
-        (
-            self.waypoints.last().map(|w| w.1).unwrap_or_default(),
-            Vector7::zeros(),
-        )
+        (self.waypoints.last().map(|w| w.1).unwrap_or_default(), Vector7::zeros())
     }
 }
 
 /// Links the knife at `depth` must cut: the layers above it (k = column · 10 + layer).
 pub fn layers_above(depth: f64) -> Vec<bool> {
-    (0..130)
-        .map(|k| 0.365 - 0.01 * (k % 10) as f64 > depth)
-        .collect()
+    (0..130).map(|k| 0.365 - 0.01 * (k % 10) as f64 > depth).collect()
 }
 
 /// The meat's mechanical energy from its definition (J): modal kinetic and strain energy, plus
@@ -132,7 +120,8 @@ pub fn layers_above(depth: f64) -> Vec<bool> {
 /// `meat::energy` uses).
 pub fn meat_energy_by_definition(c: &Cell) -> f64 {
     let (m, s) = (c.meat(), &c.state.meat);
-    let modal: f64 = (0..m.n_modes()).map(|i| 0.5 * (s.v[i] * s.v[i] / m.inv_mass[i] + m.stiffness[i] * s.q[i] * s.q[i])).sum();
+    let modal: f64 =
+        (0..m.n_modes()).map(|i| 0.5 * (s.v[i] * s.v[i] / m.inv_mass[i] + m.stiffness[i] * s.q[i] * s.q[i])).sum();
     let links: f64 = (0..m.n_links())
         .filter(|&l| s.intact[l])
         .map(|l| {

@@ -97,7 +97,12 @@ impl FmuModel for Oscillator {
         let mut t = VariableTable::new();
         let m = t.real_parameter("m", 1.0, "kg", "Mass");
         t.with_range(m, Some(1e-9), None);
-        t.real_parameter("k", 4.0 * std::f64::consts::PI * std::f64::consts::PI, "N/m", "Spring stiffness (1 Hz with m = 1)");
+        t.real_parameter(
+            "k",
+            4.0 * std::f64::consts::PI * std::f64::consts::PI,
+            "N/m",
+            "Spring stiffness (1 Hz with m = 1)",
+        );
         t.real_parameter("c", 0.4, "N.s/m", "Viscous damping");
         t.real_parameter("x0", 1.0, "m", "Initial position");
         t.real_parameter("v0", 0.0, "m/s", "Initial velocity");

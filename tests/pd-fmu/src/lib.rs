@@ -80,7 +80,12 @@ impl FmuModel for Pd {
         t.real_parameter("kd", 10.0, "N.m.s/rad", "Derivative gain");
         for arm in ARMS {
             for i in 1..=JOINTS {
-                t.real_parameter(&format!("{}.q_ref[{i}]", arm.name()), 0.1 * i as f64, "rad", "Joint position set point");
+                t.real_parameter(
+                    &format!("{}.q_ref[{i}]", arm.name()),
+                    0.1 * i as f64,
+                    "rad",
+                    "Joint position set point",
+                );
             }
         }
         for arm in ARMS {

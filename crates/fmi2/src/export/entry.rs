@@ -130,7 +130,8 @@ pub unsafe fn instantiate<M: FmuModel>(
     let result = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: NUL-terminated strings or NULL, per the standard.
         let name = unsafe { c_str(instance_name) }.unwrap_or("");
-        let logger = Logger::new(cb.logger, cb.componentEnvironment, if name.is_empty() { "?" } else { name }, logging_on != 0);
+        let logger =
+            Logger::new(cb.logger, cb.componentEnvironment, if name.is_empty() { "?" } else { name }, logging_on != 0);
         let fail = |msg: String| {
             logger.status(fmi2Error, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
@@ -164,7 +165,9 @@ pub unsafe fn instantiate<M: FmuModel>(
             },
         };
         if desc.needs_resources && resource_dir.is_none() {
-            return fail("fmuResourceLocation is missing: this FMU needs its resources/ folder (pass a file:// URI)".to_owned());
+            return fail(
+                "fmuResourceLocation is missing: this FMU needs its resources/ folder (pass a file:// URI)".to_owned(),
+            );
         }
         let ctx = Context { instance_name: name.to_owned(), resource_dir, visible: visible != 0 };
         match M::instantiate(&ctx) {
@@ -192,7 +195,12 @@ pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
 ///
 /// # Safety
 /// As [`with_instance`]; `categories` holds `n` C strings.
-pub unsafe fn set_debug_logging<M: FmuModel>(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> c_int {
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> c_int {
     unsafe {
         with_instance::<M>(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
             let Some(cats) = slice(categories, n) else {
@@ -232,13 +240,21 @@ pub unsafe fn setup_experiment<M: FmuModel>(
 /// # Safety
 /// As [`with_instance`].
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> c_int {
-    unsafe { with_instance::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INITIALIZATION_MODE, |i| i.enter_initialization_mode()) }
+    unsafe {
+        with_instance::<M>(c, "fmi2EnterInitializationMode", mask::ENTER_INITIALIZATION_MODE, |i| {
+            i.enter_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
 /// As [`with_instance`].
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> c_int {
-    unsafe { with_instance::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE, |i| i.exit_initialization_mode()) }
+    unsafe {
+        with_instance::<M>(c, "fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE, |i| {
+            i.exit_initialization_mode()
+        })
+    }
 }
 
 /// # Safety
@@ -299,21 +315,34 @@ pub unsafe fn get_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// As [`get`].
-pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> c_int {
+pub unsafe fn get_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Integer,
+) -> c_int {
     unsafe { get::<M, fmi2Integer>(c, "fmi2GetInteger", vr, n, v, |i, vr, out| i.get_integer(vr, out)) }
 }
 
 /// # Safety
 /// As [`get`].
-pub unsafe fn get_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> c_int {
-    unsafe {
-        get::<M, fmi2Boolean>(c, "fmi2GetBoolean", vr, n, v, |i, vr, out| i.get_boolean_c(vr, out))
-    }
+pub unsafe fn get_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Boolean,
+) -> c_int {
+    unsafe { get::<M, fmi2Boolean>(c, "fmi2GetBoolean", vr, n, v, |i, vr, out| i.get_boolean_c(vr, out)) }
 }
 
 /// # Safety
 /// As [`get`].
-pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> c_int {
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2String,
+) -> c_int {
     unsafe {
         get::<M, fmi2String>(c, "fmi2GetString", vr, n, v, |i, vr, out| match i.get_string(vr) {
             Ok(strings) => {
@@ -335,21 +364,34 @@ pub unsafe fn set_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueRefere
 
 /// # Safety
 /// As [`set`].
-pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> c_int {
+pub unsafe fn set_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Integer,
+) -> c_int {
     unsafe { set::<M, fmi2Integer>(c, "fmi2SetInteger", vr, n, v, |i, vr, vals| i.set_integer(vr, vals)) }
 }
 
 /// # Safety
 /// As [`set`].
-pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> c_int {
-    unsafe {
-        set::<M, fmi2Boolean>(c, "fmi2SetBoolean", vr, n, v, |i, vr, vals| i.set_boolean_c(vr, vals))
-    }
+pub unsafe fn set_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Boolean,
+) -> c_int {
+    unsafe { set::<M, fmi2Boolean>(c, "fmi2SetBoolean", vr, n, v, |i, vr, vals| i.set_boolean_c(vr, vals)) }
 }
 
 /// # Safety
 /// As [`set`]; each string is NULL or NUL-terminated.
-pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> c_int {
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2String,
+) -> c_int {
     unsafe {
         set::<M, fmi2String>(c, "fmi2SetString", vr, n, v, |i, vr, vals| {
             let mut owned = Vec::with_capacity(vals.len());
@@ -427,7 +469,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fm
 
 /// # Safety
 /// As [`with_instance`]; `out` holds `size` writable bytes.
-pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> c_int {
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> c_int {
     unsafe {
         with_instance::<M>(c, "fmi2SerializeFMUstate", mask::FMU_STATE, |i| {
             let bytes = match i.serialize_fmu_state(state as usize) {
@@ -453,7 +500,12 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUs
 
 /// # Safety
 /// As [`with_instance`]; `bytes` holds `size` bytes and `state` is a valid pointer.
-pub unsafe fn deserialize_fmu_state<M: FmuModel>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> c_int {
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> c_int {
     unsafe {
         with_instance::<M>(c, "fmi2DeSerializeFMUstate", mask::FMU_STATE, |i| {
             if state.is_null() {
@@ -485,7 +537,12 @@ pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: f64, h: f64, _no_set_pri
 ///
 /// # Safety
 /// As [`with_instance`].
-pub unsafe fn unsupported<M: FmuModel>(c: fmi2Component, function: &'static str, allowed: u32, why: &'static str) -> c_int {
+pub unsafe fn unsupported<M: FmuModel>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: u32,
+    why: &'static str,
+) -> c_int {
     unsafe { with_instance::<M>(c, function, allowed, |i| i.error(&format!("{function}: not supported: {why}"))) }
 }
 
@@ -549,85 +606,283 @@ macro_rules! __export_fmu_functions {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub mod __fmi2_exports {
             use super::*;
+            use ::std::ffi::{c_char, c_int};
             use $crate::export::entry as e;
             use $crate::export::instance::mask;
             use $crate::sys::*;
-            use ::std::ffi::{c_char, c_int};
             type M = $m;
 
             #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { TYPES_PLATFORM.as_ptr() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                TYPES_PLATFORM.as_ptr()
+            }
             #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char { VERSION.as_ptr() }
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                VERSION.as_ptr()
+            }
             /// Not an FMI function: the generated modelDescription.xml, read by the packer.
             #[no_mangle]
             pub extern "C" fn fmi2rsModelDescription() -> *const c_char {
-                match $describe() { Ok(d) => d.xml.as_ptr(), Err(_) => ::std::ptr::null() }
+                match $describe() {
+                    Ok(d) => d.xml.as_ptr(),
+                    Err(_) => ::std::ptr::null(),
+                }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> c_int { unsafe { e::set_debug_logging::<M>(c, on, n, cats) } }
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> c_int {
+                unsafe { e::set_debug_logging::<M>(c, on, n, cats) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: c_int, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component { unsafe { e::instantiate::<M>($describe(), name, ty, guid, res, f, visible, logging_on) } }
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: c_int,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe { e::instantiate::<M>($describe(), name, ty, guid, res, f, visible, logging_on) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { unsafe { e::free_instance::<M>(c) } }
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { e::free_instance::<M>(c) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, start: fmi2Real, sd: fmi2Boolean, stop: fmi2Real) -> c_int { unsafe { e::setup_experiment::<M>(c, td, tol, start, sd, stop) } }
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                sd: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> c_int {
+                unsafe { e::setup_experiment::<M>(c, td, tol, start, sd, stop) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> c_int { unsafe { e::enter_initialization_mode::<M>(c) } }
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> c_int {
+                unsafe { e::enter_initialization_mode::<M>(c) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> c_int { unsafe { e::exit_initialization_mode::<M>(c) } }
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> c_int {
+                unsafe { e::exit_initialization_mode::<M>(c) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> c_int { unsafe { e::terminate::<M>(c) } }
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> c_int {
+                unsafe { e::terminate::<M>(c) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> c_int { unsafe { e::reset::<M>(c) } }
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> c_int {
+                unsafe { e::reset::<M>(c) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> c_int { unsafe { e::get_real::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> c_int {
+                unsafe { e::get_real::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> c_int { unsafe { e::get_integer::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> c_int {
+                unsafe { e::get_integer::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> c_int { unsafe { e::get_boolean::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> c_int {
+                unsafe { e::get_boolean::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> c_int { unsafe { e::get_string::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> c_int {
+                unsafe { e::get_string::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> c_int { unsafe { e::set_real::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> c_int {
+                unsafe { e::set_real::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> c_int { unsafe { e::set_integer::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> c_int {
+                unsafe { e::set_integer::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> c_int { unsafe { e::set_boolean::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> c_int {
+                unsafe { e::set_boolean::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> c_int { unsafe { e::set_string::<M>(c, vr, n, v) } }
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> c_int {
+                unsafe { e::set_string::<M>(c, vr, n, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> c_int { unsafe { e::get_fmu_state::<M>(c, s) } }
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> c_int {
+                unsafe { e::get_fmu_state::<M>(c, s) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> c_int { unsafe { e::set_fmu_state::<M>(c, s) } }
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> c_int {
+                unsafe { e::set_fmu_state::<M>(c, s) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> c_int { unsafe { e::free_fmu_state::<M>(c, s) } }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> c_int {
+                unsafe { e::free_fmu_state::<M>(c, s) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> c_int { unsafe { e::serialized_fmu_state_size::<M>(c, s, size) } }
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> c_int {
+                unsafe { e::serialized_fmu_state_size::<M>(c, s, size) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> c_int { unsafe { e::serialize_fmu_state::<M>(c, s, b, size) } }
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                size: usize,
+            ) -> c_int {
+                unsafe { e::serialize_fmu_state::<M>(c, s, b, size) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> c_int { unsafe { e::deserialize_fmu_state::<M>(c, b, size, s) } }
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> c_int {
+                unsafe { e::deserialize_fmu_state::<M>(c, b, size, s) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> c_int { unsafe { e::unsupported::<M>(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL_DERIVATIVE, "providesDirectionalDerivative is false") } }
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _k: *const fmi2ValueReference,
+                _nk: usize,
+                _dk: *const fmi2Real,
+                _du: *mut fmi2Real,
+            ) -> c_int {
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2GetDirectionalDerivative",
+                        mask::DIRECTIONAL_DERIVATIVE,
+                        "providesDirectionalDerivative is false",
+                    )
+                }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> c_int { unsafe { e::unsupported::<M>(c, "fmi2SetRealInputDerivatives", mask::INPUT_DERIVATIVES, "canInterpolateInputs is false") } }
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> c_int {
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        mask::INPUT_DERIVATIVES,
+                        "canInterpolateInputs is false",
+                    )
+                }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> c_int { unsafe { e::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES, "maxOutputDerivativeOrder is 0") } }
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> c_int {
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        mask::OUTPUT_DERIVATIVES,
+                        "maxOutputDerivativeOrder is 0",
+                    )
+                }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> c_int { unsafe { e::do_step::<M>(c, t, h, no_prior) } }
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
+            ) -> c_int {
+                unsafe { e::do_step::<M>(c, t, h, no_prior) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> c_int { unsafe { e::unsupported::<M>(c, "fmi2CancelStep", mask::CANCEL_STEP, "steps are synchronous (canRunAsynchronuously is false)") } }
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> c_int {
+                unsafe {
+                    e::unsupported::<M>(
+                        c,
+                        "fmi2CancelStep",
+                        mask::CANCEL_STEP,
+                        "steps are synchronous (canRunAsynchronuously is false)",
+                    )
+                }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: c_int, _v: *mut c_int) -> c_int { unsafe { e::get_status::<M>(c, "fmi2GetStatus", k) } }
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: c_int, _v: *mut c_int) -> c_int {
+                unsafe { e::get_status::<M>(c, "fmi2GetStatus", k) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: c_int, v: *mut fmi2Real) -> c_int { unsafe { e::get_real_status::<M>(c, k, v) } }
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: c_int, v: *mut fmi2Real) -> c_int {
+                unsafe { e::get_real_status::<M>(c, k, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: c_int, _v: *mut fmi2Integer) -> c_int { unsafe { e::get_status::<M>(c, "fmi2GetIntegerStatus", k) } }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: c_int, _v: *mut fmi2Integer) -> c_int {
+                unsafe { e::get_status::<M>(c, "fmi2GetIntegerStatus", k) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: c_int, v: *mut fmi2Boolean) -> c_int { unsafe { e::get_boolean_status::<M>(c, k, v) } }
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: c_int, v: *mut fmi2Boolean) -> c_int {
+                unsafe { e::get_boolean_status::<M>(c, k, v) }
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: c_int, _v: *mut fmi2String) -> c_int { unsafe { e::get_status::<M>(c, "fmi2GetStringStatus", k) } }
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: c_int, _v: *mut fmi2String) -> c_int {
+                unsafe { e::get_status::<M>(c, "fmi2GetStringStatus", k) }
+            }
         }
     };
 }

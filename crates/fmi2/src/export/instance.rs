@@ -34,22 +34,28 @@ use Phase::*;
 /// The states in which each function may be called (FMI 2.0 CS state machine).
 pub mod mask {
     use super::Phase::*;
-    const ALL_BUT_FATAL: u32 =
-        Instantiated as u32 | InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    const ALL_BUT_FATAL: u32 = Instantiated as u32
+        | InitializationMode as u32
+        | StepComplete as u32
+        | StepFailed as u32
+        | Terminated as u32
+        | Error as u32;
     pub const SET_DEBUG_LOGGING: u32 = ALL_BUT_FATAL;
     pub const SETUP_EXPERIMENT: u32 = Instantiated as u32;
     pub const ENTER_INITIALIZATION_MODE: u32 = Instantiated as u32;
     pub const EXIT_INITIALIZATION_MODE: u32 = InitializationMode as u32;
     pub const TERMINATE: u32 = StepComplete as u32 | StepFailed as u32;
     pub const RESET: u32 = ALL_BUT_FATAL;
-    pub const GET: u32 = InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const GET: u32 =
+        InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
     pub const SET: u32 = Instantiated as u32 | InitializationMode as u32 | StepComplete as u32;
     pub const FMU_STATE: u32 = ALL_BUT_FATAL;
     pub const DO_STEP: u32 = StepComplete as u32;
     pub const GET_STATUS: u32 = StepComplete as u32 | StepFailed as u32 | Terminated as u32;
     pub const INPUT_DERIVATIVES: u32 = Instantiated as u32 | InitializationMode as u32 | StepComplete as u32;
     pub const OUTPUT_DERIVATIVES: u32 = StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
-    pub const DIRECTIONAL_DERIVATIVE: u32 = InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
+    pub const DIRECTIONAL_DERIVATIVE: u32 =
+        InitializationMode as u32 | StepComplete as u32 | StepFailed as u32 | Terminated as u32 | Error as u32;
     pub const CANCEL_STEP: u32 = 0; // never: steps are synchronous, so no step is ever in progress
 }
 
@@ -335,7 +341,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
-        self.get_values("fmi2GetInteger", BaseType::Integer, vrs, out, |m, vrs, out| super::batch(vrs, out, |vr| m.get_integer(vr)))
+        self.get_values("fmi2GetInteger", BaseType::Integer, vrs, out, |m, vrs, out| {
+            super::batch(vrs, out, |vr| m.get_integer(vr))
+        })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
@@ -458,7 +466,9 @@ impl<M: FmuModel> Instance<M> {
 
     fn snapshot(&self) -> Result<Snapshot<M::State>, fmi2Status> {
         if matches!(self.phase, Error | Fatal) {
-            return Err(self.error("fmi2GetFMUstate: the instance is in the Error state; its state is not worth saving"));
+            return Err(
+                self.error("fmi2GetFMUstate: the instance is in the Error state; its state is not worth saving")
+            );
         }
         Ok(Snapshot {
             phase: self.phase,
@@ -479,7 +489,12 @@ impl<M: FmuModel> Instance<M> {
 
     /// Stores `snap` into the known snapshot `existing` if non-NULL (an unknown one is refused), else into a
     /// new one; returns its key, the address the host gets as its pointer.
-    fn store_snapshot(&mut self, function: &str, snap: Snapshot<M::State>, existing: usize) -> Result<usize, fmi2Status> {
+    fn store_snapshot(
+        &mut self,
+        function: &str,
+        snap: Snapshot<M::State>,
+        existing: usize,
+    ) -> Result<usize, fmi2Status> {
         if existing != 0 {
             return match self.snapshots.get_mut(&existing) {
                 Some(b) => {
@@ -506,7 +521,8 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_fmu_state(&mut self, key: usize) -> fmi2Status {
         let Some(s) = self.snapshots.remove(&key) else {
-            return self.error("fmi2SetFMUstate: the FMU state pointer was not created by this instance (or was freed)");
+            return self
+                .error("fmi2SetFMUstate: the FMU state pointer was not created by this instance (or was freed)");
         };
         self.restore(&s);
         self.snapshots.insert(key, s);
@@ -516,7 +532,9 @@ impl<M: FmuModel> Instance<M> {
     pub fn free_fmu_state(&mut self, key: usize) -> fmi2Status {
         match self.snapshots.remove(&key) {
             Some(_) => fmi2OK,
-            None => self.error("fmi2FreeFMUstate: the FMU state pointer was not created by this instance (or was freed)"),
+            None => {
+                self.error("fmi2FreeFMUstate: the FMU state pointer was not created by this instance (or was freed)")
+            }
         }
     }
 
@@ -532,7 +550,9 @@ impl<M: FmuModel> Instance<M> {
         let snap: Snapshot<M::State> = Snapshot::from_bytes(bytes, self.desc.guid())
             .map_err(|e| self.error(&format!("fmi2DeSerializeFMUstate: {e}")))?;
         if matches!(snap.phase, Error | Fatal) {
-            return Err(self.error("fmi2DeSerializeFMUstate: the serialized FMU state is corrupt (taken in the Error state)"));
+            return Err(
+                self.error("fmi2DeSerializeFMUstate: the serialized FMU state is corrupt (taken in the Error state)")
+            );
         }
         self.store_snapshot("fmi2DeSerializeFMUstate", snap, existing)
     }
@@ -714,7 +734,11 @@ mod tests {
         assert_eq!(inst.enter_initialization_mode(), fmi2OK);
         assert_eq!(inst.exit_initialization_mode(), fmi2OK);
         assert_eq!(inst.set_real(&[P, 4], &[2.0, 1.0]), fmi2Error);
-        assert!(last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set in state StepComplete"), "{}", last(&log));
+        assert!(
+            last(&log).contains("`p` (causality Parameter, variability Fixed) cannot be set in state StepComplete"),
+            "{}",
+            last(&log)
+        );
     }
 
     /// A snapshot round-trips its machine state through the bytes; bytes claiming the Error state (which

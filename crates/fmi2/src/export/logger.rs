@@ -53,7 +53,12 @@ pub struct Logger {
 }
 
 impl Logger {
-    pub fn new(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Self {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
         let instance_name = CString::new(instance_name.replace('\0', " ")).unwrap_or_default();
         let mut l = Self {
             callback,

@@ -44,7 +44,15 @@ pub struct ModelInfo {
 impl ModelInfo {
     /// The info of a test model: an identifier and nothing else.
     pub(crate) fn bare(id: &'static str) -> Self {
-        Self { model_identifier: id, model_name: id, description: "", author: "", version: "", needs_resources: false, default_experiment: None }
+        Self {
+            model_identifier: id,
+            model_name: id,
+            description: "",
+            author: "",
+            version: "",
+            needs_resources: false,
+            default_experiment: None,
+        }
     }
 }
 
@@ -163,7 +171,11 @@ pub trait FmuModel: Sized + 'static {
 }
 
 /// `out[i] = get(vrs[i])` until the first failure, reported with its index.
-pub fn batch<T>(vrs: &[u32], out: &mut [T], mut get: impl FnMut(u32) -> Result<T, String>) -> Result<(), (usize, String)> {
+pub fn batch<T>(
+    vrs: &[u32],
+    out: &mut [T],
+    mut get: impl FnMut(u32) -> Result<T, String>,
+) -> Result<(), (usize, String)> {
     for (i, (vr, o)) in vrs.iter().zip(out.iter_mut()).enumerate() {
         *o = get(*vr).map_err(|e| (i, e))?;
     }
@@ -410,8 +422,22 @@ mod tests {
             t.real_parameter("p", 1.0, "", "");
             t.real_input("u", 0.0, "", "");
             t.real_output("y", "", "");
-            t.push("c", Causality::CalculatedParameter, Variability::Fixed, None, VariableKind::Real { start: None, unit: None, min: None, max: None }, "");
-            t.push("y_exact", Causality::Output, Variability::Discrete, Some(Initial::Exact), VariableKind::Integer { start: Some(1), min: None, max: None }, "");
+            t.push(
+                "c",
+                Causality::CalculatedParameter,
+                Variability::Fixed,
+                None,
+                VariableKind::Real { start: None, unit: None, min: None, max: None },
+                "",
+            );
+            t.push(
+                "y_exact",
+                Causality::Output,
+                Variability::Discrete,
+                Some(Initial::Exact),
+                VariableKind::Integer { start: Some(1), min: None, max: None },
+                "",
+            );
         })
         .unwrap();
         let idx = |l: &[crate::model_description::Unknown]| l.iter().map(|u| u.index).collect::<Vec<_>>();
@@ -429,11 +455,25 @@ mod tests {
         });
         assert!(dup.unwrap_err().contains("`y` is used twice"));
         let input_without_start = describe(|t| {
-            t.push("u", Causality::Input, Variability::Continuous, None, VariableKind::Real { start: None, unit: None, min: None, max: None }, "");
+            t.push(
+                "u",
+                Causality::Input,
+                Variability::Continuous,
+                None,
+                VariableKind::Real { start: None, unit: None, min: None, max: None },
+                "",
+            );
         });
         assert!(input_without_start.unwrap_err().contains("`u`"));
         let calculated_with_start = describe(|t| {
-            t.push("y", Causality::Output, Variability::Continuous, None, VariableKind::Real { start: Some(1.0), unit: None, min: None, max: None }, "");
+            t.push(
+                "y",
+                Causality::Output,
+                Variability::Continuous,
+                None,
+                VariableKind::Real { start: Some(1.0), unit: None, min: None, max: None },
+                "",
+            );
         });
         assert!(calculated_with_start.unwrap_err().contains("calculated"));
         let start_out_of_range = describe(|t| {

@@ -57,7 +57,8 @@ mod tests {
 
     #[test]
     fn the_three_file_uri_forms_give_the_same_path() {
-        for uri in ["file:///tmp/a%20b/resources", "file:/tmp/a%20b/resources", "file://localhost/tmp/a%20b/resources"] {
+        for uri in ["file:///tmp/a%20b/resources", "file:/tmp/a%20b/resources", "file://localhost/tmp/a%20b/resources"]
+        {
             assert_eq!(parse_file_uri(uri).unwrap(), PathBuf::from("/tmp/a b/resources"), "{uri}");
         }
     }

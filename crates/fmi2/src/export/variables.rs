@@ -81,7 +81,14 @@ impl VariableTable {
 
     /// A discrete Boolean output.
     pub fn boolean_output(&mut self, name: &str, description: &str) -> u32 {
-        self.push(name, Causality::Output, Variability::Discrete, None, VariableKind::Boolean { start: None }, description)
+        self.push(
+            name,
+            Causality::Output,
+            Variability::Discrete,
+            None,
+            VariableKind::Boolean { start: None },
+            description,
+        )
     }
 
     /// A fixed Boolean parameter.

@@ -51,7 +51,13 @@ pub enum ImportError {
     MissingSymbols { path: PathBuf, model: String, missing: Vec<String> },
     /// An FMU call returned fmi2Discard, fmi2Error, fmi2Fatal or fmi2Pending.
     #[error("{fmu}: {function}{} returned {}{}", Variables(variables), status.name(), At(*time))]
-    FmuCall { fmu: InstanceLabel, function: &'static str, status: fmi2Status, time: Option<f64>, variables: Vec<String> },
+    FmuCall {
+        fmu: InstanceLabel,
+        function: &'static str,
+        status: fmi2Status,
+        time: Option<f64>,
+        variables: Vec<String>,
+    },
     /// `fmi2Instantiate` returned NULL.
     #[error("{fmu}: fmi2Instantiate failed (returned NULL); see the FMU's log messages")]
     InstantiateFailed { fmu: InstanceLabel },

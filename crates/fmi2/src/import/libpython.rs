@@ -58,10 +58,7 @@ fn load() -> Result<(PathBuf, Library), String> {
 fn candidates_from_interpreter() -> Result<Vec<PathBuf>, String> {
     let python = std::env::var(PYTHON_VAR).unwrap_or_else(|_| "python3".to_owned());
     let script = "import sysconfig as s\nfor k in ('LIBDIR','LDLIBRARY','INSTSONAME','MULTIARCH'):\n    print(s.get_config_var(k) or '')";
-    let out = Command::new(&python)
-        .args(["-c", script])
-        .output()
-        .map_err(|e| format!("cannot run {python}: {e}"))?;
+    let out = Command::new(&python).args(["-c", script]).output().map_err(|e| format!("cannot run {python}: {e}"))?;
     if !out.status.success() {
         return Err(format!("{python} failed: {}", String::from_utf8_lossy(&out.stderr).trim()));
     }
@@ -104,7 +101,10 @@ mod tests {
         // Skipped where no Python with a shared libpython is installed, unless the test command requires
         // every test to run (REQUIRE_ALL).
         if let (Err(why), None) = (candidates_from_interpreter(), std::env::var_os(LIBPYTHON_VAR)) {
-            assert!(std::env::var_os("REQUIRE_ALL").is_none(), "no shared libpython here ({why}) and REQUIRE_ALL is set");
+            assert!(
+                std::env::var_os("REQUIRE_ALL").is_none(),
+                "no shared libpython here ({why}) and REQUIRE_ALL is set"
+            );
             eprintln!("SKIPPED: no shared libpython here ({why})");
             return;
         }

@@ -134,7 +134,16 @@ mod tests {
         let long_c = std::ffi::CString::new(long.clone()).expect("no NUL");
         // SAFETY: p is a live LoggerEnv; every string is NUL-terminated; the formats match their arguments.
         unsafe {
-            fmi2rs_logger(p, c"inst".as_ptr(), 1, c"logEvents".as_ptr(), c"t=%g n=%d %s".as_ptr(), 0.5f64, 3 as c_int, c"ok".as_ptr());
+            fmi2rs_logger(
+                p,
+                c"inst".as_ptr(),
+                1,
+                c"logEvents".as_ptr(),
+                c"t=%g n=%d %s".as_ptr(),
+                0.5f64,
+                3 as c_int,
+                c"ok".as_ptr(),
+            );
             fmi2rs_logger(p, std::ptr::null(), 3, std::ptr::null(), c"%s".as_ptr(), long_c.as_ptr());
             fmi2rs_logger(p, c"inst".as_ptr(), 0, std::ptr::null(), std::ptr::null());
         }

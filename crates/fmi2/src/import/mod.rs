@@ -67,17 +67,19 @@ impl Fmu {
     /// Loads the `.fmu` at `path`.
     pub fn load(path: impl AsRef<Path>) -> Result<Fmu, ImportError> {
         let path = path.as_ref().to_owned();
-        let directory = tempfile::Builder::new()
-            .prefix("fmi2-import-")
-            .tempdir()
-            .map_err(|e| ImportError::Extract { path: path.clone(), reason: format!("creating a temporary directory: {e}") })?;
+        let directory = tempfile::Builder::new().prefix("fmi2-import-").tempdir().map_err(|e| {
+            ImportError::Extract { path: path.clone(), reason: format!("creating a temporary directory: {e}") }
+        })?;
         archive::extract(&path, directory.path())?;
 
         let md_path = directory.path().join("modelDescription.xml");
         if !md_path.is_file() {
             return Err(ImportError::MissingModelDescription { path });
         }
-        let xml = std::fs::read(&md_path).map_err(|e| ImportError::Extract { path: path.clone(), reason: format!("reading modelDescription.xml: {e}") })?;
+        let xml = std::fs::read(&md_path).map_err(|e| ImportError::Extract {
+            path: path.clone(),
+            reason: format!("reading modelDescription.xml: {e}"),
+        })?;
         let model_description = parse_model_description(&path, &xml)?;
         let model = model_description.model_name.clone();
         if !model_description.fmi_version.starts_with("2.") {
@@ -91,29 +93,50 @@ impl Fmu {
         let binary = directory.path().join(&relative);
         if !binary.is_file() {
             let platforms = std::fs::read_dir(directory.path().join("binaries"))
-                .map(|dir| dir.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect::<Vec<_>>())
+                .map(|dir| {
+                    dir.filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).collect::<Vec<_>>()
+                })
                 .unwrap_or_default();
             return Err(ImportError::MissingBinary { path, model, expected: relative, platforms });
         }
-        let bytes = std::fs::read(&binary)
-            .map_err(|e| ImportError::LoadLibrary { path: path.clone(), model: model.clone(), binary: relative.clone(), reason: e.to_string() })?;
+        let bytes = std::fs::read(&binary).map_err(|e| ImportError::LoadLibrary {
+            path: path.clone(),
+            model: model.clone(),
+            binary: relative.clone(),
+            reason: e.to_string(),
+        })?;
         if libpython::needs_libpython(&bytes) {
-            libpython::ensure_loaded().map_err(|reason| ImportError::LibPython { path: path.clone(), model: model.clone(), reason })?;
+            libpython::ensure_loaded().map_err(|reason| ImportError::LibPython {
+                path: path.clone(),
+                model: model.clone(),
+                reason,
+            })?;
         }
         drop(bytes);
         // RTLD_NOW: an unresolvable symbol is an error here rather than a crash in the middle of a step.
         // SAFETY: opening the library runs its initializers; that is what importing an FMU means, and the
         // user chose to trust this file. RTLD_LOCAL keeps its symbols from clashing with other FMUs'.
-        let library = unsafe { Library::open(Some(&binary), RTLD_NOW | RTLD_LOCAL) }
-            .map_err(|e| ImportError::LoadLibrary { path: path.clone(), model: model.clone(), binary: relative, reason: e.to_string() })?;
+        let library =
+            unsafe { Library::open(Some(&binary), RTLD_NOW | RTLD_LOCAL) }.map_err(|e| ImportError::LoadLibrary {
+                path: path.clone(),
+                model: model.clone(),
+                binary: relative,
+                reason: e.to_string(),
+            })?;
         // SAFETY: the library claims to be an FMI 2.0 CS binary (its modelDescription says so), so its
         // standard symbols have the standard's types; `Loaded` keeps the library alive with the pointers.
-        let functions = unsafe { Functions::load(&library) }.map_err(|missing| ImportError::MissingSymbols { path: path.clone(), model: model.clone(), missing })?;
+        let functions = unsafe { Functions::load(&library) }.map_err(|missing| ImportError::MissingSymbols {
+            path: path.clone(),
+            model: model.clone(),
+            missing,
+        })?;
 
         let resources = directory.path().join("resources");
         let resources = resources.canonicalize().unwrap_or(resources);
-        let resource_uri = CString::new(file_uri(&resources))
-            .map_err(|_| ImportError::Extract { path: path.clone(), reason: "the resources path contains a NUL byte".into() })?;
+        let resource_uri = CString::new(file_uri(&resources)).map_err(|_| ImportError::Extract {
+            path: path.clone(),
+            reason: "the resources path contains a NUL byte".into(),
+        })?;
         let guid = CString::new(model_description.guid.clone()).map_err(|_| ImportError::ModelDescription {
             path: path.clone(),
             source: model_description::read::ReadError::InvalidAttribute {
@@ -123,7 +146,17 @@ impl Fmu {
                 expected: "a string without NUL",
             },
         })?;
-        Ok(Fmu { inner: Arc::new(Loaded { functions, _library: library, directory, path, model_description, guid, resource_uri }) })
+        Ok(Fmu {
+            inner: Arc::new(Loaded {
+                functions,
+                _library: library,
+                directory,
+                path,
+                model_description,
+                guid,
+                resource_uri,
+            }),
+        })
     }
 
     /// The parsed `modelDescription.xml`.
@@ -184,7 +217,11 @@ impl Fmu {
     ) -> Result<Instance, ImportError> {
         let label = InstanceLabel { model: self.inner.model_description.model_name.clone(), instance: name.to_owned() };
         let Ok(c_name) = CString::new(name) else {
-            return Err(ImportError::InvalidArgument { fmu: label, function: "fmi2Instantiate", reason: "the instance name contains a NUL byte".into() });
+            return Err(ImportError::InvalidArgument {
+                fmu: label,
+                function: "fmi2Instantiate",
+                reason: "the instance name contains a NUL byte".into(),
+            });
         };
         // Both boxes are handed to the FMU as raw pointers and reclaimed after fmi2FreeInstance (Drop).
         let env = Box::into_raw(LoggerEnv::new(name, Box::new(sink)));
@@ -236,8 +273,10 @@ impl Fmu {
 }
 
 fn parse_model_description(path: &Path, xml: &[u8]) -> Result<ModelDescription, ImportError> {
-    let text = std::str::from_utf8(xml)
-        .map_err(|e| ImportError::Extract { path: path.to_owned(), reason: format!("modelDescription.xml is not UTF-8: {e}") })?;
+    let text = std::str::from_utf8(xml).map_err(|e| ImportError::Extract {
+        path: path.to_owned(),
+        reason: format!("modelDescription.xml is not UTF-8: {e}"),
+    })?;
     model_description::read::parse(text).map_err(|source| {
         // An FMI 1.0 or 3.0 file fails the 2.0 reader for lack of 2.0's attributes; say what it is instead.
         let version = roxmltree::Document::parse(text)
@@ -341,7 +380,11 @@ unsafe impl Send for Instance {}
 
 impl fmt::Debug for Instance {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Instance").field("label", &self.label).field("phase", &self.phase).field("time", &self.time).finish_non_exhaustive()
+        f.debug_struct("Instance")
+            .field("label", &self.label)
+            .field("phase", &self.phase)
+            .field("time", &self.time)
+            .finish_non_exhaustive()
     }
 }
 
@@ -391,7 +434,12 @@ impl Instance {
     /// Maps a returned status: OK and Warning pass; anything else is an error, and moves the instance to
     /// Error or Fatal. `vrs` names the variables of a get/set call in the error.
     #[inline]
-    fn check(&mut self, function: &'static str, raw: c_int, vrs: Option<(&[u32], BaseType)>) -> Result<fmi2Status, ImportError> {
+    fn check(
+        &mut self,
+        function: &'static str,
+        raw: c_int,
+        vrs: Option<(&[u32], BaseType)>,
+    ) -> Result<fmi2Status, ImportError> {
         match fmi2Status::from_raw(raw) {
             s @ (fmi2Status::fmi2OK | fmi2Status::fmi2Warning) => Ok(s),
             s => Err(self.failed(function, s, vrs)),
@@ -436,13 +484,23 @@ impl Instance {
         // SAFETY: component is live (not freed, not Fatal); the array holds `len` valid C strings that
         // outlive the call.
         let raw = unsafe {
-            (self.fmu.functions.set_debug_logging)(self.component, fmi2Boolean::from(logging_on), pointers.len(), pointers.as_ptr())
+            (self.fmu.functions.set_debug_logging)(
+                self.component,
+                fmi2Boolean::from(logging_on),
+                pointers.len(),
+                pointers.as_ptr(),
+            )
         };
         self.check(F, raw, None).map(drop)
     }
 
     /// `fmi2SetupExperiment`.
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Result<(), ImportError> {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), ImportError> {
         const F: &str = "fmi2SetupExperiment";
         self.guard(F)?;
         // SAFETY: component is live; plain values only.
@@ -512,7 +570,8 @@ impl Instance {
         self.guard(F)?;
         self.same_len(F, vrs.len(), values.len())?;
         // SAFETY: component is live; both arrays hold vrs.len() elements; the FMU writes only `values`.
-        let raw = unsafe { (self.fmu.functions.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.fmu.functions.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check(F, raw, Some((vrs, BaseType::Real))).map(drop)
     }
 
@@ -532,7 +591,8 @@ impl Instance {
         self.guard(F)?;
         self.same_len(F, vrs.len(), values.len())?;
         // SAFETY: as in get_real; fmi2Integer is i32.
-        let raw = unsafe { (self.fmu.functions.get_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.fmu.functions.get_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check(F, raw, Some((vrs, BaseType::Integer))).map(drop)
     }
 
@@ -555,7 +615,8 @@ impl Instance {
         buffer.clear();
         buffer.resize(vrs.len(), sys::fmi2False);
         // SAFETY: as in get_real, with the scratch buffer of vrs.len() fmi2Booleans.
-        let raw = unsafe { (self.fmu.functions.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), buffer.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.fmu.functions.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), buffer.as_mut_ptr()) };
         let result = self.check(F, raw, Some((vrs, BaseType::Boolean)));
         if result.is_ok() {
             for (v, b) in values.iter_mut().zip(&buffer) {
@@ -588,7 +649,8 @@ impl Instance {
         self.same_len(F, vrs.len(), values.len())?;
         let mut pointers: Vec<sys::fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: as in get_real, with an array of vrs.len() string pointers.
-        let raw = unsafe { (self.fmu.functions.get_string)(self.component, vrs.as_ptr(), vrs.len(), pointers.as_mut_ptr()) };
+        let raw =
+            unsafe { (self.fmu.functions.get_string)(self.component, vrs.as_ptr(), vrs.len(), pointers.as_mut_ptr()) };
         self.check(F, raw, Some((vrs, BaseType::String)))?;
         for (v, &p) in values.iter_mut().zip(&pointers) {
             // SAFETY: the FMU returned NULL or NUL-terminated strings valid until its next call; we copy now.
@@ -609,7 +671,8 @@ impl Instance {
             .map_err(|_| self.invalid(F, "a value contains a NUL byte".into()))?;
         let pointers: Vec<sys::fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: as in set_real, with vrs.len() C strings that outlive the call (the FMU copies them).
-        let raw = unsafe { (self.fmu.functions.set_string)(self.component, vrs.as_ptr(), vrs.len(), pointers.as_ptr()) };
+        let raw =
+            unsafe { (self.fmu.functions.set_string)(self.component, vrs.as_ptr(), vrs.len(), pointers.as_ptr()) };
         self.check(F, raw, Some((vrs, BaseType::String))).map(drop)
     }
 
@@ -619,7 +682,8 @@ impl Instance {
         const F: &str = "fmi2DoStep";
         self.guard(F)?;
         // SAFETY: component is live; plain values only.
-        let raw = unsafe { (self.fmu.functions.do_step)(self.component, t, h, fmi2Boolean::from(no_set_fmu_state_prior)) };
+        let raw =
+            unsafe { (self.fmu.functions.do_step)(self.component, t, h, fmi2Boolean::from(no_set_fmu_state_prior)) };
         match fmi2Status::from_raw(raw) {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => {
                 self.time = Some(t + h);
@@ -733,12 +797,19 @@ impl Instance {
         let raw = unsafe { (self.fmu.functions.serialized_fmu_state_size)(self.component, pointer, &mut size) };
         self.check("fmi2SerializedFMUstateSize", raw, None)?;
         let mut bytes = Vec::new();
-        bytes
-            .try_reserve_exact(size)
-            .map_err(|_| self.invalid(F, format!("the FMU reports a serialized state of {size} bytes, which cannot be allocated")))?;
+        bytes.try_reserve_exact(size).map_err(|_| {
+            self.invalid(F, format!("the FMU reports a serialized state of {size} bytes, which cannot be allocated"))
+        })?;
         bytes.resize(size, 0);
         // SAFETY: as above; the buffer holds exactly `size` bytes for the FMU to write.
-        let raw = unsafe { (self.fmu.functions.serialize_fmu_state)(self.component, pointer, bytes.as_mut_ptr().cast::<sys::fmi2Byte>(), size) };
+        let raw = unsafe {
+            (self.fmu.functions.serialize_fmu_state)(
+                self.component,
+                pointer,
+                bytes.as_mut_ptr().cast::<sys::fmi2Byte>(),
+                size,
+            )
+        };
         self.check(F, raw, None)?;
         Ok(bytes)
     }
@@ -750,7 +821,12 @@ impl Instance {
         let mut pointer: fmi2FMUstate = std::ptr::null_mut();
         // SAFETY: component is live; the FMU reads bytes.len() bytes and allocates a new state.
         let raw = unsafe {
-            (self.fmu.functions.deserialize_fmu_state)(self.component, bytes.as_ptr().cast::<sys::fmi2Byte>(), bytes.len(), &mut pointer)
+            (self.fmu.functions.deserialize_fmu_state)(
+                self.component,
+                bytes.as_ptr().cast::<sys::fmi2Byte>(),
+                bytes.len(),
+                &mut pointer,
+            )
         };
         self.check(F, raw, None)?;
         Ok(self.new_state(pointer))

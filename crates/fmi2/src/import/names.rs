@@ -59,7 +59,11 @@ mod tests {
     fn suggestions() {
         let names = ["cutter.tau[7]", "puller.tau[7]", "knife.x", "opening"];
         assert_eq!(suggest("cutter.tau[8]", names).as_deref(), Some("cutter.tau[7]"));
-        assert_eq!(suggest("cutter.tau[8]", ["cutter.tau[1]", "cutter.tau[7]"]).as_deref(), Some("cutter.tau[1]"), "ties: the first");
+        assert_eq!(
+            suggest("cutter.tau[8]", ["cutter.tau[1]", "cutter.tau[7]"]).as_deref(),
+            Some("cutter.tau[1]"),
+            "ties: the first"
+        );
         assert_eq!(suggest("Opening", names).as_deref(), Some("opening"));
         assert_eq!(suggest("knife.y", names).as_deref(), Some("knife.x"));
         assert_eq!(suggest("oppening", names).as_deref(), Some("opening"));

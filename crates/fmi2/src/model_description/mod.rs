@@ -117,9 +117,7 @@ impl ScalarVariable {
             return false;
         }
         match phase {
-            SetPhase::Instantiated => {
-                self.kind.has_start() || self.causality == Causality::Input
-            }
+            SetPhase::Instantiated => self.kind.has_start() || self.causality == Causality::Input,
             SetPhase::InitializationMode => {
                 self.causality == Causality::Input || self.effective_initial() == Some(Initial::Exact)
             }

@@ -113,7 +113,11 @@ fn children<'a, 'i: 'a>(node: Node<'a, 'i>, name: &'a str) -> impl Iterator<Item
     node.children().filter(move |n| n.is_element() && n.tag_name().name() == name)
 }
 
-fn required<'a>(node: Node<'a, '_>, attribute: &'static str, context: impl Fn() -> String) -> Result<&'a str, ReadError> {
+fn required<'a>(
+    node: Node<'a, '_>,
+    attribute: &'static str,
+    context: impl Fn() -> String,
+) -> Result<&'a str, ReadError> {
     node.attribute(attribute).ok_or_else(|| ReadError::MissingAttribute { context: context(), attribute })
 }
 
@@ -156,7 +160,11 @@ impl XsValue for bool {
     }
 }
 
-fn optional<T: XsValue>(node: Node, attribute: &'static str, context: impl Fn() -> String) -> Result<Option<T>, ReadError> {
+fn optional<T: XsValue>(
+    node: Node,
+    attribute: &'static str,
+    context: impl Fn() -> String,
+) -> Result<Option<T>, ReadError> {
     match node.attribute(attribute) {
         None => Ok(None),
         Some(s) => T::read(s).map(Some).ok_or_else(|| ReadError::InvalidAttribute {
@@ -284,19 +292,16 @@ fn read_variable(n: Node, index: usize, types: &HashMap<String, SimpleType>) -> 
         &context,
     )?
     .unwrap_or(Causality::Local);
-    let variability = enumerated(
-        n,
-        "variability",
-        "one of constant, fixed, tunable, discrete, continuous",
-        variability,
-        &context,
-    )?
-    .unwrap_or(Variability::Continuous);
+    let variability =
+        enumerated(n, "variability", "one of constant, fixed, tunable, discrete, continuous", variability, &context)?
+            .unwrap_or(Variability::Continuous);
     let initial = enumerated(n, "initial", "one of exact, approx, calculated", initial, &context)?;
 
     let ty = n
         .children()
-        .find(|c| c.is_element() && matches!(c.tag_name().name(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"))
+        .find(|c| {
+            c.is_element() && matches!(c.tag_name().name(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration")
+        })
         .ok_or_else(|| ReadError::MissingType { context: context() })?;
     let declared = ty.attribute("declaredType").and_then(|t| types.get(t));
     // An attribute of the variable's type element, else of its declared type.
@@ -387,7 +392,13 @@ mod tests {
     use super::super::{write, BaseType};
     use super::*;
 
-    fn real(name: &str, vr: u32, causality: Causality, variability: Variability, initial: Option<Initial>) -> ScalarVariable {
+    fn real(
+        name: &str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+    ) -> ScalarVariable {
         ScalarVariable {
             name: name.to_owned(),
             value_reference: vr,
@@ -403,7 +414,12 @@ mod tests {
     fn varied() -> ModelDescription {
         let mut variables = vec![
             ScalarVariable {
-                kind: VariableKind::Real { start: Some(0.1), unit: Some("m".into()), min: Some(-1e300), max: Some(f64::INFINITY) },
+                kind: VariableKind::Real {
+                    start: Some(0.1),
+                    unit: Some("m".into()),
+                    min: Some(-1e300),
+                    max: Some(f64::INFINITY),
+                },
                 ..real("cutter.q[1]", 0, Causality::Parameter, Variability::Fixed, Some(Initial::Exact))
             },
             ScalarVariable {
@@ -610,7 +626,10 @@ mod tests {
         assert_eq!(h.kind, VariableKind::Real { start: Some(1.0), unit: Some("m".into()), min: None, max: None });
         // Inherited from the declared type, with the variable's own max taking precedence.
         let dh = md.variable("der(h)").expect("der(h)");
-        assert_eq!(dh.kind, VariableKind::Real { start: None, unit: Some("m/s".into()), min: Some(-100.0), max: Some(50.0) });
+        assert_eq!(
+            dh.kind,
+            VariableKind::Real { start: None, unit: Some("m/s".into()), min: Some(-100.0), max: Some(50.0) }
+        );
         let v_min = md.variable("v_min").expect("v_min");
         assert_eq!(v_min.causality, Causality::Local, "causality defaults to local");
         assert_eq!(v_min.variability, Variability::Constant);
@@ -618,7 +637,10 @@ mod tests {
         assert_eq!(mode.kind.base_type(), BaseType::Integer, "Enumeration is read as Integer");
         assert_eq!(md.variable("time").map(|v| v.causality), Some(Causality::Independent));
 
-        assert_eq!(md.model_structure.outputs, [Unknown { index: 2, dependencies: None }, Unknown { index: 4, dependencies: None }]);
+        assert_eq!(
+            md.model_structure.outputs,
+            [Unknown { index: 2, dependencies: None }, Unknown { index: 4, dependencies: None }]
+        );
         assert_eq!(
             md.model_structure.initial_unknowns,
             [Unknown { index: 2, dependencies: Some(vec![]) }, Unknown { index: 4, dependencies: Some(vec![1, 5]) }]
@@ -654,7 +676,8 @@ mod tests {
         let xml = BOUNCING_BALL.replace(r#"valueReference="6""#, r#"valueReference="-6""#);
         assert!(parse(&xml).expect_err("negative vr").to_string().contains("unsigned"));
 
-        let xml = BOUNCING_BALL.replace(r#"causality="parameter" variability="tunable""#, r#"causality="param" variability="tunable""#);
+        let xml = BOUNCING_BALL
+            .replace(r#"causality="parameter" variability="tunable""#, r#"causality="param" variability="tunable""#);
         assert!(parse(&xml).expect_err("bad causality").to_string().contains("param"));
 
         let xml = BOUNCING_BALL.replace("<Real start=\"0.7\" min=\"0.5\" max=\"1\"/>", "");
@@ -671,7 +694,12 @@ mod tests {
         let md = parse(&xml).expect("xs:double spellings");
         assert_eq!(
             md.variable("e").map(|v| v.kind.clone()),
-            Some(VariableKind::Real { start: Some(0.7), unit: None, min: Some(f64::NEG_INFINITY), max: Some(f64::INFINITY) })
+            Some(VariableKind::Real {
+                start: Some(0.7),
+                unit: None,
+                min: Some(f64::NEG_INFINITY),
+                max: Some(f64::INFINITY)
+            })
         );
     }
 }

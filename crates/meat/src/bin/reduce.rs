@@ -50,10 +50,16 @@ fn main() -> ExitCode {
                 eprintln!("reduce: cannot write {}: {e}", out.display());
                 return ExitCode::FAILURE;
             }
-            let hz = |w: &[f64]| w.iter().map(|w| format!("{:.2}", w / std::f64::consts::TAU)).collect::<Vec<_>>().join(" ");
+            let hz =
+                |w: &[f64]| w.iter().map(|w| format!("{:.2}", w / std::f64::consts::TAU)).collect::<Vec<_>>().join(" ");
             println!("A: {:.3} kg, {} modes, f (Hz): {}", data.a.mass, data.a.omega.len(), hz(&data.a.omega));
             println!("B: {:.3} kg, {} modes, f (Hz): {}", data.b.mass, data.b.omega.len(), hz(&data.b.omega));
-            println!("{} links, {} grasp nodes, {} friction points", data.links.len(), data.grasp_nodes.len(), data.table_nodes.len());
+            println!(
+                "{} links, {} grasp nodes, {} friction points",
+                data.links.len(),
+                data.grasp_nodes.len(),
+                data.table_nodes.len()
+            );
             println!("wrote {} in {:.2} s", out.display(), t.elapsed().as_secs_f64());
             ExitCode::SUCCESS
         }
