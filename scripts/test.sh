@@ -2,16 +2,30 @@
 # The whole test suite, on a fresh machine: creates .venv with the pinned Python tools, checks the
 # formatting, builds and packs the FMUs into target/fmu/, runs the Rust tests of every crate, the lints
 # (clippy, warnings are errors), then the Python (fmpy, ctypes) tests.
+#
+# On two cores the steps that leave a core idle (pip's downloads, the reducer and the packing, single-threaded
+# tests, fmpy) overlap with two that do not depend on them: the virtual environment is made while cargo
+# builds, and clippy checks the workspace in its own target folder (check builds share nothing with test
+# builds) alongside everything else. Their output is shown when they fail.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mkdir -p target
+# the background steps do not outlive a failure of the foreground ones
+trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 
-if [ ! -x .venv/bin/python ]; then
-    python3 -m venv .venv
-fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+(
+    if [ ! -x .venv/bin/python ]; then
+        python3 -m venv .venv
+    fi
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+) > target/venv.log 2>&1 &
+venv=$!
 
 echo "== cargo fmt --check (${SECONDS} s)"
 cargo fmt --all --check
+
+cargo clippy --workspace --all-targets --quiet --target-dir target/clippy -- -D warnings > target/clippy.log 2>&1 &
+clippy=$!
 
 # FMUs (and the plant's modal file) are built in the dev profile: cargo test builds the same libraries
 # anyway, and the workspace's features are unified (crates/workspace-hack), so each crate is compiled
@@ -21,6 +35,8 @@ export FMU_PROFILE=dev
 echo "== build and pack the FMUs (${SECONDS} s)"
 cargo run --quiet -p xtask -- pack
 
+wait "$venv" || { cat target/venv.log; echo "== creating .venv failed"; exit 1; }
+
 echo "== cargo test (${SECONDS} s)"
 # A test that can skip (a missing test FMU, no pythonfmu, no shared libpython, no AVX2) says why under a bare
 # `cargo test`; here everything it needs is installed, so a skip is a failure.
@@ -28,9 +44,9 @@ export REQUIRE_ALL=1
 export PYTHONFMU="$PWD/.venv/bin/pythonfmu"
 cargo test --workspace --quiet
 
-echo "== cargo clippy (${SECONDS} s)"
-cargo clippy --workspace --all-targets --quiet -- -D warnings
-
 echo "== pytest (${SECONDS} s)"
 .venv/bin/python -m pytest tests/python -q
+
+echo "== cargo clippy (${SECONDS} s)"
+wait "$clippy" || { cat target/clippy.log; echo "== clippy found problems"; exit 1; }
 echo "== all tests passed (${SECONDS} s)"
