@@ -3,10 +3,9 @@
 # formatting, builds and packs the FMUs into target/fmu/, runs the Rust tests of every crate, the lints
 # (clippy, warnings are errors), then the Python (fmpy, ctypes) tests.
 #
-# On two cores the steps that leave a core idle (pip's downloads, the reducer and the packing, single-threaded
-# tests, fmpy) overlap with two that do not depend on them: the virtual environment is made while cargo
-# builds, and clippy checks the workspace in its own target folder (check builds share nothing with test
-# builds) alongside everything else. Their output is shown when they fail.
+# Two steps run alongside others that leave a core idle: the virtual environment is made while cargo builds
+# (pip mostly waits on downloads), and clippy checks the workspace while pytest runs fmpy (single-threaded).
+# Their output is shown when they fail.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p target
@@ -23,9 +22,6 @@ venv=$!
 
 echo "== cargo fmt --check (${SECONDS} s)"
 cargo fmt --all --check
-
-cargo clippy --workspace --all-targets --quiet --target-dir target/clippy -- -D warnings > target/clippy.log 2>&1 &
-clippy=$!
 
 # FMUs (and the plant's modal file) are built in the dev profile: cargo test builds the same libraries
 # anyway, and the workspace's features are unified (crates/workspace-hack), so each crate is compiled
@@ -44,9 +40,11 @@ export REQUIRE_ALL=1
 export PYTHONFMU="$PWD/.venv/bin/pythonfmu"
 cargo test --workspace --quiet
 
-echo "== pytest (${SECONDS} s)"
-.venv/bin/python -m pytest tests/python -q
+cargo clippy --workspace --all-targets --quiet -- -D warnings > target/clippy.log 2>&1 &
+clippy=$!
 
-echo "== cargo clippy (${SECONDS} s)"
+echo "== pytest, and cargo clippy alongside (${SECONDS} s)"
+MASTER_BIN="${CARGO_TARGET_DIR:-$PWD/target}/debug/master" .venv/bin/python -m pytest tests/python -q
+
 wait "$clippy" || { cat target/clippy.log; echo "== clippy found problems"; exit 1; }
 echo "== all tests passed (${SECONDS} s)"

@@ -24,7 +24,10 @@ def fmu_path(name):
 
 @pytest.fixture(scope="session")
 def master_bin():
-    """The master binary, built (dev profile) if needed; cargo tells where it put it."""
+    """The master binary: `$MASTER_BIN` (scripts/test.sh sets it to the one `cargo test` built, so pytest need not
+    wait for cargo's lock while clippy runs), else built (dev profile) if needed; cargo tells where it put it."""
+    if os.environ.get("MASTER_BIN"):
+        return os.environ["MASTER_BIN"]
     out = subprocess.run(["cargo", "build", "-q", "-p", "master", "--bin", "master", "--message-format=json"],
                          cwd=ROOT, check=True, capture_output=True, text=True).stdout
     for line in out.splitlines():
