@@ -558,4 +558,77 @@ mod tests {
         // y = x: the point (0, 1) is 1/√2 away.
         assert!((perpendicular(1.0, 0.0, 1.0) - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
     }
+
+    /// A synthetic record with answers worked out by hand: links on the plane y = 0.22 + 0.15 (z − 0.32)
+    /// (no slope in x, so perpendicular distances are plain y differences), two passages of three cut rows
+    /// each between rows of other phases, the top two layers cut in passage 2.
+    #[test]
+    fn compute_on_a_synthetic_record_gives_the_worked_answers() {
+        let plane = |_x: f64, z: f64| 0.22 + 0.15 * (z - 0.32);
+        let (xs, ys) = grid(plane);
+        let mut d = Data::default();
+        // (passage, phase, knife x, knife z, knife y offset from the plane, f_y, links intact)
+        let rows = [
+            (1.0, 1.0, 0.30, 0.45, 0.0, 50.0, 130.0),
+            (1.0, PHASE_CUT, 0.40, 0.35, 0.001, 99.0, 130.0),
+            (1.0, PHASE_CUT, 0.50, 0.35, 0.001, 101.0, 120.0),
+            (1.0, PHASE_CUT, 0.60, 0.35, -0.001, 102.0, 104.0),
+            (1.0, 4.0, 0.64, 0.45, 0.0, 80.0, 104.0),
+            (2.0, PHASE_CUT, 0.40, 0.33, 0.0, 100.5, 104.0),
+            (2.0, PHASE_CUT, 0.50, 0.33, 0.0, 97.0, 90.0),
+            (2.0, PHASE_CUT, 0.60, 0.33, 0.0, 100.0, 78.0),
+        ];
+        for (i, &(passage, phase, x, z, dy, fy, links)) in rows.iter().enumerate() {
+            d.t.push(i as f64 * 0.01);
+            d.knife[0].push(x);
+            d.knife[1].push(plane(x, z) + dy);
+            d.knife[2].push(z);
+            // the controller's guide curve: the plane at the top layer, y = a0
+            d.guide[0].push(plane(x, layer_z(0)));
+            d.guide[1].push(0.0);
+            d.guide[2].push(0.0);
+            for k in 0..3 {
+                d.target[k].push(0.0);
+            }
+            d.guide_dy.push(0.0);
+            d.passage.push(passage);
+            d.phase.push(phase);
+            d.fy.push(fy);
+            d.links_intact.push(links);
+            d.opening.push(0.0);
+            d.puller_q.push([0.0; 7]);
+            d.link_x.extend(&xs);
+            d.link_y.extend(&ys);
+            // in passage 2 the top two layers are cut
+            d.link_intact.extend((0..LINKS).map(|k| passage < 2.0 || grid::layer(k) >= 2));
+        }
+        let seq =
+            super::super::Sequence { t_move: 1.0, t_descend: 1.0, t_cut: 1.0, t_rise: 1.0, t_return: 1.0, passages: 2 };
+        let m = compute(&d, &seq, 2.0, 8.0);
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        let (p1, p2) = (&m.passages[0], &m.passages[1]);
+        // the cut windows: only the rows of phase 3, links intact at each passage's last row
+        assert_eq!((p1.cut_samples, p2.cut_samples), (3, 3));
+        assert!(close(p1.cut_start, 0.01) && close(p1.cut_end, 0.03) && close(p2.cut_start, 0.05));
+        assert_eq!((p1.links_intact_after, p2.links_intact_after), (104.0, 78.0));
+        // the surface at the knife's depth: 1 mm off in passage 1, on it in passage 2
+        assert!(close(p1.to_surface.max, 0.001) && close(p1.to_surface.rms(), 0.001) && close(p2.to_surface.max, 0.0));
+        // the top intact guide: layer 0 (z = 0.365) in passage 1, layer 2 (z = 0.345) in passage 2
+        let lean = |dz: f64| 0.15 * dz;
+        let p1_guide =
+            [lean(0.35 - 0.365) + 0.001, lean(0.35 - 0.365) + 0.001, lean(0.35 - 0.365) - 0.001].map(f64::abs);
+        assert!(close(p1.to_guide.max, p1_guide.iter().copied().fold(0.0, f64::max)), "{:?}", p1.to_guide);
+        let rms = (p1_guide.iter().map(|v| v * v).sum::<f64>() / 3.0).sqrt();
+        assert!(close(p1.to_guide.rms(), rms));
+        assert!(close(p2.to_guide.max, lean(0.345 - 0.33)) && close(p2.to_guide.rms(), lean(0.345 - 0.33)));
+        // the controller's curve is the top layer's line
+        assert!(close(p1.to_controller.max, p1.to_guide.max));
+        // the pull: mean and largest deviation from 100 N over the cut rows only; before the last passage
+        assert!(close(p1.force.mean(), (99.0 + 101.0 + 102.0) / 3.0) && close(p1.force.max_dev, 2.0));
+        assert!(close(p2.force.max_dev, 3.0) && close(m.force.max_dev, 3.0) && close(m.force_before_last.max_dev, 2.0));
+        // the closed layer g/2 + d = 4 mm holds; the final state and the real-time factor
+        assert!(m.within_layer && close(m.max_excursion, 0.001));
+        assert_eq!((m.links_intact_initial, m.links_intact_final), (130.0, 78.0));
+        assert!(close(m.real_time_factor, 4.0));
+    }
 }
