@@ -25,6 +25,13 @@ impl Plant {
 
     /// Instantiated and initialized with the given Real parameters.
     fn with(params: &[(&str, f64)]) -> Self {
+        let mut p = Self::instantiated();
+        p.init_with(params);
+        p
+    }
+
+    /// Instantiated, not initialized.
+    fn instantiated() -> Self {
         let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
         let log = Arc::new(Mutex::new(vec![]));
         let sink = log.clone();
@@ -32,9 +39,7 @@ impl Plant {
             .instantiate("plant", false, true, move |r: LogRecord| sink.lock().expect("log").push(r.message))
             .expect("instantiates");
         let vr = fmu.model_description().variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
-        let mut p = Self { inst, log, vr };
-        p.init_with(params);
-        p
+        Self { inst, log, vr }
     }
 
     fn init(&mut self) {
@@ -122,9 +127,9 @@ fn the_fmu_computes_what_the_cell_model_computes() {
     assert!((e - by_definition).abs() <= 1e-6 * by_definition, "meat.energy {e} vs {by_definition} J by definition");
 }
 
-#[test]
-fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
-    let mut p = Plant::new();
+/// The scripted knife pass at depth 0.35 m (3 s at 1 ms): links intact after each step, and each link's
+/// flag at the end.
+fn scripted_pass(p: &mut Plant) -> (Vec<i32>, Vec<bool>) {
     let c = cell(CellParams::default());
     let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
     let q_home = p.arm("cutter.q");
@@ -134,10 +139,17 @@ fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
         p.knife_step(&script, &mc, &mp, i);
         intact_over_time.push(p.links_intact());
     }
-    let expected = layers_above(0.35);
     let vrs: Vec<u32> = (1..=130).map(|k| p.vr[&format!("link[{k}].intact")]).collect();
     let mut intact = vec![false; 130];
     p.inst.get_boolean(&vrs, &mut intact).expect("get");
+    (intact_over_time, intact)
+}
+
+#[test]
+fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
+    let mut p = Plant::new();
+    let (intact_over_time, intact) = scripted_pass(&mut p);
+    let expected = layers_above(0.35);
     for k in 0..130 {
         assert_eq!(intact[k], !expected[k], "link {} (column {}, layer {})", k + 1, k / 10 + 1, k % 10 + 1);
     }
@@ -147,6 +159,27 @@ fn a_scripted_knife_path_at_depth_0_35_cuts_exactly_the_top_two_layers() {
     assert_eq!(intact_over_time[999], 130, "nothing is cut before the knife reaches the block");
     let knife = p.reals(&[p.vr["knife.x"], p.vr["knife.y"], p.vr["knife.z"]]);
     assert!((knife[2] - 0.40).abs() < 2e-3, "the knife rose back: {knife:?}");
+}
+
+/// The paper's instantaneous cut test (eqs. 3–6, `cut_test = 1`) cuts the links the default swept test
+/// cuts when the knife is slow: here about 0.2 mm per internal step, against the 2 mm tolerance d.
+#[test]
+fn the_papers_instantaneous_test_cuts_what_the_swept_test_cuts_on_a_slow_knife() {
+    let pass = |cut_test: i32, tolerance: f64| {
+        let mut p = Plant::instantiated();
+        p.inst.setup_experiment(None, 0.0, None).expect("setup");
+        p.inst.set_integer(&[p.vr["cut_test"]], &[cut_test]).expect("cut_test is a parameter");
+        p.inst.set_real(&[p.vr["cut_tolerance"]], &[tolerance]).expect("cut_tolerance is a parameter");
+        p.inst.enter_initialization_mode().expect("init");
+        p.inst.exit_initialization_mode().expect("exit init");
+        scripted_pass(&mut p)
+    };
+    let (swept, instantaneous) = (pass(0, 2e-3), pass(1, 2e-3));
+    assert_eq!(swept.0.last(), Some(&104), "the swept test cuts the top two layers");
+    assert_eq!(swept.1, instantaneous.1, "the same links cut by both tests");
+    // the instantaneous test is the one that ran: with a 1 µm tolerance it misses links the knife passes
+    let (missed, _) = pass(1, 1e-6);
+    assert!(missed.last().is_some_and(|&n| n > 104), "{:?} links intact", missed.last());
 }
 
 #[test]
