@@ -8,6 +8,7 @@ mod common;
 use common::{cell, computed_torque, gravity, layers_above, meat_energy_by_definition, KnifeScript};
 use fmi2::export::{Context, FmuModel};
 use fmi2::import::{Fmu, Instance, LogRecord};
+use fmi2::model_description::{Causality, ScalarVariable, Variability, VariableKind};
 use lwr::Vector7;
 use plant::cell::CellParams;
 use std::sync::{Arc, Mutex};
@@ -180,6 +181,41 @@ fn the_papers_instantaneous_test_cuts_what_the_swept_test_cuts_on_a_slow_knife()
     // the instantaneous test is the one that ran: with a 1 µm tolerance it misses links the knife passes
     let (missed, _) = pass(1, 1e-6);
     assert!(missed.last().is_some_and(|&n| n > 104), "{:?} links intact", missed.last());
+}
+
+/// Sets a parameter to its start value.
+fn set_start(p: &mut Plant, v: &ScalarVariable) -> Result<(), fmi2::import::ImportError> {
+    let vr = [v.value_reference];
+    match &v.kind {
+        VariableKind::Real { start: Some(s), .. } => p.inst.set_real(&vr, &[*s]),
+        VariableKind::Integer { start: Some(s), .. } => p.inst.set_integer(&vr, &[*s]),
+        VariableKind::Boolean { start: Some(s) } => p.inst.set_boolean(&vr, &[*s]),
+        _ => Ok(()),
+    }
+}
+
+/// The plant's parameters are declared fixed: each is accepted before initialization and refused after
+/// it with a message naming it, and the refusals leave the instance stepping.
+#[test]
+fn fixed_parameters_are_accepted_before_initialization_and_refused_after() {
+    let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
+    let params: Vec<ScalarVariable> =
+        fmu.model_description().variables.iter().filter(|v| v.causality == Causality::Parameter).cloned().collect();
+    assert!(params.len() >= 29, "{} parameters", params.len());
+    let mut p = Plant::instantiated();
+    p.inst.setup_experiment(None, 0.0, None).expect("setup");
+    for v in &params {
+        assert_eq!(v.variability, Variability::Fixed, "{}", v.name);
+        set_start(&mut p, v).unwrap_or_else(|e| panic!("{} refused before initialization: {e}", v.name));
+    }
+    p.inst.enter_initialization_mode().expect("init");
+    p.inst.exit_initialization_mode().expect("exit init");
+    for v in &params {
+        assert!(set_start(&mut p, v).is_err(), "{} accepted after initialization", v.name);
+        let last = p.log.lock().expect("log").last().cloned().unwrap_or_default();
+        assert!(last.contains(&format!("`{}`", v.name)) && last.contains("cannot be set"), "{}: {last}", v.name);
+    }
+    p.inst.do_step(0.0, 1e-3, true).expect("steps after the refusals");
 }
 
 #[test]
