@@ -121,18 +121,23 @@ fn cutter_tracks_with_ten_percent_mass_error() {
 }
 
 /// Orientation error over the whole law, measured at the plant (not the controller's own record).
-#[test]
-fn law_alone_tracks_orientation_of_a_turning_move() {
-    let mut arm = Arm::new(Robot::Cutter);
-    let mut robot = RobotModel::new(Robot::Cutter, 0.1, 1.0);
-    let g = CuttingGains::default();
-    let mv = controller::trajectory::Move {
+/// Home to above the block's start, turning the knife by −0.22 rad on the way (1.5 s).
+fn turning_move() -> controller::trajectory::Move {
+    controller::trajectory::Move {
         from: [0.36, 0.21, 0.45],
         from_theta: 0.0,
         to: [0.40, 0.25, 0.35],
         to_theta: -0.22,
         duration: 1.5,
-    };
+    }
+}
+
+#[test]
+fn law_alone_tracks_orientation_of_a_turning_move() {
+    let mut arm = Arm::new(Robot::Cutter);
+    let mut robot = RobotModel::new(Robot::Cutter, 0.1, 1.0);
+    let g = CuttingGains::default();
+    let mv = turning_move();
     let mut worst: f64 = 0.0;
     for i in 0..2000 {
         let d: Desired = mv.at(i as f64 * H);
@@ -249,13 +254,7 @@ fn law_torque_equals_a_w_plus_h_with_the_explicit_pseudo_inverse_along_a_move() 
     let (mut robot, mut reference) =
         (RobotModel::new(Robot::Cutter, 0.1, 1.0), RobotModel::new(Robot::Cutter, 0.1, 1.0));
     let g = CuttingGains::default();
-    let mv = controller::trajectory::Move {
-        from: [0.36, 0.21, 0.45],
-        from_theta: 0.0,
-        to: [0.40, 0.25, 0.35],
-        to_theta: -0.22,
-        duration: 1.5,
-    };
+    let mv = turning_move();
     let mut worst: f64 = 0.0;
     for i in 0..1500 {
         let d: Desired = mv.at(i as f64 * H);
