@@ -25,8 +25,9 @@ fn fmu_path(root: &Path, id: &str) -> PathBuf {
 
 /// Builds (when the workspace is at hand) and packs the FMUs `ids` if stale; their paths.
 pub fn ensure_packed(ids: &[&str]) -> Result<Vec<PathBuf>> {
-    let root = workspace().unwrap_or_default();
-    if workspace().is_some() {
+    let checkout = workspace();
+    let root = checkout.clone().unwrap_or_default();
+    if checkout.is_some() {
         eprintln!("master: building the FMUs {} (release) if needed", ids.join(", "));
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let mut cmd = Command::new(&cargo);
