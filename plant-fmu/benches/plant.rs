@@ -19,12 +19,12 @@ fn loaded_cell() -> Cell {
     let mut d = Data::new(&mp);
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
     for _ in 0..200 {
-        let q = c.state.puller.q;
+        let q = c.state().puller.q;
         let g = lwr::rnea::gravity(&mp, &mut d, &q);
         let a = *lwr::crba::mass_matrix(&mp, &mut d, &q);
         let j = *lwr::jacobian::tool_jacobian(&mp, &mut d, &q);
-        c.puller_tau = g + j.transpose() * h - a * c.state.puller.qd * 20.0;
-        c.cutter_tau = lwr::rnea::gravity(&mc, &mut d, &c.state.cutter.q);
+        c.puller_tau = g + j.transpose() * h - a * c.state().puller.qd * 20.0;
+        c.cutter_tau = lwr::rnea::gravity(&mc, &mut d, &c.state().cutter.q);
         c.advance(1e-3).expect("finite");
     }
     c
@@ -38,11 +38,12 @@ fn bench(cr: &mut Criterion) {
     let mut c = cell.clone();
     cr.bench_function("plant/comm_step_1ms_in_place", |b| b.iter(|| c.advance(black_box(1e-3))));
     // split of one internal step
+    // both arms' kinematics and the grasp spring at a state (what every internal step ends with)
     let mut c = cell.clone();
-    cr.bench_function("split/robots_grasp_kinematics_and_spring", |b| b.iter(|| black_box(c.grasp_forces())));
+    let s = cell.state().clone();
+    cr.bench_function("split/robots_kinematics_and_grasp_spring", |b| b.iter(|| c.set_state(black_box(&s))));
     let (mc, mp) = (cell.cutter_model().clone(), cell.puller_model().clone());
     let (mut dc, mut dp) = (Data::new(&mc), Data::new(&mp));
-    let s = cell.state.clone();
     let w = c.grasp_forces();
     cr.bench_function("split/robots_two_aba", |b| {
         b.iter(|| {

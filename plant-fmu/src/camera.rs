@@ -52,7 +52,7 @@ impl Camera {
 
     fn capture(&mut self, cell: &Cell) {
         self.frame.midpoints = cell.link_midpoints();
-        self.frame.intact.clone_from(&cell.state.meat.intact);
+        self.frame.intact.clone_from(&cell.state().meat.intact);
         self.stale = false;
     }
 

@@ -210,7 +210,7 @@ impl CellState {
 }
 
 /// Grasp spring forces at one state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct GraspForces {
     /// Wrench the meat exerts on the puller's tool (N, N·m; world, moment about the tool point):
     /// the `F` of `lwr`'s `A q̈ + H = τ + Jᵀ F`.
@@ -237,6 +237,10 @@ pub struct StepError {
 }
 
 /// The cell model and its workspaces.
+///
+/// Invariant: `cutter_data` and `puller_data` hold both arms' kinematics at the state's q, and `grasp`
+/// the grasp forces at the state. Every change of the state ends in [`Cell::evaluate_at_state`], so the
+/// step's dynamics and the outputs (sensor, knife) share one kinematics pass per arm and internal step.
 #[derive(Clone, Debug)]
 pub struct Cell {
     params: CellParams,
@@ -248,8 +252,8 @@ pub struct Cell {
     ws: MeatWorkspace,
     cut: CutParams,
     rest: GraspRest,
-    /// The evolving state.
-    pub state: CellState,
+    state: CellState,
+    grasp: GraspForces,
     backup: CellState,
     /// Cutting robot joint torques (N·m), held over a step.
     pub cutter_tau: Vector7,
@@ -299,7 +303,7 @@ impl Cell {
             CutMode::Swept => CutTest::Swept,
             CutMode::Instantaneous => CutTest::Instantaneous,
         };
-        Ok(Self {
+        let mut cell = Self {
             cut: CutParams { tolerance: params.cut_tolerance, test },
             params,
             cutter,
@@ -311,9 +315,30 @@ impl Cell {
             rest,
             backup: state.clone(),
             state,
+            grasp: GraspForces::default(),
             cutter_tau: Vector7::zeros(),
             puller_tau: Vector7::zeros(),
-        })
+        };
+        cell.evaluate_at_state();
+        Ok(cell)
+    }
+
+    /// The evolving state.
+    pub fn state(&self) -> &CellState {
+        &self.state
+    }
+
+    /// Puts the cell in state `state` (same sizes: of this cell, e.g. a saved copy of its own).
+    pub fn set_state(&mut self, state: &CellState) {
+        self.state.copy_from(state);
+        self.evaluate_at_state();
+    }
+
+    /// Re-establishes the invariant of [`Cell`] after a change of the state: both arms' forward kinematics
+    /// (the puller's with its tool velocity) and the grasp forces.
+    fn evaluate_at_state(&mut self) {
+        kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q);
+        self.grasp = self.grasp_forces_from_kinematics();
     }
 
     /// Parameters in force.
@@ -337,7 +362,13 @@ impl Cell {
     }
 
     /// Grasp spring forces at the current state (see the module docs).
-    pub fn grasp_forces(&mut self) -> GraspForces {
+    pub fn grasp_forces(&self) -> GraspForces {
+        self.grasp
+    }
+
+    /// Grasp spring forces at the state: the puller's tool velocity (and with it its forward kinematics)
+    /// at the state's (q, q̇), then the spring of the module docs.
+    fn grasp_forces_from_kinematics(&mut self) -> GraspForces {
         let s = &self.state;
         let p = &self.params;
         let twist = kinematics::tool_velocity(&self.puller, &mut self.puller_data, &s.puller.q, &s.puller.qd);
@@ -364,15 +395,15 @@ impl Cell {
 
     /// The force sensor: the wrench the puller exerts on the meat at its tool point
     /// `[fx, fy, fz, mx, my, mz]` (N, N·m; world axes).
-    pub fn sensor_wrench(&mut self) -> [f64; 6] {
-        let w = self.grasp_forces().on_tool;
+    pub fn sensor_wrench(&self) -> [f64; 6] {
+        let w = self.grasp.on_tool;
         [-w[0], -w[1], -w[2], -w[3], -w[4], -w[5]]
     }
 
     /// One internal step of length `h` (s), semi-implicit Euler (see the module docs): every force at the
     /// step's start, then the velocities, then the positions with the new velocities; then the cut test.
     fn substep(&mut self, h: f64) {
-        let g = self.grasp_forces();
+        let g = self.grasp;
         let (qdd_p, qdd_c) = self.arm_accelerations(&g, h);
         let dv = meat::implicit_velocity_increment(&self.meat, &self.state.meat, &g.on_meat, h, &mut self.ws);
         let s = &mut self.state;
@@ -384,36 +415,33 @@ impl Cell {
             *v += d;
             *q += h * *v;
         }
+        self.evaluate_at_state();
         self.cut_links();
         self.state.steps += 1;
     }
 
     /// Joint accelerations `(puller, cutter)` (rad/s²) at the state: the puller under the grasp wrench, the
-    /// cutter under the pending knife drag impulse, spread over this step of length `h` (s).
+    /// cutter under the pending knife drag impulse, spread over this step of length `h` (s). The arms'
+    /// kinematics at the state are those the invariant of [`Cell`] keeps.
     fn arm_accelerations(&mut self, g: &GraspForces, h: f64) -> (Vector7, Vector7) {
         let s = &mut self.state;
-        let qdd_p = aba::aba(
-            &self.puller,
-            &mut self.puller_data,
-            &s.puller.q,
-            &s.puller.qd,
-            &self.puller_tau,
-            Some(&g.on_tool),
-        );
+        let qdd_p =
+            aba::aba_from_frames(&self.puller, &mut self.puller_data, &s.puller.qd, &self.puller_tau, Some(&g.on_tool));
         let drag = (s.drag_impulse != [0.0; 3]).then(|| {
             let f = Vector3::from(s.drag_impulse) / h;
             Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0)
         });
         s.drag_impulse = [0.0; 3];
         let qdd_c =
-            aba::aba(&self.cutter, &mut self.cutter_data, &s.cutter.q, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
+            aba::aba_from_frames(&self.cutter, &mut self.cutter_data, &s.cutter.qd, &self.cutter_tau, drag.as_ref());
         (qdd_p, qdd_c)
     }
 
     /// Cuts the links the knife tip crossed over the internal step just taken (docs/design.md §2: cutting at every
     /// internal step), and sets the knife drag impulse for the next step.
     fn cut_links(&mut self) {
-        let now = self.knife_forward_kinematics();
+        let t = self.cutter_data.tool.translation;
+        let now = [t.x, t.y, t.z];
         let s = &mut self.state;
         let n_cut = meat::cut(&self.meat, &mut s.meat, s.knife, now, &self.cut);
         if n_cut > 0 && self.params.knife_drag > 0.0 {
@@ -444,6 +472,7 @@ impl Cell {
         self.substep(h - (n - 1) as f64 * hi);
         if let Some(name) = self.first_non_finite() {
             self.state.copy_from(&self.backup);
+            self.evaluate_at_state();
             return Err(StepError {
                 message: format!(
                     "{name} became non-finite during the step; the state was restored to the step's start"
@@ -485,12 +514,6 @@ impl Cell {
     /// [`CellState::knife`]).
     pub fn knife(&self) -> [f64; 3] {
         self.state.knife
-    }
-
-    /// The knife tip from the cutter's forward kinematics at the state's q (m, world).
-    fn knife_forward_kinematics(&mut self) -> [f64; 3] {
-        let t = kinematics::forward(&self.cutter, &mut self.cutter_data, &self.state.cutter.q).translation;
-        [t.x, t.y, t.z]
     }
 
     /// Link midpoints (m, world), link order, docs/design.md §2.4: the vision primitive of §II-D.

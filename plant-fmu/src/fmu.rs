@@ -1,8 +1,8 @@
 //! FMI glue only: the variable table (docs/design.md §4 names, 1-based arrays) mapped onto the
 //! [`crate::cell`] model, and the [`FmuModel`] implementation.
 //!
-//! Outputs are read from the state at the communication point; the sensor wrench, `meat.energy` and
-//! `opening` are computed on their first read after a step or a state restore. The vision outputs
+//! Outputs are read from the state at the communication point; `meat.energy` and `opening` are computed
+//! on their first read after a step or a state restore. The vision outputs
 //! (`link[k].*`) come from the [`Camera`]'s held frame.
 
 use crate::camera::Camera;
@@ -181,11 +181,9 @@ fn build_table() -> Table {
     Table { variables: t.build(), slots, coordinate_vrs, intact_vrs }
 }
 
-/// Outputs computed from the state at the communication point.
-#[derive(Clone, Debug, Default)]
 /// The outputs computed from the state, each on its first read at this communication point.
+#[derive(Clone, Debug, Default)]
 struct Outputs {
-    wrench: Option<[f64; 6]>,
     opening: Option<f64>,
     energy: Option<f64>,
 }
@@ -298,7 +296,7 @@ impl PlantFmu {
 
     /// The value of one Real (the cell is built).
     fn real(&mut self, vr: u32, slot: Slot) -> Result<f64, String> {
-        let s: &CellState = &self.cell.state;
+        let s: &CellState = self.cell.state();
         Ok(match slot {
             Slot::CutterQ0(i) => self.params.cutter_q0[i],
             Slot::PullerQ0(i) => self.params.puller_q0[i],
@@ -309,7 +307,7 @@ impl PlantFmu {
             Slot::CutterQd(i) => s.cutter.qd[i],
             Slot::PullerQ(i) => s.puller.q[i],
             Slot::PullerQd(i) => s.puller.qd[i],
-            Slot::Wrench(i) => self.outputs.wrench.get_or_insert_with(|| self.cell.sensor_wrench())[i],
+            Slot::Wrench(i) => self.cell.sensor_wrench()[i],
             Slot::Knife(i) => self.cell.knife()[i],
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
@@ -469,7 +467,7 @@ impl FmuModel for PlantFmu {
             params: self.params.clone(),
             cutter_tau: self.cell.cutter_tau,
             puller_tau: self.cell.puller_tau,
-            state: self.cell.state.clone(),
+            state: self.cell.state().clone(),
             camera: self.camera.clone(),
             link_operators: self.cell.link_operators(),
         }
@@ -483,9 +481,9 @@ impl FmuModel for PlantFmu {
         }
         // The sizes are those of this model's modal file (the exporter checked the snapshot's GUID); a
         // snapshot with others is corrupt, and its state is not taken.
-        let (now, saved) = (&self.cell.state.meat, &snap.state.meat);
+        let (now, saved) = (&self.cell.state().meat, &snap.state.meat);
         if (saved.q.len(), saved.v.len(), saved.intact.len()) == (now.q.len(), now.v.len(), now.intact.len()) {
-            self.cell.state.copy_from(&snap.state);
+            self.cell.set_state(&snap.state);
         }
         // Of this model unless corrupt; if refused, the next step rebuilds them from the restored flags:
         // the same physics to round-off.

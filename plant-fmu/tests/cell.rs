@@ -60,8 +60,8 @@ fn arms_fall_under_gravity_as_lwr_predicts() {
         c.advance(COMM).expect("finite");
     }
     for (name, model, q0, q) in [
-        ("cutter", c.cutter_model().clone(), Vector7::from(p.cutter_q0), c.state.cutter.q),
-        ("puller", c.puller_model().clone(), Vector7::from(p.puller_q0), c.state.puller.q),
+        ("cutter", c.cutter_model().clone(), Vector7::from(p.cutter_q0), c.state().cutter.q),
+        ("puller", c.puller_model().clone(), Vector7::from(p.puller_q0), c.state().puller.q),
     ] {
         let same_scheme = lwr_euler(&model, &q0, 0.1, p.internal_step);
         assert!(max_abs(&(q - same_scheme)) < 1e-12, "{name}: plant {q} vs lwr same scheme {same_scheme}");
@@ -89,7 +89,7 @@ fn cutter_falls_freely_while_the_puller_holds_the_meat() {
         c.advance(COMM).expect("finite");
     }
     let same_scheme = lwr_euler(c.cutter_model(), &Vector7::from(p.cutter_q0), 0.1, p.internal_step);
-    assert!(max_abs(&(c.state.cutter.q - same_scheme)) < 1e-12);
+    assert!(max_abs(&(c.state().cutter.q - same_scheme)) < 1e-12);
     // The puller sags into the grasp spring, which carries its weight.
     let w = c.sensor_wrench();
     assert!(w[2] < -10.0, "the puller pushes down on the meat: {w:?}");
@@ -109,10 +109,10 @@ fn gravity_compensation_keeps_both_arms_still() {
     let mut max_dev = 0.0f64;
     let mut max_force = 0.0f64;
     for _ in 0..1000 {
-        c.cutter_tau = gravity(&mc, &c.state.cutter.q);
-        c.puller_tau = gravity(&mp, &c.state.puller.q);
+        c.cutter_tau = gravity(&mc, &c.state().cutter.q);
+        c.puller_tau = gravity(&mp, &c.state().puller.q);
         c.advance(COMM).expect("finite");
-        max_dev = max_dev.max(max_abs(&(c.state.cutter.q - q0c))).max(max_abs(&(c.state.puller.q - q0p)));
+        max_dev = max_dev.max(max_abs(&(c.state().cutter.q - q0c))).max(max_abs(&(c.state().puller.q - q0p)));
         let w = c.sensor_wrench();
         max_force = max_force.max((w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt());
     }
@@ -132,8 +132,8 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
     let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
     for _ in 0..3000 {
-        c.cutter_tau = gravity(&mc, &c.state.cutter.q);
-        c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &h, 20.0);
+        c.cutter_tau = gravity(&mc, &c.state().cutter.q);
+        c.puller_tau = force_hold(&mp, &c.state().puller.q, &c.state().puller.qd, &h, 20.0);
         c.advance(COMM).expect("finite");
     }
     let w = c.sensor_wrench();
@@ -144,7 +144,7 @@ fn static_balance_sensor_equals_link_friction_and_contact_forces() {
     let lz: f64 = links.iter().map(|f| f[2]).sum();
     // z: the table (B's bottom constrained in z) reacts the rest.
     let table_z = -(w[2] + lz);
-    let v = c.state.meat.v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let v = c.state().meat.v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     println!(
         "sensor {w:?}; sum of link forces on B ({:.4}, {:.4}, {lz:.4}) N, friction ({:.2e}, {:.2e}) N, table reaction z {table_z:.4} N; \
          in-plane residual ({rx:.2e}, {ry:.2e}) N; opening {:.3} mm; max modal velocity {v:.2e}",
@@ -276,13 +276,13 @@ fn stability_margins_of_the_default_cell() {
 fn pull_and_cut(internal_step: f64) -> (Cell, [f64; 6]) {
     let mut c = cell(CellParams { internal_step, ..Default::default() });
     let (mc, mp) = (c.cutter_model().clone(), c.puller_model().clone());
-    let script = KnifeScript::cut_at(&mc, &c.state.cutter.q.clone(), 0.35);
+    let script = KnifeScript::cut_at(&mc, &c.state().cutter.q.clone(), 0.35);
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
     for i in 0..3000 {
         let t = i as f64 * COMM;
         let (qd, qdd) = script.desired(t);
-        c.cutter_tau = computed_torque(&mc, &c.state.cutter.q, &c.state.cutter.qd, &qd, &qdd);
-        c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &(h * (t / 0.5).min(1.0)), 20.0);
+        c.cutter_tau = computed_torque(&mc, &c.state().cutter.q, &c.state().cutter.qd, &qd, &qdd);
+        c.puller_tau = force_hold(&mp, &c.state().puller.q, &c.state().puller.qd, &(h * (t / 0.5).min(1.0)), 20.0);
         c.advance(COMM).expect("finite");
     }
     let w = c.sensor_wrench();
@@ -296,8 +296,8 @@ fn halving_the_internal_step_changes_the_key_figures_by_less_than_one_percent() 
     let (mut b, wb) = pull_and_cut(h / 2.0);
     let rel = |x: &Vector7, y: &Vector7| (x - y).norm() / y.norm();
     let figures = [
-        ("cutter final q", rel(&a.state.cutter.q, &b.state.cutter.q)),
-        ("puller final q", rel(&a.state.puller.q, &b.state.puller.q)),
+        ("cutter final q", rel(&a.state().cutter.q, &b.state().cutter.q)),
+        ("puller final q", rel(&a.state().puller.q, &b.state().puller.q)),
         (
             "sensor force",
             (Vector6::from(wa).fixed_rows::<3>(0) - Vector6::from(wb).fixed_rows::<3>(0)).norm()
@@ -311,7 +311,7 @@ fn halving_the_internal_step_changes_the_key_figures_by_less_than_one_percent() 
         assert!(r < 0.01, "{name}: {r}");
     }
     assert_eq!(a.links_intact(), 104);
-    assert_eq!(a.state.meat.intact, common::layers_above(0.35).iter().map(|b| !b).collect::<Vec<_>>());
+    assert_eq!(a.state().meat.intact, common::layers_above(0.35).iter().map(|b| !b).collect::<Vec<_>>());
 }
 
 #[test]
@@ -322,18 +322,18 @@ fn two_runs_are_bit_identical_and_a_restored_state_continues_bit_identically() {
         let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
         for i in 0..400 {
             if Some(i) == split {
-                let (s, tc, tp) = (c.state.clone(), c.cutter_tau, c.puller_tau);
+                let (s, tc, tp) = (c.state().clone(), c.cutter_tau, c.puller_tau);
                 // disturb, then restore
                 c.advance(0.0137).expect("finite");
-                c.state.copy_from(&s);
+                c.set_state(&s);
                 c.cutter_tau = tc;
                 c.puller_tau = tp;
             }
-            c.cutter_tau = gravity(&mc, &c.state.cutter.q) + Vector7::from_element(0.5);
-            c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &h, 20.0);
+            c.cutter_tau = gravity(&mc, &c.state().cutter.q) + Vector7::from_element(0.5);
+            c.puller_tau = force_hold(&mp, &c.state().puller.q, &c.state().puller.qd, &h, 20.0);
             c.advance(COMM).expect("finite");
         }
-        (c.state.clone(), c.sensor_wrench())
+        (c.state().clone(), c.sensor_wrench())
     };
     let a = run(None);
     let b = run(None);
@@ -347,20 +347,20 @@ fn two_runs_are_bit_identical_and_a_restored_state_continues_bit_identically() {
 #[test]
 fn grasp_forces_and_knife_are_those_of_the_current_state() {
     // The grasp forces are a function of the state alone: after any change of a variable they depend on,
-    // a cell that never evaluated anything gives the same at that state. The knife output is the
-    // cutter's forward kinematics at the state's q, as the step left it.
+    // a cell that never stepped gives the same at that state. The knife output is the cutter's forward
+    // kinematics at the state's q, as the step left it.
     let mut c = cell(CellParams::default());
     let (mp, mc) = (c.puller_model().clone(), c.cutter_model().clone());
     let h = Vector6::new(0.0, 30.0, 0.0, 0.0, 0.0, 0.0);
     for _ in 0..50 {
-        c.puller_tau = force_hold(&mp, &c.state.puller.q, &c.state.puller.qd, &h, 20.0);
+        c.puller_tau = force_hold(&mp, &c.state().puller.q, &c.state().puller.qd, &h, 20.0);
         c.cutter_tau = Vector7::from_element(0.3);
         c.advance(COMM).expect("finite");
     }
-    let fk = lwr::kinematics::forward(&mc, &mut Data::new(&mc), &c.state.cutter.q).translation;
+    let fk = lwr::kinematics::forward(&mc, &mut Data::new(&mc), &c.state().cutter.q).translation;
     assert_eq!(c.knife().map(f64::to_bits), [fk.x, fk.y, fk.z].map(f64::to_bits));
     let na = c.meat().n_a;
-    let last = c.state.meat.q.len() - 1;
+    let last = c.state().meat.q.len() - 1;
     type Change = fn(&mut plant::cell::CellState, usize, usize);
     let changes: [(&str, Change); 4] = [
         ("puller.q", |s, _, _| s.puller.q[3] += 1e-6),
@@ -370,12 +370,19 @@ fn grasp_forces_and_knife_are_those_of_the_current_state() {
     ];
     for (what, change) in changes {
         let g0 = c.grasp_forces();
-        change(&mut c.state, na, last);
+        let mut s = c.state().clone();
+        change(&mut s, na, last);
+        c.set_state(&s);
         let mut fresh = cell(CellParams::default());
-        fresh.state = c.state.clone();
+        fresh.set_state(&s);
         let g = c.grasp_forces();
         assert_eq!(g, fresh.grasp_forces(), "{what}: grasp forces");
         assert_ne!(g, g0, "{what}: the grasp forces did not change");
+        assert_eq!(
+            c.sensor_wrench().map(f64::to_bits),
+            <[f64; 6]>::from(-g.on_tool).map(f64::to_bits),
+            "{what}: sensor"
+        );
     }
 }
 
@@ -383,11 +390,11 @@ fn grasp_forces_and_knife_are_those_of_the_current_state() {
 fn a_non_finite_step_is_refused_and_the_state_restored() {
     let mut c = cell(CellParams::default());
     c.advance(COMM).expect("finite");
-    let before = c.state.clone();
+    let before = c.state().clone();
     c.puller_tau[2] = f64::MAX;
     let e = c.advance(COMM).expect_err("the state overflows");
     assert!(e.message.contains("puller."), "{}", e.message);
-    assert_eq!(c.state, before);
+    assert_eq!(c.state(), &before);
     // every state variable is checked, and named
     assert_eq!(c.first_non_finite(), None);
     for (k, bad, name) in [
@@ -401,7 +408,7 @@ fn a_non_finite_step_is_refused_and_the_state_restored() {
             1 => *s.meat.q.last_mut().expect("modes") = bad,
             _ => s.cutter.qd[6] = bad,
         }
-        c.state = s;
+        c.set_state(&s);
         assert!(c.first_non_finite().is_some_and(|n| n.starts_with(name)), "{name}: {:?}", c.first_non_finite());
     }
 }
@@ -414,5 +421,5 @@ fn any_communication_step_size_lands_on_the_same_internal_grid() {
     for _ in 0..400 {
         c.advance(h).expect("finite");
     }
-    assert_eq!(c.state.steps, 1200);
+    assert_eq!(c.state().steps, 1200);
 }

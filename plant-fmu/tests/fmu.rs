@@ -111,7 +111,8 @@ fn the_fmu_computes_what_the_cell_model_computes() {
         p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
         c.advance(1e-3).expect("finite");
     }
-    for (name, q) in [("cutter.q", c.state.cutter.q), ("puller.q", c.state.puller.q), ("puller.qd", c.state.puller.qd)]
+    for (name, q) in
+        [("cutter.q", c.state().cutter.q), ("puller.q", c.state().puller.q), ("puller.qd", c.state().puller.qd)]
     {
         let f = p.arm(name);
         assert!((f - q).amax() <= 1e-12, "{name}: FMU {f} vs model {q}");

@@ -119,7 +119,7 @@ pub fn layers_above(depth: f64) -> Vec<bool> {
 /// ½ k |u_B − u_A|² for every intact link from its ends' displacements (not from the link matrix
 /// `meat::energy` uses).
 pub fn meat_energy_by_definition(c: &Cell) -> f64 {
-    let (m, s) = (c.meat(), &c.state.meat);
+    let (m, s) = (c.meat(), &c.state().meat);
     let modal: f64 =
         (0..m.n_modes()).map(|i| 0.5 * (s.v[i] * s.v[i] / m.inv_mass[i] + m.stiffness[i] * s.q[i] * s.q[i])).sum();
     let links: f64 = (0..m.n_links())
