@@ -219,14 +219,11 @@ pub struct Snapshot {
 /// references); returns how many. A master reads every link's coordinates and flags after every step, in the
 /// table's order: this saves the per-value lookup and dispatch for the bulk of the values it reads.
 fn copy_held_run<T: Copy>(vrs: &[u32], order: &[u32], held: &[T], out: &mut [T]) -> usize {
-    let n = vrs.iter().zip(order).take_while(|(a, b)| a == b).count().min(held.len());
-    match (out.get_mut(..n), held.get(..n)) {
-        (Some(dst), Some(src)) => {
-            dst.copy_from_slice(src);
-            n
-        }
-        _ => 0,
-    }
+    let m = vrs.len().min(order.len()).min(held.len()).min(out.len());
+    // Usually the whole request is the run: one slice comparison; else as far as it follows `order`.
+    let n = if vrs[..m] == order[..m] { m } else { vrs.iter().zip(order).take_while(|(a, b)| a == b).count() };
+    out[..n].copy_from_slice(&held[..n]);
+    n
 }
 
 /// Reads and checks the modal file in the resources directory.
