@@ -65,10 +65,19 @@ fn arc_rate(c: &Quadratic, x: f64) -> f64 {
 /// D = ∫ √(1 + (dy/dx)²) dx. Closed form for a curved line; for |a₂| tiny (where the closed form
 /// cancels) 8-point Gauss–Legendre, exact to rounding for such nearly straight lines.
 pub fn arc_length(c: &Quadratic, xa: f64, x: f64) -> f64 {
-    if (c.a2 * (x - xa)).abs() > 1e-6 {
-        (primitive(c.slope(x)) - primitive(c.slope(xa))) / (2.0 * c.a2)
-    } else {
-        gauss_legendre(|x| arc_rate(c, x), xa, x)
+    arc_length_from(c, xa)(x)
+}
+
+/// [`arc_length`] from a fixed `xa` as a function of the end x, with the closed form's term at `xa`
+/// evaluated once (the inverse evaluates many ends from one start).
+fn arc_length_from(c: &Quadratic, xa: f64) -> impl Fn(f64) -> f64 + '_ {
+    let start = primitive(c.slope(xa));
+    move |x| {
+        if (c.a2 * (x - xa)).abs() > 1e-6 {
+            (primitive(c.slope(x)) - start) / (2.0 * c.a2)
+        } else {
+            gauss_legendre(|x| arc_rate(c, x), xa, x)
+        }
     }
 }
 
@@ -90,7 +99,8 @@ fn gauss_legendre(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
 /// proportional guess, until a step is below 1e-15 m (the root to rounding); a step that would leave
 /// the bracket of the root bisects it instead.
 pub fn inverse_arc_length(c: &Quadratic, xa: f64, xb: f64, s: f64) -> f64 {
-    let total = arc_length(c, xa, xb);
+    let length = arc_length_from(c, xa);
+    let total = length(xb);
     if !(s > 0.0) {
         return xa;
     }
@@ -100,7 +110,7 @@ pub fn inverse_arc_length(c: &Quadratic, xa: f64, xb: f64, s: f64) -> f64 {
     let (mut lo, mut hi) = (xa, xb);
     let mut x = xa + (xb - xa) * s / total;
     for _ in 0..100 {
-        let r = arc_length(c, xa, x) - s;
+        let r = length(x) - s;
         if r > 0.0 {
             hi = x;
         } else {
