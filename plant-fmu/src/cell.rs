@@ -229,6 +229,10 @@ struct GraspRest {
     rotation: Matrix3,
 }
 
+/// The most internal steps one [`Cell::advance`] takes: 100 s of simulated time at the default 1 ms step, a
+/// few seconds of computing. A longer communication step is refused rather than left to run unbounded.
+pub const MAX_INTERNAL_STEPS: u64 = 100_000;
+
 /// A failed step: the state was restored to the start of the step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StepError {
@@ -455,16 +459,32 @@ impl Cell {
         s.knife = now;
     }
 
-    /// Advances the cell by `h` (s): fixed internal steps of `internal_step`, the last one
-    /// shortened to land on `h`. The number of steps is computed from `h`, never accumulated, so the
-    /// same `h` always gives the same arithmetic. On failure (a non-finite state) the state is
+    /// The number of internal steps that advance the cell by `h` (s): `internal_step` each, the last one
+    /// shortened to land on `h`; computed from `h`, never accumulated, so the same `h` always gives the same
+    /// arithmetic. A step size that is not positive and finite, or that needs more than
+    /// [`MAX_INTERNAL_STEPS`], is refused (so that a step returns in bounded time).
+    pub fn internal_steps(&self, h: f64) -> Result<u64, StepError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError { message: format!("communication step size {h} must be > 0 and finite") });
+        }
+        let n = (h / self.params.internal_step - 1e-9).ceil().max(1.0);
+        if n > MAX_INTERNAL_STEPS as f64 {
+            return Err(StepError {
+                message: format!(
+                    "a step of {h:e} s needs {n:.3e} internal steps of {} s, more than the {MAX_INTERNAL_STEPS} one \
+                     step may take",
+                    self.params.internal_step
+                ),
+            });
+        }
+        Ok(n as u64)
+    }
+
+    /// Advances the cell by `h` (s) in [`Cell::internal_steps`]. On failure (a non-finite state) the state is
     /// restored to the start of the step and the error names the first non-finite variable.
     pub fn advance(&mut self, h: f64) -> Result<(), StepError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(StepError { message: format!("communication step size {h} must be > 0") });
-        }
+        let n = self.internal_steps(h)?;
         let hi = self.params.internal_step;
-        let n = (h / hi - 1e-9).ceil().max(1.0) as u64;
         self.backup.copy_from(&self.state);
         for _ in 1..n {
             self.substep(hi);

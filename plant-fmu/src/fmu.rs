@@ -382,6 +382,10 @@ impl FmuModel for PlantFmu {
         self.rebuild().map_err(ModelError::error)
     }
 
+    fn check_step(&self, h: f64) -> Result<(), String> {
+        self.cell.internal_steps(h).map(|_| ()).map_err(|e| e.message)
+    }
+
     fn do_step(&mut self, t: f64, h: f64, _log: &Log) -> Result<(), ModelError> {
         self.stale();
         self.cell.advance(h).map_err(|e| ModelError::error(e.message))?;

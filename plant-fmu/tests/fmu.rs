@@ -317,6 +317,29 @@ fn bad_input_is_refused_naming_the_variable_and_reset_recovers() {
     assert_eq!(bits(&mut p), bits(&mut fresh));
 }
 
+#[test]
+fn a_communication_step_too_long_to_take_is_refused_at_once_and_the_instance_steps_on() {
+    let mut p = Plant::new();
+    p.inst.do_step(0.0, 1e-3, true).expect("step");
+    let before: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
+    for h in [1e300, 1e6, f64::MAX] {
+        let started = std::time::Instant::now();
+        assert!(p.inst.do_step(1e-3, h, true).is_err(), "h = {h}");
+        // bounded time: a refusal does no work (a loose bound for a loaded machine)
+        assert!(started.elapsed().as_secs_f64() < 1.0, "h = {h} took {:?}", started.elapsed());
+        let log = p.log.lock().expect("log").join("\n");
+        assert!(
+            log.contains(&format!("communicationStepSize {h:e} s refused")) && log.contains("internal steps"),
+            "{log}"
+        );
+    }
+    let after: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
+    assert_eq!(before, after, "a refused step changes nothing");
+    // not in the Error state: the next step is taken, and a long but allowed one too
+    p.inst.do_step(1e-3, 1e-3, true).expect("the instance steps on");
+    p.inst.do_step(2e-3, 0.05, true).expect("50 internal steps are allowed");
+}
+
 fn ctx(dir: &std::path::Path) -> Context {
     Context { instance_name: "t".into(), resource_dir: Some(dir.to_owned()), visible: false }
 }

@@ -91,6 +91,10 @@ fn bad_arguments_return_error_and_change_nothing() {
         assert_eq!(fmi2DoStep(c, 0.0, f64::NAN, 1), ERROR);
         assert_eq!(fmi2DoStep(c, 0.0, -0.1, 1), ERROR);
         assert_eq!(fmi2DoStep(c, f64::NAN, 0.1, 1), ERROR);
+        // more internal steps than the oscillator takes in one call: refused at once, not walked through
+        let started = std::time::Instant::now();
+        assert_eq!(fmi2DoStep(c, 0.0, 1e300, 1), ERROR);
+        assert!(started.elapsed().as_secs_f64() < 1.0, "a refusal does no work");
         let unknown = 4242u32;
         let mut x = 0.0;
         assert_eq!(fmi2GetReal(c, &unknown, 1, &mut x), ERROR);

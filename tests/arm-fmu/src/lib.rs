@@ -17,6 +17,9 @@ use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable}
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
+/// The most internal steps one `fmi2DoStep` takes.
+const MAX_INTERNAL_STEPS: u64 = 1_000_000;
+
 /// Joints per arm.
 pub const JOINTS: usize = 7;
 /// Both arms' joints: cutter 0..7, puller 7..14.
@@ -150,6 +153,15 @@ impl FmuModel for Arm {
     fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
         self.q = self.q0;
         self.qd = [0.0; ALL];
+        Ok(())
+    }
+
+    fn check_step(&self, h: f64) -> Result<(), String> {
+        // A bounded number of internal steps per call, so that any step returns in bounded time.
+        let n = h / self.h_int;
+        if n > MAX_INTERNAL_STEPS as f64 {
+            return Err(format!("{n:.3e} internal steps of {} s, more than {MAX_INTERNAL_STEPS}", self.h_int));
+        }
         Ok(())
     }
 

@@ -16,6 +16,9 @@ use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable}
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
+/// The most internal steps one `fmi2DoStep` takes.
+const MAX_INTERNAL_STEPS: u64 = 1_000_000;
+
 /// Value references, in the order [`Oscillator::variables`] assigns them.
 mod vr {
     pub const M: u32 = 0;
@@ -140,6 +143,15 @@ impl FmuModel for Oscillator {
         self.v = self.v0;
         self.steps = 0;
         log.event(&format!("initialized at x = {}, v = {}", self.x, self.v));
+        Ok(())
+    }
+
+    fn check_step(&self, h: f64) -> Result<(), String> {
+        // A bounded number of internal steps per call, so that any step returns in bounded time.
+        let n = h / self.h_int;
+        if n > MAX_INTERNAL_STEPS as f64 {
+            return Err(format!("{n:.3e} internal steps of {} s, more than {MAX_INTERNAL_STEPS}", self.h_int));
+        }
         Ok(())
     }
 

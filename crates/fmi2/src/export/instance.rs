@@ -446,6 +446,9 @@ impl<M: FmuModel> Instance<M> {
                 return self.error(&format!("fmi2DoStep: step to {} goes past stopTime {stop}", t + h));
             }
         }
+        if let Err(e) = self.model.check_step(h) {
+            return self.error(&format!("fmi2DoStep: communicationStepSize {h:e} s refused: {e}"));
+        }
         let log = Log::new(&self.logger);
         let r = self.model.do_step(t, h, &log);
         let w = log.worst();
@@ -593,7 +596,14 @@ mod tests {
         fn instantiate(_: &Context) -> Result<Self, String> {
             Ok(Probe { set: Vec::new() })
         }
-        fn do_step(&mut self, _: f64, _: f64, _: &Log) -> Result<(), ModelError> {
+        fn check_step(&self, h: f64) -> Result<(), String> {
+            if h > 1.0 {
+                return Err("more than 1 s".to_owned());
+            }
+            Ok(())
+        }
+        fn do_step(&mut self, _: f64, h: f64, _: &Log) -> Result<(), ModelError> {
+            self.set.push((u32::MAX, h));
             Ok(())
         }
         fn get_real(&mut self, vr: u32) -> Result<f64, String> {
@@ -639,6 +649,21 @@ mod tests {
     /// A list of references checked once is not checked again by lookups, but every other list is: a list
     /// that differs from a remembered one in one place, by a prefix or by order, is refused or accepted
     /// exactly as the first time, with the same message.
+    #[test]
+    fn a_step_size_the_model_refuses_is_an_error_that_leaves_the_instance_stepping() {
+        let (mut inst, messages) = probe();
+        assert_eq!(inst.do_step(0.0, 1e300), fmi2Error);
+        assert!(inst.model.set.is_empty(), "the model's step must not run");
+        assert!(messages
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|m| m.contains("communicationStepSize 1e300 s refused: more than 1 s")));
+        assert_eq!(inst.phase, StepComplete);
+        assert_eq!(inst.do_step(0.0, 0.5), fmi2OK);
+        assert_eq!(inst.model.set, [(u32::MAX, 0.5)]);
+    }
+
     #[test]
     fn a_remembered_getter_list_does_not_let_another_list_through() {
         let (mut inst, log) = probe();

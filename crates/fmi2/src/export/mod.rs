@@ -127,6 +127,12 @@ pub trait FmuModel: Sized + 'static {
     fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
         Ok(())
     }
+    /// Refuses a communication step size the model cannot take in bounded time (e.g. more internal steps
+    /// than it documents), with the reason. Called before [`FmuModel::do_step`]; a refusal is fmi2Error
+    /// with the instance left as it was, like any refused argument.
+    fn check_step(&self, _h: f64) -> Result<(), String> {
+        Ok(())
+    }
     /// Advances from `t` to `t + h`.
     fn do_step(&mut self, t: f64, h: f64, log: &Log) -> Result<(), ModelError>;
     fn terminate(&mut self, _log: &Log) -> Result<(), ModelError> {
