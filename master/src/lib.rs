@@ -3,6 +3,7 @@
 //! Jacobi or Gauss–Seidel order, and records a streaming CSV, a summary JSON and SVG plots.
 //!
 //! Each module uses only those listed above it:
+//! - [`interrupt`]: SIGINT and SIGTERM, noted for the stepping loop to stop between steps.
 //! - [`error`]: the master's error type.
 //! - [`system`]: the FMUs of a run, their instance names, `--set` values.
 //! - [`connections`]: which output feeds which input, and the report of what is not connected.
@@ -33,6 +34,7 @@ pub mod demo;
 pub mod error;
 pub mod fmu_log;
 pub mod info;
+pub mod interrupt;
 pub mod plot;
 pub mod progress;
 pub mod run;
