@@ -3,9 +3,12 @@
 //! `master` alone runs the default experiments ([`crate::demo`]).
 //!
 //! Exit codes: 0 success; 1 the run or a check failed (the results written so far are kept, and
-//! `summary.json` says why); 2 the command line is wrong (clap).
+//! `summary.json` says why); 2 the command line is wrong (clap); 130 or 143 a run (`master run`, or `master`
+//! alone) was interrupted by SIGINT or SIGTERM ([`crate::interrupt`]; its results so far are kept).
 
 use crate::args::{RunArgs, SystemArgs};
+use crate::error::Error;
+use crate::interrupt::{self, Signal};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -46,6 +49,11 @@ pub enum Command {
 
 /// Runs the parsed command line; the exit code.
 pub fn main_with(cli: Cli) -> i32 {
+    if matches!(cli.command, None | Some(Command::Run(_))) {
+        if let Err(e) = interrupt::install() {
+            eprintln!("master: warning: cannot handle SIGINT and SIGTERM ({e}): an interrupted run loses its summary");
+        }
+    }
     let outcome = match cli.command {
         None => crate::demo::run_default(),
         Some(Command::Run(args)) => crate::run::run(&args).map(|_| ()),
@@ -53,11 +61,17 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Validate(args)) => crate::info::validate(&args),
         Some(Command::Bench { steps, wide }) => crate::bench::run(steps, wide.as_deref()),
     };
-    match outcome {
+    let code = match outcome {
         Ok(()) => 0,
+        Err(e @ Error::Interrupted(_)) => {
+            eprintln!("master: {e}");
+            1
+        }
         Err(e) => {
             eprintln!("master: error: {e}");
             1
         }
-    }
+    };
+    // A run that a signal stopped exits as one the signal killed, whatever came of it.
+    interrupt::requested().map_or(code, Signal::exit_code)
 }

@@ -2,6 +2,7 @@
 //! function, the variables and the simulation time where they are known (the importer's
 //! [`ImportError`] already carries them for FMU calls).
 
+use crate::interrupt::Signal;
 use fmi2::import::ImportError;
 use std::path::PathBuf;
 
@@ -19,6 +20,9 @@ pub enum Error {
     /// A step was not completed (fmi2Discard without the FMU asking to terminate).
     #[error("FMU {model} (instance `{instance}`): fmi2DoStep from t = {t} s over h = {h} s returned fmi2Discard{}; a fixed-step master cannot redo the step, the run stops here", last_successful.map(|l| format!(" (last successful time {l} s)")).unwrap_or_default())]
     Discarded { model: String, instance: String, t: f64, h: f64, last_successful: Option<f64> },
+    /// A signal stopped the experiments before they all finished (each interrupted run kept its results).
+    #[error("interrupted by {0}: an experiment not finished has no scenario metrics or figures, and the comparison and metrics.md are not written")]
+    Interrupted(Signal),
 }
 
 impl Error {

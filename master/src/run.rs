@@ -1,6 +1,8 @@
 //! `master run`: load the FMUs, connect them, step them on the schedule, and leave in the output folder
 //! `results.csv`, `fmu.log`, the figures and `summary.json` ([`crate::summary`]). On failure the folder
-//! still holds the rows written, the log and a summary with the error.
+//! still holds the rows written, the log and a summary with the error. On SIGINT or SIGTERM
+//! ([`crate::interrupt`]) the run ends after the step in progress, as when an FMU asks to terminate: the point
+//! reached is a row, the FMUs are terminated and freed, the figures drawn from the rows so far.
 
 use crate::args::{load_system, RunArgs};
 use crate::bus::{Bus, Slot};
@@ -8,6 +10,7 @@ use crate::connections::Connections;
 use crate::csv::CsvWriter;
 use crate::error::{Error, Result};
 use crate::fmu_log::LogHub;
+use crate::interrupt::{self, Signal};
 use crate::plot::{self, Figure, Samples};
 use crate::progress::{self, Progress};
 use crate::stepping::{FirstInputs, Schedule, SimOptions, Simulation, Terminated};
@@ -31,7 +34,8 @@ pub struct RunReport {
     pub final_time: f64,
     /// Wall-clock time from the run's start to the end of the stepping (s).
     pub wall: f64,
-    pub terminated: Option<Terminated>,
+    /// Why the run ended before the stop time, if it did.
+    pub stopped: Option<Stop>,
     /// What was written to summary.json.
     pub summary: Summary,
 }
@@ -42,7 +46,26 @@ struct Stepped {
     rows: u64,
     final_time: f64,
     wall: f64,
-    terminated: Option<Terminated>,
+    stopped: Option<Stop>,
+}
+
+/// Why the stepping ended before the stop time, at the last communication point reached.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stop {
+    /// An FMU asked to end the run.
+    Terminated(Terminated),
+    /// A signal asked the master to stop.
+    Interrupted(Signal),
+}
+
+impl Stop {
+    fn status(stop: Option<&Stop>) -> Status {
+        match stop {
+            None => Status::Completed,
+            Some(Stop::Terminated(_)) => Status::Terminated,
+            Some(Stop::Interrupted(_)) => Status::Interrupted,
+        }
+    }
 }
 
 /// `master run`: everything, into the output folder (`--out`, else `results/<experiment>` or `results/run`).
@@ -55,7 +78,7 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
     let result = run_into(args, &out, &mut summary, started);
     summary.wall_time_s = started.elapsed().as_secs_f64();
     match &result {
-        Ok(r) => summary.status = if r.terminated.is_some() { Status::Terminated } else { Status::Completed },
+        Ok(r) => summary.status = Stop::status(r.stopped.as_ref()),
         Err(e) => summary.error = Some(e.to_string()),
     }
     let written = summary::write(&out.join("summary.json"), &summary);
@@ -67,7 +90,7 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
         rows: s.rows,
         final_time: s.final_time,
         wall: s.wall,
-        terminated: s.terminated,
+        stopped: s.stopped,
         summary,
     })
 }
@@ -97,8 +120,8 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     bar.finish();
     let flushed = rows.csv.flush();
     let wall = started.elapsed().as_secs_f64();
-    let terminated = stepped.as_ref().ok().cloned().flatten();
-    if let Some(t) = &terminated {
+    let stopped = stepped.as_ref().ok().cloned().flatten();
+    if let Some(Stop::Terminated(t)) = &stopped {
         eprintln!(
             "master: FMU instance `{}` asked to terminate at t = {} s (fmi2Discard with fmi2Terminated); the run ends there",
             t.instance, t.time
@@ -106,18 +129,22 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     }
     let (steps_done, final_time) = (sim.steps_done, sim.time());
     let real_time_factor = (final_time - schedule.start) / wall.max(1e-9);
-    let outcome = summary.outcome.insert(outcome(&sim, &rows, terminated.clone(), real_time_factor));
+    let outcome = summary.outcome.insert(outcome(&sim, &rows, stopped.as_ref(), real_time_factor));
     // Free the instances (terminate the healthy ones) before counting their messages and drawing.
     drop(sim);
     outcome.fmu_messages = logs.counts().into();
     outcome.plots = rows.draw(out);
     stepped?;
     flushed?;
+    let how = match &stopped {
+        Some(Stop::Interrupted(signal)) => format!("interrupted by {signal} after "),
+        _ => String::new(),
+    };
     eprintln!(
-        "master: {steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}",
+        "master: {how}{steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}",
         out.display()
     );
-    Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, terminated })
+    Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, stopped })
 }
 
 fn fmu_summaries(system: &System) -> Vec<FmuSummary> {
@@ -313,7 +340,8 @@ impl Rows {
 }
 
 /// Initializes, writes the row at t0, and steps to the end, a row every `record_every` steps and at the
-/// last; `Some` when an FMU asked to end the run.
+/// last; `Some` when an FMU asked to end the run, or a signal did (checked between steps; the point reached
+/// is then a row).
 fn initialize_and_step(
     sim: &mut Simulation,
     system: &System,
@@ -321,27 +349,45 @@ fn initialize_and_step(
     rows: &mut Rows,
     bar: &mut Progress,
     record_every: u64,
-) -> Result<Option<Terminated>> {
+) -> Result<Option<Stop>> {
     sim.initialize(system, settings)?;
     rows.write(sim.time(), &sim.bus)?;
     let every = record_every.max(1);
     while !sim.finished() {
+        if let Some(signal) = interrupt::requested() {
+            return stop_on(signal, sim, rows, bar, every).map(Some);
+        }
         if let Some(t) = sim.step()? {
-            return Ok(Some(t));
+            return Ok(Some(Stop::Terminated(t)));
         }
         let (n, t) = (sim.steps_done, sim.time());
         if n % every == 0 || sim.finished() {
-            // The recorded variables that feed no input are read for rows only.
-            sim.read_recorded()?;
-            rows.write(t, &sim.bus)?;
+            write_row(sim, rows)?;
         }
         bar.update(n, t);
     }
     Ok(None)
 }
 
+/// The row of the current point; the recorded variables that feed no input are read for rows only.
+fn write_row(sim: &mut Simulation, rows: &mut Rows) -> Result<()> {
+    sim.read_recorded()?;
+    rows.write(sim.time(), &sim.bus)
+}
+
+/// Ends the stepping on `signal` at the point reached, which is the last row (written now if it is not one).
+fn stop_on(signal: Signal, sim: &mut Simulation, rows: &mut Rows, bar: &Progress, every: u64) -> Result<Stop> {
+    let t = sim.time();
+    bar.bar
+        .suspend(|| eprintln!("master: {signal}: stopping at t = {t} s, keeping the results (again to quit at once)"));
+    if !sim.steps_done.is_multiple_of(every) {
+        write_row(sim, rows)?;
+    }
+    Ok(Stop::Interrupted(signal))
+}
+
 /// What the stepping did; the FMUs' messages are counted once the instances are freed.
-fn outcome(sim: &Simulation, rows: &Rows, terminated_by: Option<Terminated>, real_time_factor: f64) -> Outcome {
+fn outcome(sim: &Simulation, rows: &Rows, stopped: Option<&Stop>, real_time_factor: f64) -> Outcome {
     let (offered, set) = sim.input_counts();
     Outcome {
         steps_done: sim.steps_done,
@@ -349,7 +395,14 @@ fn outcome(sim: &Simulation, rows: &Rows, terminated_by: Option<Terminated>, rea
         rows: rows.csv.rows,
         final_time: sim.time(),
         real_time_factor,
-        terminated_by,
+        terminated_by: match stopped {
+            Some(Stop::Terminated(t)) => Some(t.clone()),
+            _ => None,
+        },
+        interrupted_by: match stopped {
+            Some(Stop::Interrupted(s)) => Some(*s),
+            _ => None,
+        },
         variables: variable_summaries(rows, &sim.bus),
         fmu_messages: MessageCounts::default(),
         plots: None,

@@ -17,7 +17,7 @@ pub mod summary;
 
 use crate::args::{RunArgs, SystemArgs};
 use crate::error::{Error, Result};
-use crate::run::run;
+use crate::run::{run, Stop};
 use cell_interface::names::{self, CAMERA_PERIOD};
 use fmi2::model_description::{ModelDescription, VariableKind};
 use serde::Serialize;
@@ -153,8 +153,14 @@ pub struct Outcome {
     pub summary: ScenarioSummary,
 }
 
-/// Runs one experiment, then computes its metrics and figures, and adds `"scenario"` to its summary.
+/// Runs one experiment, then computes its metrics and figures, and adds `"scenario"` to its summary. After a
+/// SIGINT or SIGTERM it does not start, or (stopped by one) keeps the run's results without metrics or figures:
+/// those of a part of the sequence would not be the paper's.
 pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
+    if let Some(signal) = crate::interrupt::requested() {
+        eprintln!("master: {}: not started ({signal})", s.experiment);
+        return Err(Error::Interrupted(signal));
+    }
     let mut seq = Sequence::read(&s.controller)?;
     if let Some(p) = s.passages {
         seq.passages = p;
@@ -180,6 +186,9 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.no_plots = true;
     args.quiet = s.quiet;
     let report = run(&args)?;
+    if let Some(Stop::Interrupted(signal)) = report.stopped {
+        return Err(Error::Interrupted(signal));
+    }
     let csv = s.out.join("results.csv");
     let data = metrics::Data::read(&csv)?;
     let m = metrics::compute(&data, &seq, report.wall, report.final_time);

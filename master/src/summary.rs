@@ -3,6 +3,7 @@
 //! left out. Numbers that are NaN or infinite are written as `null` (JSON has neither).
 
 use crate::error::{Error, Result};
+use crate::interrupt::Signal;
 use crate::stepping::{FirstInputs, Order, Terminated};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -16,6 +17,9 @@ pub enum Status {
     Completed,
     /// An FMU asked to end the run (fmi2Discard with fmi2Terminated); see `terminated_by`.
     Terminated,
+    /// SIGINT or SIGTERM ended the run between two steps; see `interrupted_by`, and `final_time` for the
+    /// time reached (the last row of results.csv).
+    Interrupted,
     /// An error ended the run; see `error`.
     Failed,
 }
@@ -106,6 +110,8 @@ pub struct Outcome {
     pub real_time_factor: f64,
     /// The FMU that asked to end the run, and when (null if none did).
     pub terminated_by: Option<Terminated>,
+    /// The signal that ended the run, `SIGINT` or `SIGTERM` (null if none did).
+    pub interrupted_by: Option<Signal>,
     /// Per recorded variable, `INSTANCE.VARIABLE`.
     pub variables: BTreeMap<String, VariableSummary>,
     pub fmu_messages: MessageCounts,
