@@ -72,6 +72,7 @@ pub fn main_with(cli: Cli) -> i32 {
             1
         }
     };
-    // A run that a signal stopped exits as one the signal killed, whatever came of it.
+    // After a signal the master exits as one the signal killed (also if it came after the stepping), so a
+    // calling script stops too.
     interrupt::requested().map_or(code, Signal::exit_code)
 }

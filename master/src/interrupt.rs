@@ -1,6 +1,8 @@
 //! SIGINT and SIGTERM during a run (docs/design.md §5): the first one is only noted, and the stepping loop,
 //! which asks [`requested`] between communication steps, ends the run there and keeps its results; a second
-//! one ends the process at once, with the exit status of a process killed by that signal.
+//! one ends the process at once, with the exit status of a process killed by that signal. The command line
+//! installs the handlers for `master run` and `master` alone; elsewhere (`info`, `bench`, a library user) the
+//! signals keep their default action.
 
 use signal_hook::consts::{SIGINT, SIGTERM};
 use signal_hook::flag;
