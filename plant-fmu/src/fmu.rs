@@ -79,106 +79,125 @@ fn table() -> &'static Table {
     TABLE.get_or_init(build_table)
 }
 
-fn build_table() -> Table {
-    let mut t = VariableTable::new();
-    let mut slots = vec![];
-    let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
-    let d = CellParams::default();
-    for (robot, q0, slot) in
-        [(Robot::Cutter, d.cutter_q0, Slot::CutterQ0 as SlotOf), (Robot::Puller, d.puller_q0, Slot::PullerQ0 as SlotOf)]
-    {
-        for (i, q) in q0.iter().enumerate() {
-            t.real_parameter(
-                &names::joint(robot, Joint::Q0, i),
-                *q,
-                Joint::Q0.unit(),
-                &format!("Initial position of joint {} of the {} robot (at rest)", i + 1, robot.name()),
-            );
-            slots.push(slot(i));
-        }
+/// The table in the making: the variables and, in the same order, their slots.
+struct TableBuilder {
+    t: VariableTable,
+    slots: Vec<Slot>,
+}
+
+impl TableBuilder {
+    /// Records the slot of the variable just added, and returns its value reference.
+    fn slot(&mut self, vr: u32, slot: Slot) -> u32 {
+        self.slots.push(slot);
+        vr
     }
-    for (i, p) in REAL_PARAMS.iter().enumerate() {
-        let vr = t.real_parameter(p.name, (p.get)(&d), p.unit, p.description);
-        match p.name {
-            "internal_step" => {
-                t.with_range(vr, Some(1e-6), Some(0.01));
-            }
-            "table_friction_velocity" => {
-                t.with_range(vr, Some(1e-9), None);
-            }
-            _ => {
-                t.with_range(vr, Some(0.0), None);
+
+    /// The parameters: both robots' initial joint positions, the cell's Real parameters, the cut test.
+    fn parameters(&mut self) {
+        let d = CellParams::default();
+        let robots =
+            [(Robot::Cutter, d.cutter_q0, Slot::CutterQ0 as SlotOf), (Robot::Puller, d.puller_q0, Slot::PullerQ0)];
+        for (robot, q0, slot) in robots {
+            for (i, q) in q0.iter().enumerate() {
+                let description =
+                    format!("Initial position of joint {} of the {} robot (at rest)", i + 1, robot.name());
+                let vr = self.t.real_parameter(&names::joint(robot, Joint::Q0, i), *q, Joint::Q0.unit(), &description);
+                self.slot(vr, slot(i));
             }
         }
-        slots.push(Slot::Param(i));
+        for (i, p) in REAL_PARAMS.iter().enumerate() {
+            let vr = self.t.real_parameter(p.name, (p.get)(&d), p.unit, p.description);
+            let (min, max) = match p.name {
+                "internal_step" => (1e-6, Some(0.01)),
+                "table_friction_velocity" => (1e-9, None),
+                _ => (0.0, None),
+            };
+            self.t.with_range(vr, Some(min), max);
+            self.slot(vr, Slot::Param(i));
+        }
+        let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+        self.slot(vr, Slot::CutTest);
     }
-    t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
-    slots.push(Slot::CutTest);
-    for (robot, slot) in [(Robot::Cutter, Slot::CutterTau as SlotOf), (Robot::Puller, Slot::PullerTau as SlotOf)] {
-        for i in 0..names::JOINTS {
-            t.real_input(
-                &names::joint(robot, Joint::Tau, i),
-                0.0,
-                Joint::Tau.unit(),
-                &format!("Joint torque of joint {} of the {} robot", i + 1, robot.name()),
-            );
-            slots.push(slot(i));
+
+    /// The inputs: both robots' joint torques.
+    fn inputs(&mut self) {
+        for (robot, slot) in [(Robot::Cutter, Slot::CutterTau as SlotOf), (Robot::Puller, Slot::PullerTau)] {
+            for i in 0..names::JOINTS {
+                let description = format!("Joint torque of joint {} of the {} robot", i + 1, robot.name());
+                let vr = self.t.real_input(&names::joint(robot, Joint::Tau, i), 0.0, Joint::Tau.unit(), &description);
+                self.slot(vr, slot(i));
+            }
         }
     }
-    let arrays: [(Robot, Joint, &str, SlotOf); 4] = [
-        (Robot::Cutter, Joint::Q, "Cutting robot joint position", Slot::CutterQ),
-        (Robot::Cutter, Joint::Qd, "Cutting robot joint velocity", Slot::CutterQd),
-        (Robot::Puller, Joint::Q, "Pulling robot joint position", Slot::PullerQ),
-        (Robot::Puller, Joint::Qd, "Pulling robot joint velocity", Slot::PullerQd),
-    ];
-    for (robot, j, desc, slot) in arrays {
-        for i in 0..names::JOINTS {
-            t.real_output(&names::joint(robot, j, i), j.unit(), &format!("{desc}, joint {}", i + 1));
-            slots.push(slot(i));
+
+    /// The robots' outputs: joint positions and velocities, the force sensor, the knife tip.
+    fn robot_outputs(&mut self) {
+        let arrays: [(Robot, Joint, &str, SlotOf); 4] = [
+            (Robot::Cutter, Joint::Q, "Cutting robot joint position", Slot::CutterQ),
+            (Robot::Cutter, Joint::Qd, "Cutting robot joint velocity", Slot::CutterQd),
+            (Robot::Puller, Joint::Q, "Pulling robot joint position", Slot::PullerQ),
+            (Robot::Puller, Joint::Qd, "Pulling robot joint velocity", Slot::PullerQd),
+        ];
+        for (robot, j, desc, slot) in arrays {
+            for i in 0..names::JOINTS {
+                let vr = self.t.real_output(&names::joint(robot, j, i), j.unit(), &format!("{desc}, joint {}", i + 1));
+                self.slot(vr, slot(i));
+            }
+        }
+        for (i, w) in names::WRENCH_COMPONENTS.iter().enumerate() {
+            let description =
+                format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)");
+            let vr = self.t.real_output(&names::wrench(i), names::wrench_unit(i), &description);
+            self.slot(vr, Slot::Wrench(i));
         }
     }
-    for (i, w) in names::WRENCH_COMPONENTS.iter().enumerate() {
-        t.real_output(
-            &names::wrench(i),
-            names::wrench_unit(i),
-            &format!("Force sensor: {w} the puller exerts on the meat (world axes, moment about the tool point)"),
-        );
-        slots.push(Slot::Wrench(i));
-    }
-    for k in 0..LINKS {
-        for (c, axis) in names::AXES.iter().enumerate() {
-            let vr = t.real_output(
-                &names::link_coord(k, c),
-                "m",
-                &format!(
+
+    /// The camera's link primitives (docs/design.md §2.4); returns the value references of the coordinates
+    /// (x, y, z of link 1, then of link 2, …) and of the intact flags, the held frame's order.
+    fn links(&mut self) -> (Vec<u32>, Vec<u32>) {
+        let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
+        for k in 0..LINKS {
+            for (c, axis) in names::AXES.iter().enumerate() {
+                let description = format!(
                     "Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
                     k + 1
-                ),
-            );
-            slots.push(Slot::LinkCoord(k, c));
-            coordinate_vrs.push(vr);
+                );
+                let vr = self.t.real_output(&names::link_coord(k, c), "m", &description);
+                coordinate_vrs.push(self.slot(vr, Slot::LinkCoord(k, c)));
+            }
+            let description = format!("Whether aponeurosis link {} is intact (not cut)", k + 1);
+            let vr = self.t.boolean_output(&names::link_intact(k), &description);
+            intact_vrs.push(self.slot(vr, Slot::LinkIntact(k)));
         }
-        let vr = t
-            .boolean_output(&names::link_intact(k), &format!("Whether aponeurosis link {} is intact (not cut)", k + 1));
-        slots.push(Slot::LinkIntact(k));
-        intact_vrs.push(vr);
+        (coordinate_vrs, intact_vrs)
     }
-    for (i, (name, axis)) in names::KNIFE.iter().zip(names::AXES).enumerate() {
-        t.real_output(name, "m", &format!("Knife tip (the cutter's tool point), world {axis}"));
-        slots.push(Slot::Knife(i));
+
+    /// The cell's outputs: the knife tip, the links intact, the layer opening, the meat's energy.
+    fn cell_outputs(&mut self) {
+        for (i, (name, axis)) in names::KNIFE.iter().zip(names::AXES).enumerate() {
+            let vr = self.t.real_output(name, "m", &format!("Knife tip (the cutter's tool point), world {axis}"));
+            self.slot(vr, Slot::Knife(i));
+        }
+        let vr = self.t.integer_output(names::LINKS_INTACT, "Number of intact aponeurosis links");
+        self.slot(vr, Slot::LinksIntact);
+        let opening = "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer";
+        let vr = self.t.real_output(names::OPENING, "m", opening);
+        self.slot(vr, Slot::Opening);
+        let energy = "Meat mechanical energy: modal kinetic + strain + link springs";
+        let vr = self.t.real_output(names::MEAT_ENERGY, "J", energy);
+        self.slot(vr, Slot::Energy);
     }
-    t.integer_output(names::LINKS_INTACT, "Number of intact aponeurosis links");
-    slots.push(Slot::LinksIntact);
-    t.real_output(
-        names::OPENING,
-        "m",
-        "Mean layer opening: mean over intact links of the y widening of the aponeurosis layer",
-    );
-    slots.push(Slot::Opening);
-    t.real_output(names::MEAT_ENERGY, "J", "Meat mechanical energy: modal kinetic + strain + link springs");
-    slots.push(Slot::Energy);
-    debug_assert_eq!(t.len(), slots.len());
-    Table { variables: t.build(), slots, coordinate_vrs, intact_vrs }
+}
+
+fn build_table() -> Table {
+    let mut b = TableBuilder { t: VariableTable::new(), slots: vec![] };
+    b.parameters();
+    b.inputs();
+    b.robot_outputs();
+    let (coordinate_vrs, intact_vrs) = b.links();
+    b.cell_outputs();
+    debug_assert_eq!(b.t.len(), b.slots.len());
+    Table { variables: b.t.build(), slots: b.slots, coordinate_vrs, intact_vrs }
 }
 
 /// The outputs computed from the state, each on its first read at this communication point.
