@@ -22,27 +22,69 @@ pub enum MeatError {
     InvalidParameter(String),
 }
 
-/// Errors reading a modal file.
+/// Errors reading a modal file, one per fault, in the order a reader checks them.
 #[derive(Debug, Error)]
 pub enum ModalFileError {
+    /// The file holds no bytes.
+    #[error("empty file (0 bytes), not a meat modal file")]
+    Empty,
     /// The file does not start with the magic bytes `MEATMODL`.
-    #[error("not a meat modal file (bad magic)")]
+    #[error("not a meat modal file (it does not start with \"MEATMODL\")")]
     BadMagic,
-    /// The file's format version is not one this reader understands.
-    #[error("unsupported modal file version {found} (this reader supports {supported})")]
+    /// The file's format version is not the one this reader reads.
+    #[error("modal file format version {found}, this reader reads version {supported}{}", version_hint(*found, *supported))]
     UnsupportedVersion {
         /// Version found in the file.
         found: u32,
-        /// Version this reader supports.
+        /// Version this reader reads.
         supported: u32,
     },
-    /// The file ended before a field was complete.
-    #[error("modal file truncated while reading {0}")]
-    Truncated(&'static str),
-    /// A field holds a value that is inconsistent with the rest of the file.
-    #[error("modal file corrupt: {0}")]
+    /// The file ends inside its header.
+    #[error(
+        "modal file truncated inside its header: {len} bytes, the header alone is {}",
+        crate::modal_file::HEADER_LEN
+    )]
+    TruncatedHeader {
+        /// Bytes in the file.
+        len: usize,
+    },
+    /// The file is shorter than its header says.
+    #[error("modal file truncated: {len} bytes, its header declares {expected}")]
+    Truncated {
+        /// Bytes in the file.
+        len: u64,
+        /// Bytes the header declares (header and payload).
+        expected: u64,
+    },
+    /// The file is longer than its header says.
+    #[error("modal file too long: {len} bytes, its header declares {expected}")]
+    TooLong {
+        /// Bytes in the file.
+        len: u64,
+        /// Bytes the header declares (header and payload).
+        expected: u64,
+    },
+    /// The payload's CRC-32 differs from the one in the header: bytes changed after writing.
+    #[error("modal file corrupt (checksum {found:#010x}, expected {expected:#010x})")]
+    ChecksumMismatch {
+        /// CRC-32 of the payload as read.
+        found: u32,
+        /// CRC-32 stored in the header.
+        expected: u32,
+    },
+    /// The checksum holds but a field is inconsistent with the rest of the file or out of range.
+    #[error("modal file inconsistent: {0}")]
     Corrupt(String),
     /// I/O error opening or reading the file.
     #[error("cannot read modal file: {0}")]
     Io(#[from] std::io::Error),
+}
+
+/// What to do about a file of another format version.
+fn version_hint(found: u32, supported: u32) -> &'static str {
+    if found < supported {
+        " (written by an older reducer: re-run it, `cargo run --release -p meat --bin reduce -- --out <file>`)"
+    } else {
+        " (written by a newer reducer than this build)"
+    }
 }

@@ -1,9 +1,21 @@
 //! The modal file: what the offline reduction hands to the plant (our open `.mnf`).
 //!
-//! # Format, version 1 (all little-endian)
+//! # Format, version 2 (all little-endian)
 //! ```text
-//! magic    8 bytes  "MEATMODL"
-//! version  u32      = 1
+//! header   24 bytes
+//!   magic    8 bytes  "MEATMODL"
+//!   version  u32      = 2
+//!   crc32    u32      CRC-32 (IEEE) of the payload
+//!   length   u64      payload bytes (the file is 24 + length bytes)
+//! payload  sections, each: tag 4 bytes ASCII, u64 body length, body
+//! ```
+//! A reader refuses, in this order: a wrong magic, another version, a length other than the header's,
+//! a checksum mismatch, then contents that are inconsistent (sizes, non-finite values, indices out of
+//! range). It skips sections whose tag it does not know, so a later writer can add one (e.g. the meat
+//! description the modes were reduced from) without a new version; each known tag appears once.
+//!
+//! Section `MODE` (required), the reduced meat:
+//! ```text
 //! scalars  vec<f64> [E (Pa), ν, ρ (kg/m³), ζ, link k (N/m), link c (N·s/m), μ, v_reg (m/s), g (m/s²)]
 //! muscle A, muscle B, each:
 //!   mass        f64             total mass (kg)
@@ -21,6 +33,7 @@
 //! ```
 //! `vec<T>` is a u64 element count followed by the elements; a pair vector stores count then
 //! (u32, f64) pairs. Kept nodes: the boundary of each muscle plus B's grasp-patch nodes.
+//! Version 1 was the `MODE` body directly after the version, with no length, checksum or sections.
 
 use crate::error::ModalFileError;
 use crate::reduction::ModeKind;
@@ -28,7 +41,14 @@ use crate::reduction::ModeKind;
 /// Magic bytes at the start of a modal file.
 pub const MAGIC: &[u8; 8] = b"MEATMODL";
 /// Format version this crate writes and reads.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
+/// Bytes before the payload: magic, version, checksum, payload length.
+pub const HEADER_LEN: usize = 24;
+/// Tag of the section that holds the reduced meat.
+const MODES: [u8; 4] = *b"MODE";
+/// Most modes a muscle may have: the plant keeps dense operators over both muscles' modes (n × n),
+/// so a file's mode counts are bounded before anything is sized by them.
+pub const MAX_MODES: usize = 1000;
 
 /// Physical and default parameters stored with the modes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -176,76 +196,101 @@ impl W {
     }
 }
 
+/// Reads the payload or a section; running past its end is an inconsistency (the checksum held, so
+/// the writer was wrong, not the bytes).
 struct R<'a> {
     b: &'a [u8],
     at: usize,
+    /// What `b` is, for the errors.
+    within: &'static str,
 }
 impl<'a> R<'a> {
-    fn take(&mut self, n: usize, what: &'static str) -> Result<&'a [u8], ModalFileError> {
-        let end = self.at.checked_add(n).ok_or(ModalFileError::Truncated(what))?;
-        let s = self.b.get(self.at..end).ok_or(ModalFileError::Truncated(what))?;
-        self.at = end;
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], ModalFileError> {
+        let s = self.at.checked_add(n).and_then(|end| self.b.get(self.at..end));
+        let s = s.ok_or_else(|| ModalFileError::Corrupt(format!("{what} runs past the end of {}", self.within)))?;
+        self.at += n;
         Ok(s)
     }
-    fn u32(&mut self, what: &'static str) -> Result<u32, ModalFileError> {
-        let s = self.take(4, what)?;
-        Ok(u32::from_le_bytes([s[0], s[1], s[2], s[3]]))
+    fn array<const N: usize>(&mut self, what: &str) -> Result<[u8; N], ModalFileError> {
+        let mut a = [0u8; N];
+        a.copy_from_slice(self.take(N, what)?);
+        Ok(a)
     }
-    fn u64(&mut self, what: &'static str) -> Result<u64, ModalFileError> {
-        let s = self.take(8, what)?;
-        let mut a = [0u8; 8];
-        a.copy_from_slice(s);
-        Ok(u64::from_le_bytes(a))
+    fn u32(&mut self, what: &str) -> Result<u32, ModalFileError> {
+        Ok(u32::from_le_bytes(self.array(what)?))
     }
-    fn f64(&mut self, what: &'static str) -> Result<f64, ModalFileError> {
+    fn u64(&mut self, what: &str) -> Result<u64, ModalFileError> {
+        Ok(u64::from_le_bytes(self.array(what)?))
+    }
+    fn f64(&mut self, what: &str) -> Result<f64, ModalFileError> {
         Ok(f64::from_bits(self.u64(what)?))
     }
-    fn len(&mut self, elem: usize, what: &'static str) -> Result<usize, ModalFileError> {
+    /// An element count, refused if the rest of the section cannot hold that many `elem`-byte
+    /// elements (which also bounds the allocation).
+    fn len(&mut self, elem: usize, what: &str) -> Result<usize, ModalFileError> {
         let n = self.u64(what)?;
-        let n = usize::try_from(n).map_err(|_| ModalFileError::Truncated(what))?;
-        // refuse lengths the remaining bytes cannot hold (also guards the allocation)
-        if n.checked_mul(elem).is_none_or(|b| b > self.b.len() - self.at) {
-            return Err(ModalFileError::Truncated(what));
+        let left = self.b.len() - self.at;
+        match usize::try_from(n).ok().and_then(|n| Some((n, n.checked_mul(elem)?))) {
+            Some((n, bytes)) if bytes <= left => Ok(n),
+            _ => Err(ModalFileError::Corrupt(format!(
+                "{what}: {n} elements of {elem} bytes, {} has {left} bytes left",
+                self.within
+            ))),
         }
-        Ok(n)
     }
-    fn vf64(&mut self, what: &'static str) -> Result<Vec<f64>, ModalFileError> {
+    fn vf64(&mut self, what: &str) -> Result<Vec<f64>, ModalFileError> {
         let n = self.len(8, what)?;
         (0..n).map(|_| self.f64(what)).collect()
     }
-    fn vu32(&mut self, what: &'static str) -> Result<Vec<u32>, ModalFileError> {
+    fn vu32(&mut self, what: &str) -> Result<Vec<u32>, ModalFileError> {
         let n = self.len(4, what)?;
         (0..n).map(|_| self.u32(what)).collect()
     }
-    fn pairs(&mut self, what: &'static str) -> Result<Vec<(u32, f64)>, ModalFileError> {
+    fn pairs(&mut self, what: &str) -> Result<Vec<(u32, f64)>, ModalFileError> {
         let n = self.len(12, what)?;
         (0..n).map(|_| Ok((self.u32(what)?, self.f64(what)?))).collect()
     }
-    fn muscle(&mut self) -> Result<MuscleData, ModalFileError> {
-        let mass = self.f64("muscle mass")?;
-        let omega = self.vf64("frequencies")?;
-        let nk = self.len(1, "mode kinds")?;
+    fn params(&mut self) -> Result<StoredParams, ModalFileError> {
+        let s = self.vf64("parameters")?;
+        let [e, nu, rho, zeta, k, c, mu, vr, g] = s[..] else {
+            return Err(ModalFileError::Corrupt(format!("{} parameters, expected 9", s.len())));
+        };
+        Ok(StoredParams {
+            youngs_modulus: e,
+            poisson_ratio: nu,
+            density: rho,
+            damping_ratio: zeta,
+            link_stiffness: k,
+            link_damping: c,
+            friction: mu,
+            friction_velocity: vr,
+            gravity: g,
+        })
+    }
+    fn muscle(&mut self, name: &str) -> Result<MuscleData, ModalFileError> {
+        let what = |field: &str| format!("muscle {name}'s {field}");
+        let mass = self.f64(&what("mass"))?;
+        let omega = self.vf64(&what("frequencies"))?;
+        let nk = self.len(1, &what("mode kinds"))?;
         let kind = self
-            .take(nk, "mode kinds")?
+            .take(nk, &what("mode kinds"))?
             .iter()
-            .map(|&c| ModeKind::from_code(c).ok_or_else(|| ModalFileError::Corrupt(format!("mode kind {c}"))))
+            .map(|&c| {
+                ModeKind::from_code(c).ok_or_else(|| ModalFileError::Corrupt(format!("{}: {c}", what("mode kind"))))
+            })
             .collect::<Result<Vec<_>, _>>()?;
-        let modal_mass = self.vf64("modal masses")?;
-        let zeta = self.vf64("damping ratios")?;
-        let node_ids = self.vu32("node ids")?;
-        let p = self.vf64("node positions")?;
-        let shapes = self.vf64("mode shapes")?;
-        let q = self.vu32("surface quads")?;
-        let n = omega.len();
-        let nn = node_ids.len();
+        let modal_mass = self.vf64(&what("modal masses"))?;
+        let zeta = self.vf64(&what("damping ratios"))?;
+        let node_ids = self.vu32(&what("node ids"))?;
+        let p = self.vf64(&what("node positions"))?;
+        let shapes = self.vf64(&what("mode shapes"))?;
+        let q = self.vu32(&what("surface quads"))?;
+        let (n, nn) = (omega.len(), node_ids.len());
         if kind.len() != n || modal_mass.len() != n || zeta.len() != n {
-            return Err(ModalFileError::Corrupt("per-mode arrays differ in length".into()));
+            return Err(ModalFileError::Corrupt(format!("{} differ in length", what("per-mode arrays"))));
         }
         if p.len() != 3 * nn || shapes.len() != 3 * nn * n || q.len() % 4 != 0 {
-            return Err(ModalFileError::Corrupt("node arrays inconsistent with node count".into()));
-        }
-        if q.iter().any(|&i| i as usize >= nn) {
-            return Err(ModalFileError::Corrupt("quad refers to a missing node".into()));
+            return Err(ModalFileError::Corrupt(format!("{} inconsistent with its node count", what("node arrays"))));
         }
         Ok(MuscleData {
             mass,
@@ -261,12 +306,148 @@ impl<'a> R<'a> {
     }
 }
 
+/// The payload of a modal file, after the header's checks in the order of the module doc.
+fn checked_payload(bytes: &[u8]) -> Result<&[u8], ModalFileError> {
+    if bytes.is_empty() {
+        return Err(ModalFileError::Empty);
+    }
+    let start = &bytes[..bytes.len().min(MAGIC.len())];
+    if start != &MAGIC[..start.len()] {
+        return Err(ModalFileError::BadMagic);
+    }
+    let truncated = || ModalFileError::TruncatedHeader { len: bytes.len() };
+    let mut r = R { b: bytes.get(..HEADER_LEN).unwrap_or(bytes), at: MAGIC.len(), within: "the header" };
+    let version = r.u32("version").map_err(|_| truncated())?;
+    if version != VERSION {
+        return Err(ModalFileError::UnsupportedVersion { found: version, supported: VERSION });
+    }
+    let (Ok(crc), Ok(length)) = (r.u32("checksum"), r.u64("length")) else {
+        return Err(truncated());
+    };
+    let payload = bytes.get(HEADER_LEN..).unwrap_or_default();
+    let expected = length.saturating_add(HEADER_LEN as u64);
+    let len = bytes.len() as u64;
+    if len < expected {
+        return Err(ModalFileError::Truncated { len, expected });
+    }
+    if len > expected {
+        return Err(ModalFileError::TooLong { len, expected });
+    }
+    let found = crc32fast::hash(payload);
+    if found != crc {
+        return Err(ModalFileError::ChecksumMismatch { found, expected: crc });
+    }
+    Ok(payload)
+}
+
+/// The body of the payload's one `MODE` section; sections of other tags are skipped.
+fn modes_section(payload: &[u8]) -> Result<&[u8], ModalFileError> {
+    let mut r = R { b: payload, at: 0, within: "the payload" };
+    let mut modes = None;
+    while r.at < payload.len() {
+        let tag: [u8; 4] = r.array("a section tag")?;
+        let name = String::from_utf8_lossy(&tag).into_owned();
+        let len = r.u64(&format!("section {name}'s length"))?;
+        let body = usize::try_from(len).ok().and_then(|n| r.take(n, "").ok()).ok_or_else(|| {
+            let left = payload.len() - r.at;
+            ModalFileError::Corrupt(format!("section {name}: {len} bytes, the payload has {left} left"))
+        })?;
+        if tag == MODES && modes.replace(body).is_some() {
+            return Err(ModalFileError::Corrupt("two MODE sections".into()));
+        }
+    }
+    modes.ok_or_else(|| ModalFileError::Corrupt("no MODE section".into()))
+}
+
+/// The range a stored value must lie in.
+#[derive(Clone, Copy)]
+enum Range {
+    Finite,
+    NonNegative,
+    Positive,
+}
+
+impl Range {
+    fn holds(self, v: f64) -> bool {
+        v.is_finite()
+            && match self {
+                Range::Finite => true,
+                Range::NonNegative => v >= 0.0,
+                Range::Positive => v > 0.0,
+            }
+    }
+    fn name(self) -> &'static str {
+        match self {
+            Range::Finite => "finite",
+            Range::NonNegative => "finite and >= 0",
+            Range::Positive => "finite and > 0",
+        }
+    }
+}
+
+/// Every one of `values` lies in `range`; the error names the first that does not (with its index
+/// if there are several).
+fn check_values(what: &str, values: &[f64], range: Range) -> Result<(), ModalFileError> {
+    let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !range.holds(**v)) else {
+        return Ok(());
+    };
+    let at = if values.len() > 1 { format!("[{i}]") } else { String::new() };
+    Err(ModalFileError::Corrupt(format!("{what}{at} = {v} (must be {})", range.name())))
+}
+
+/// Every kept-node index in `nodes` is below `count`.
+fn check_nodes(what: &str, nodes: impl IntoIterator<Item = u32>, count: usize) -> Result<(), ModalFileError> {
+    match nodes.into_iter().find(|&n| n as usize >= count) {
+        Some(n) => Err(ModalFileError::Corrupt(format!("{what} refers to kept node {n}, the muscle has {count}"))),
+        None => Ok(()),
+    }
+}
+
+impl MuscleData {
+    /// The checks beyond the sizes the reader made: values in range, quads on kept nodes, a bounded
+    /// mode count.
+    fn check(&self, name: &str) -> Result<(), ModalFileError> {
+        if self.n_modes() > MAX_MODES {
+            return Err(ModalFileError::Corrupt(format!(
+                "muscle {name}: {} modes (at most {MAX_MODES})",
+                self.n_modes()
+            )));
+        }
+        let what = |field: &str| format!("muscle {name}'s {field}");
+        check_values(&what("mass"), &[self.mass], Range::Positive)?;
+        check_values(&what("frequencies"), &self.omega, Range::NonNegative)?;
+        check_values(&what("modal masses"), &self.modal_mass, Range::Positive)?;
+        check_values(&what("damping ratios"), &self.zeta, Range::NonNegative)?;
+        check_values(&what("node positions"), self.positions.as_flattened(), Range::Finite)?;
+        check_values(&what("mode shapes"), &self.shapes, Range::Finite)?;
+        check_nodes(
+            &format!("a surface quad of muscle {name}"),
+            self.quads.iter().flatten().copied(),
+            self.node_ids.len(),
+        )
+    }
+}
+
 impl ModalData {
-    /// Serializes to the version-1 format.
+    /// Serializes to the version-2 format: the header and one `MODE` section.
     pub fn to_bytes(&self) -> Vec<u8> {
+        let body = self.modes_body();
+        let mut payload = Vec::with_capacity(12 + body.len());
+        payload.extend_from_slice(&MODES);
+        payload.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        payload.extend_from_slice(&body);
+        let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&VERSION.to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&payload);
+        out
+    }
+
+    /// The body of the `MODE` section.
+    fn modes_body(&self) -> Vec<u8> {
         let mut w = W(Vec::new());
-        w.0.extend_from_slice(MAGIC);
-        w.u32(VERSION);
         let p = &self.params;
         w.vf64(&[
             p.youngs_modulus,
@@ -293,34 +474,14 @@ impl ModalData {
         w.0
     }
 
-    /// Parses a modal file; a wrong magic, an unsupported version, a truncated or inconsistent
-    /// file give an error naming what is wrong.
+    /// Parses a modal file; each fault (bad magic, another version, a length other than the header's,
+    /// a checksum mismatch, inconsistent contents) gives its own error naming what is wrong.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, ModalFileError> {
-        let mut r = R { b: bytes, at: 0 };
-        if r.take(8, "magic").map_err(|_| ModalFileError::BadMagic)? != MAGIC {
-            return Err(ModalFileError::BadMagic);
-        }
-        let version = r.u32("version")?;
-        if version != VERSION {
-            return Err(ModalFileError::UnsupportedVersion { found: version, supported: VERSION });
-        }
-        let s = r.vf64("parameters")?;
-        let [e, nu, rho, zeta, k, c, mu, vr, g] = s[..] else {
-            return Err(ModalFileError::Corrupt(format!("{} parameters, expected 9", s.len())));
-        };
-        let params = StoredParams {
-            youngs_modulus: e,
-            poisson_ratio: nu,
-            density: rho,
-            damping_ratio: zeta,
-            link_stiffness: k,
-            link_damping: c,
-            friction: mu,
-            friction_velocity: vr,
-            gravity: g,
-        };
-        let a = r.muscle()?;
-        let b = r.muscle()?;
+        let body = modes_section(checked_payload(bytes)?)?;
+        let mut r = R { b: body, at: 0, within: "the MODE section" };
+        let params = r.params()?;
+        let a = r.muscle("A")?;
+        let b = r.muscle("B")?;
         let nl = r.len(16, "links")?;
         let mut links = Vec::with_capacity(nl);
         for _ in 0..nl {
@@ -330,20 +491,48 @@ impl ModalData {
         let grasp_weights = r.vf64("grasp weights")?;
         let table_nodes = r.vu32("table nodes")?;
         let table_normal = r.vf64("table normal forces")?;
-        if r.at != bytes.len() {
-            return Err(ModalFileError::Corrupt(format!("{} trailing bytes", bytes.len() - r.at)));
+        if r.at != body.len() {
+            return Err(ModalFileError::Corrupt(format!("{} bytes after the MODE section's data", body.len() - r.at)));
         }
-        let (na, nb) = (a.node_ids.len(), b.node_ids.len());
-        let bad_a = links.iter().any(|l| l.a.iter().any(|p| p.0 as usize >= na));
-        let bad_b = links.iter().any(|l| l.b.iter().any(|p| p.0 as usize >= nb))
-            || grasp_nodes.iter().chain(&table_nodes).any(|&n| n as usize >= nb);
-        if bad_a || bad_b {
-            return Err(ModalFileError::Corrupt("a link, grasp or table entry refers to a missing node".into()));
+        let data = Self { params, a, b, links, grasp_nodes, grasp_weights, table_nodes, table_normal };
+        data.check()?;
+        Ok(data)
+    }
+
+    /// The checks every index and value the plant later uses must pass (a file whose checksum holds
+    /// may still come from a wrong writer).
+    fn check(&self) -> Result<(), ModalFileError> {
+        let p = &self.params;
+        use Range::{Finite, NonNegative, Positive};
+        for (name, v, range) in [
+            ("Young's modulus", p.youngs_modulus, Positive),
+            ("Poisson's ratio", p.poisson_ratio, Finite),
+            ("density", p.density, Positive),
+            ("damping ratio", p.damping_ratio, NonNegative),
+            ("link stiffness", p.link_stiffness, NonNegative),
+            ("link damping", p.link_damping, NonNegative),
+            ("friction coefficient", p.friction, NonNegative),
+            ("friction velocity", p.friction_velocity, Positive),
+            ("gravity", p.gravity, NonNegative),
+        ] {
+            check_values(&format!("parameter {name}"), &[v], range)?;
         }
-        if grasp_nodes.len() != grasp_weights.len() || table_nodes.len() != table_normal.len() {
+        self.a.check("A")?;
+        self.b.check("B")?;
+        let (na, nb) = (self.a.node_ids.len(), self.b.node_ids.len());
+        for (k, l) in self.links.iter().enumerate() {
+            check_nodes(&format!("link {}'s end on A", k + 1), l.a.iter().map(|p| p.0), na)?;
+            check_nodes(&format!("link {}'s end on B", k + 1), l.b.iter().map(|p| p.0), nb)?;
+            let weights: Vec<f64> = l.a.iter().chain(&l.b).map(|p| p.1).collect();
+            check_values(&format!("link {}'s weights", k + 1), &weights, Range::Finite)?;
+        }
+        if self.grasp_nodes.len() != self.grasp_weights.len() || self.table_nodes.len() != self.table_normal.len() {
             return Err(ModalFileError::Corrupt("grasp or table arrays differ in length".into()));
         }
-        Ok(Self { params, a, b, links, grasp_nodes, grasp_weights, table_nodes, table_normal })
+        check_nodes("the grasp patch", self.grasp_nodes.iter().copied(), nb)?;
+        check_nodes("a table friction point", self.table_nodes.iter().copied(), nb)?;
+        check_values("grasp weights", &self.grasp_weights, Range::Finite)?;
+        check_values("table normal forces", &self.table_normal, Range::NonNegative)
     }
 
     /// Reads and parses a modal file from disk.

@@ -11,9 +11,7 @@ use meat::dynamics::{
     energy, grasp_patch_motion, integrate_verlet, link_end_displacements, link_forces, link_midpoints, mean_opening,
     modal_accelerations,
 };
-use meat::error::ModalFileError;
 use meat::implicit::implicit_velocity_increment;
-use meat::mesh::Resolution;
 use meat::modal_file::ModalData;
 use meat::model::MeatModel;
 use meat::pipeline::{ReduceParams, Reduction};
@@ -31,14 +29,7 @@ struct Coarse {
 fn coarse() -> &'static Coarse {
     static C: OnceLock<Coarse> = OnceLock::new();
     C.get_or_init(|| {
-        let params = ReduceParams {
-            resolution: Resolution { nx: 6, ny: 3, nz: 5 },
-            modes_a: 20,
-            modes_b: 20,
-            ..Default::default()
-        };
-        let red = Reduction::new(params).expect("reduce");
-        let (ma, mb) = red.modes(20, 20, true).expect("modes");
+        let (red, ma, mb) = common::coarse_reduction();
         let data = red.modal_data(&ma, &mb);
         Coarse { red, ma, mb, data }
     })
@@ -109,32 +100,6 @@ fn modes_are_mass_normalized_and_diagonalize_k() {
             }
         }
     }
-}
-
-#[test]
-fn modal_file_round_trips_and_rejects_bad_input() {
-    let c = coarse();
-    let bytes = c.data.to_bytes();
-    assert_eq!(ModalData::from_bytes(&bytes).expect("parse"), c.data);
-    let mut wrong = bytes.clone();
-    wrong[8] = 99;
-    assert!(matches!(
-        ModalData::from_bytes(&wrong),
-        Err(ModalFileError::UnsupportedVersion { found: 99, supported: 1 })
-    ));
-    assert!(matches!(ModalData::from_bytes(b"NOTMEAT!xxxx"), Err(ModalFileError::BadMagic)));
-    for cut_at in [4, 12, 20, bytes.len() / 2, bytes.len() - 1] {
-        assert!(matches!(
-            ModalData::from_bytes(&bytes[..cut_at]),
-            Err(ModalFileError::Truncated(_)) | Err(ModalFileError::BadMagic)
-        ));
-    }
-    let dir = std::env::temp_dir().join(format!("meat-test-{}.modes", std::process::id()));
-    c.data.write(&dir).expect("write");
-    let m = MeatModel::load(&dir).expect("load");
-    assert_eq!(m.n_links(), 130);
-    let _ = std::fs::remove_file(&dir);
-    assert!(matches!(MeatModel::load(std::path::Path::new("/nonexistent/meat.modes")), Err(ModalFileError::Io(_))));
 }
 
 #[test]

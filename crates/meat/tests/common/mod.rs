@@ -1,8 +1,21 @@
-//! Shared helpers of the integration tests and benches: seeded random meat states.
+//! Shared helpers of the integration tests and benches: the coarse reduction, seeded random meat states.
 #![allow(dead_code)]
 
+use meat::mesh::Resolution;
 use meat::model::MeatModel;
+use meat::pipeline::{ReduceParams, Reduction};
+use meat::reduction::MuscleModes;
 use meat::state::MeatState;
+
+/// The reduction of a coarse mesh (6 × 3 × 5, fast in the dev profile) with 20 modes per muscle and
+/// B's grasp corrections: the reduction, A's modes, B's modes.
+pub fn coarse_reduction() -> (Reduction, MuscleModes, MuscleModes) {
+    let params =
+        ReduceParams { resolution: Resolution { nx: 6, ny: 3, nz: 5 }, modes_a: 20, modes_b: 20, ..Default::default() };
+    let red = Reduction::new(params).expect("reduce");
+    let (ma, mb) = red.modes(params.modes_a, params.modes_b, true).expect("modes");
+    (red, ma, mb)
+}
 
 /// A state with modal coordinates of order 1e-3 and velocities of order 1e-2 drawn from a xorshift
 /// generator seeded by `seed`; `cut_fraction` of the links (in expectation) cut.
