@@ -181,16 +181,15 @@ fn newest_mtime(dir: &Path) -> Option<std::time::SystemTime> {
 }
 
 /// The plant's resources: `<target>/resources/plant/meat.modes`, the meat's modal file with the default
-/// mesh and mode counts, written by `meat`'s `reduce` binary when it is missing or older
-/// than the meat crate's sources. The reduction is deterministic, so a regenerated file is identical.
+/// mesh and mode counts, written by `meat`'s `reduce` binary unless [`modal_file_is_current`]. The
+/// reduction is deterministic, so a regenerated file is identical.
 pub fn plant_resources() -> Result<PathBuf, String> {
     let dir = target_dir().join("resources").join("plant");
     let file = dir.join("meat.modes");
     let meat = workspace_root().join("crates").join("meat");
     let sources =
         newest_mtime(&meat.join("src")).max(std::fs::metadata(meat.join("Cargo.toml")).and_then(|m| m.modified()).ok());
-    let current = std::fs::metadata(&file).and_then(|m| m.modified()).ok();
-    if current.is_some() && current >= sources {
+    if modal_file_is_current(&file, sources) {
         return Ok(dir);
     }
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -207,4 +206,66 @@ pub fn plant_resources() -> Result<PathBuf, String> {
     run(cmd, "the meat reduction")?;
     std::fs::rename(&tmp, &file).map_err(|e| format!("{}: {e}", file.display()))?;
     Ok(dir)
+}
+
+/// A modal file needs no regeneration when it is no older than the meat crate's sources (`sources`: their
+/// newest modification time) and this build's reader reads it: a file of another format version or one
+/// whose checksum fails is written again even when it is newer.
+fn modal_file_is_current(file: &Path, sources: Option<std::time::SystemTime>) -> bool {
+    let written = std::fs::metadata(file).and_then(|m| m.modified()).ok();
+    written.is_some() && written >= sources && meat::modal_file::ModalData::read(file).is_ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use meat::modal_file::{ModalData, MuscleData, StoredParams};
+
+    /// A modal file the reader accepts: one kept node a muscle, no modes, no links.
+    fn tiny() -> ModalData {
+        let muscle = MuscleData {
+            mass: 1.0,
+            omega: vec![],
+            kind: vec![],
+            modal_mass: vec![],
+            zeta: vec![],
+            node_ids: vec![0],
+            positions: vec![[0.0; 3]],
+            shapes: vec![],
+            quads: vec![],
+        };
+        ModalData {
+            params: StoredParams::default(),
+            a: muscle.clone(),
+            b: muscle,
+            links: vec![],
+            grasp_nodes: vec![],
+            grasp_weights: vec![],
+            table_nodes: vec![],
+            table_normal: vec![],
+        }
+    }
+
+    /// A newer file is kept only if this build reads it: a version-1 file (what the reducer wrote before
+    /// the format had a checksum) or a damaged one is regenerated; any file older than the sources is.
+    #[test]
+    fn a_modal_file_of_another_version_or_damaged_is_regenerated_even_when_newer() {
+        let file = std::env::temp_dir().join(format!("xtask-modal-{}.modes", std::process::id()));
+        let long_ago = Some(std::time::SystemTime::UNIX_EPOCH);
+        assert!(!modal_file_is_current(&file, long_ago), "missing");
+        let good = tiny().to_bytes();
+        std::fs::write(&file, &good).expect("write");
+        assert!(modal_file_is_current(&file, long_ago));
+        assert!(!modal_file_is_current(&file, Some(std::time::SystemTime::now() + std::time::Duration::from_secs(60))));
+        let mut v1 = good[..8].to_vec();
+        v1.extend_from_slice(&1u32.to_le_bytes());
+        v1.extend_from_slice(&good[36..]);
+        let mut flipped = good.clone();
+        *flipped.last_mut().expect("bytes") ^= 1;
+        for bytes in [v1, flipped, good[..good.len() - 1].to_vec()] {
+            std::fs::write(&file, &bytes).expect("write");
+            assert!(!modal_file_is_current(&file, long_ago));
+        }
+        let _ = std::fs::remove_file(&file);
+    }
 }
