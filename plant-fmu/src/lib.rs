@@ -13,9 +13,10 @@
 //! written by the offline reduction `cargo run --release -p meat --bin reduce -- --out meat.modes`
 //! with the default mesh and mode counts (docs/design.md §2: 12 × 6 × 10 hexahedra per muscle, 60 modes per
 //! muscle plus B's three grasp correction modes). `cargo run -p xtask -- pack plant` runs it into
-//! `target/resources/plant/` when the file is missing or older than the meat sources, and ships that
-//! folder as the FMU's `resources/`. A missing file or one of another format version makes
-//! `fmi2Instantiate` fail with an fmi2Error message that names the file and says how to regenerate it.
+//! `target/resources/plant/` when the file is missing, older than the meat sources or refused by their
+//! reader, and ships that folder as the FMU's `resources/`. A missing, truncated, damaged (checksum),
+//! inconsistent file or one of another format version makes `fmi2Instantiate` return NULL with an
+//! fmi2Error message that names the file, the fault and how to regenerate it (docs/design.md §2.3).
 //!
 //! # Cost
 //! One 1 ms communication step is one internal step (see [`cell`]'s integrator): the robots (grasp
