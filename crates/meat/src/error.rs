@@ -83,7 +83,7 @@ pub enum ModalFileError {
 /// What to do about a file of another format version.
 fn version_hint(found: u32, supported: u32) -> &'static str {
     if found < supported {
-        " (written by an older reducer: re-run it, `cargo run --release -p meat --bin reduce -- --out <file>`)"
+        " (written by an older reducer: write it again with this build's `reduce` binary)"
     } else {
         " (written by a newer reducer than this build)"
     }

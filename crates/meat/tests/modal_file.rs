@@ -85,7 +85,7 @@ fn another_format_version_is_refused_saying_what_to_do() {
     v1.extend_from_slice(&bytes()[HEADER_LEN + 12..]);
     let e = refused(&v1, "format version 1, this reader reads version 2");
     assert!(matches!(e, ModalFileError::UnsupportedVersion { found: 1, supported: 2 }));
-    assert!(e.to_string().contains("cargo run --release -p meat --bin reduce"), "{e}");
+    assert!(e.to_string().contains("older reducer: write it again with this build's `reduce` binary"), "{e}");
     let mut v3 = bytes().to_vec();
     v3[8..12].copy_from_slice(&3u32.to_le_bytes());
     refused(&v3, "format version 3, this reader reads version 2 (written by a newer reducer");
