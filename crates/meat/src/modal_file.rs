@@ -289,7 +289,8 @@ impl<'a> R<'a> {
         if kind.len() != n || modal_mass.len() != n || zeta.len() != n {
             return Err(ModalFileError::Corrupt(format!("{} differ in length", what("per-mode arrays"))));
         }
-        if p.len() != 3 * nn || shapes.len() != 3 * nn * n || q.len() % 4 != 0 {
+        let shape_len = nn.checked_mul(3 * n);
+        if p.len() != 3 * nn || Some(shapes.len()) != shape_len || q.len() % 4 != 0 {
             return Err(ModalFileError::Corrupt(format!("{} inconsistent with its node count", what("node arrays"))));
         }
         Ok(MuscleData {
