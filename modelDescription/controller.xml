@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable list in code by crates/fmi2; do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="controller" guid="{91dc75d5-6da8-5dbd-abf4-f3c477ee8fee}" description="Controller of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): vision guide line, passage sequencer, Cartesian computed torque for the cutter, impedance for the puller" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="controller" guid="{9f374b9b-9adc-5e3b-9fff-1a4d66002fcd}" description="Controller of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): vision guide line, passage sequencer, Cartesian computed torque for the cutter, impedance for the puller" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -2487,6 +2487,10 @@
     <ScalarVariable name="phase" valueReference="614" description="Phase: 0 hold/retract, 1 approach, 2 descend, 3 cut, 4 rise, 5 return, 6 done" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
+    <!-- index 616 -->
+    <ScalarVariable name="plan_feasible" valueReference="615" description="False from the first passage whose plan failed a check (the cut out of the cutting robot&apos;s reach, intact links outside the cut&apos;s x range, the approach height not above the links, a depth that cuts no link); the log says which" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2513,6 +2517,7 @@
       <Unknown index="613"/>
       <Unknown index="614"/>
       <Unknown index="615"/>
+      <Unknown index="616"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="593"/>
@@ -2538,6 +2543,7 @@
       <Unknown index="613"/>
       <Unknown index="614"/>
       <Unknown index="615"/>
+      <Unknown index="616"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,6 +4,7 @@
 //! non-finite torque).
 
 use crate::cutting_robot::{cutting_torque, CuttingGains, RobotModel};
+use crate::feasibility::check_passage;
 use crate::pulling_robot::{pull_set_point, pulling_torque, PullingGains};
 use crate::sequencer::{Phase, SequenceConfig, Sequencer, SequencerEvent};
 use crate::trajectory::{heading_of, Desired, Quadratic};
@@ -93,6 +94,8 @@ pub struct Outputs {
     /// 1-based passage (0 before the first, number of passages + 1 when done).
     pub passage: i32,
     pub phase: i32,
+    /// False from the first passage whose plan failed a check of [`crate::feasibility`] on.
+    pub plan_feasible: bool,
 }
 
 /// A message for the log: `warning` ones are defined behaviours for bad input.
@@ -122,6 +125,8 @@ pub struct State {
     pub outputs: Outputs,
     /// Largest position and orientation tracking errors of the cutter during cuts (m, rad): diagnostics.
     pub max_cut_error: [f64; 2],
+    /// Whether every passage so far passed the plan checks ([`crate::feasibility`]).
+    pub plan_feasible: bool,
 }
 
 /// The controller: parameters, the controller's robot models (derived from the parameters) and state.
@@ -196,8 +201,9 @@ impl Controller {
             last_puller_tau: [0.0; 7],
             cutter_bad: false,
             puller_bad: false,
-            outputs: Outputs::default(),
+            outputs: Outputs { plan_feasible: true, ..Outputs::default() },
             max_cut_error: [0.0; 2],
+            plan_feasible: true,
         };
         Self { params, cutter, puller, state }
     }
@@ -220,7 +226,7 @@ impl Controller {
             self.start_sequencer(t, &inp.cutter_q);
         }
         let mut target = self.state.outputs.target;
-        if let Some(d) = self.desired_knife_state(t, guide, log) {
+        if let Some(d) = self.desired_knife_state(t, guide, &inp.cutter_q, &inp.links, log) {
             target = d.p;
             if cutter_ok {
                 self.command_cutter(&d, inp);
@@ -260,7 +266,14 @@ impl Controller {
     /// In Experiment 2 the cut follows the guide shifted by the filtered Δy and its rate (eqs. 18–19):
     /// Δy goes in while the knife was cutting when the step began (so the rise starts where the cut
     /// ended), its rate while it cuts after.
-    fn desired_knife_state(&mut self, t: f64, guide: Option<Quadratic>, log: &mut Vec<Message>) -> Option<Desired> {
+    fn desired_knife_state(
+        &mut self,
+        t: f64,
+        guide: Option<Quadratic>,
+        q: &[f64; 7],
+        links: &[LinkObservation],
+        log: &mut Vec<Message>,
+    ) -> Option<Desired> {
         let seq = self.state.sequencer.as_mut()?;
         let local = self.params.local_update;
         let dy = if local && seq.is_cutting() { self.state.dy } else { 0.0 };
@@ -271,13 +284,16 @@ impl Controller {
         }
         for e in events {
             match e {
-                SequencerEvent::PassageStarted { passage, curve } => log.push(event(
-                    t,
-                    format_args!(
-                        "passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}",
-                        curve.a2, curve.a1, curve.a0
-                    ),
-                )),
+                SequencerEvent::PassageStarted { passage, curve } => {
+                    log.push(event(
+                        t,
+                        format_args!(
+                            "passage {passage}: guide y = {:.5} x² + {:.5} x + {:.5}",
+                            curve.a2, curve.a1, curve.a0
+                        ),
+                    ));
+                    self.check_plan(t, passage, &curve, q, links, log);
+                }
                 SequencerEvent::NoGuide { passage } => {
                     log.push(warning(t, format_args!("no guide line for passage {passage}; retracting and waiting")))
                 }
@@ -285,6 +301,25 @@ impl Controller {
             }
         }
         Some(d)
+    }
+
+    /// The plan checks of passage `passage` (1-based) on `curve`, from the cutter at `q`, against the `links`
+    /// the camera sees: each failed check is a warning, and `plan_feasible` goes false.
+    fn check_plan(
+        &mut self,
+        t: f64,
+        passage: usize,
+        curve: &Quadratic,
+        q: &[f64; 7],
+        links: &[LinkObservation],
+        log: &mut Vec<Message>,
+    ) {
+        let cfg = &self.params.sequence;
+        let Some(depth) = cfg.depths.get(passage.wrapping_sub(1)).copied() else { return };
+        for problem in check_passage(&mut self.cutter, q, curve, depth, cfg, links) {
+            log.push(warning(t, format_args!("passage {passage}: {problem}")));
+            self.state.plan_feasible = false;
+        }
     }
 
     /// The cutting robot's torques for the desired state `d` (eqs. 15–17), clamped to the limits and
@@ -339,6 +374,7 @@ impl Controller {
             dy: self.state.dy,
             passage: seq.map_or(0, Sequencer::passage_number),
             phase: seq.map_or(Phase::Hold, |s| s.phase).number(),
+            plan_feasible: self.state.plan_feasible,
         };
         self.state.outputs.clone()
     }
@@ -404,6 +440,7 @@ mod tests {
         assert!(finite(&out.cutter_tau) && finite(&out.puller_tau));
         assert_eq!((out.passage, out.phase), (1, Phase::Approach.number()));
         assert!(log.iter().all(|m| !m.warning), "{log:?}");
+        assert!(out.plan_feasible);
         // At rest at home and on the grasp, with no wrench and no pull yet: the torques are the gravity
         // torques of the controller's models (the knife's target is its measured pose, to rounding).
         for (robot, q, tau) in
@@ -413,6 +450,28 @@ mod tests {
             let g = lwr::rnea::gravity(&m.model, &mut m.data, &Vector7::from(q));
             assert!(g.amax() > 1.0 && (Vector7::from(tau) - g).amax() < 1e-6 * g.amax(), "{robot:?}: {tau:?} vs {g}");
         }
+    }
+
+    #[test]
+    fn a_plan_the_robot_cannot_carry_out_is_reported_and_the_output_flag_falls() {
+        let mut params = Params::default();
+        params.sequence.x_start = 1.3;
+        params.sequence.x_end = 1.6;
+        let mut c = Controller::new(params);
+        let mut log = vec![];
+        let out = c.step(0.0, 1e-3, &Inputs::default(), &mut log);
+        assert_eq!(out.passage, 1);
+        assert!(!out.plan_feasible);
+        let warnings: Vec<&str> = log.iter().filter(|m| m.warning).map(|m| m.text.as_str()).collect();
+        assert!(
+            warnings.iter().any(|w| w.contains("passage 1: the cut is out of the cutting robot's reach")),
+            "{warnings:?}"
+        );
+        assert!(warnings.iter().any(|w| w.contains("outside the cut's x range")), "{warnings:?}");
+        // the controller still commands (the checks report, they do not stop the sequence)
+        assert!(finite(&out.cutter_tau) && finite(&out.puller_tau));
+        // latched: still false later
+        assert!(!c.step(1e-3, 1e-3, &Inputs::default(), &mut log).plan_feasible);
     }
 
     #[test]

@@ -74,6 +74,7 @@ enum Slot {
     GuideDy,
     Passage,
     Phase,
+    PlanFeasible,
 }
 
 fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
@@ -177,6 +178,13 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     slots.push(Slot::Passage);
     t.integer_output(names::PHASE, &format!("Phase: {}", Phase::legend()));
     slots.push(Slot::Phase);
+    t.boolean_output(
+        names::PLAN_FEASIBLE,
+        "False from the first passage whose plan failed a check (the cut out of the cutting robot's reach, intact \
+         links outside the cut's x range, the approach height not above the links, a depth that cuts no link); \
+         the log says which",
+    );
+    slots.push(Slot::PlanFeasible);
     debug_assert_eq!(t.len(), slots.len());
     debug_assert_eq!(LINKS, inputs.links.len());
     (t.build(), slots)
@@ -390,6 +398,7 @@ impl FmuModel for ControllerFmu {
         match Self::slot(vr)? {
             Slot::LocalUpdate => Ok(self.controller.params.local_update),
             Slot::LinkIntact(k) => Ok(self.inputs.links.get(k).map(|l| l.intact).unwrap_or(false)),
+            Slot::PlanFeasible => Ok(self.outputs().plan_feasible),
             _ => Err(format!("{vr} is not a Boolean")),
         }
     }

@@ -6,6 +6,7 @@
 
 pub mod controller;
 pub mod cutting_robot;
+pub mod feasibility;
 pub mod fmu;
 pub mod pulling_robot;
 pub mod sequencer;
