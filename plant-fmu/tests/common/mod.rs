@@ -77,8 +77,6 @@ impl KnifeScript {
     /// Home → above the start (x = 0.36) → down to `depth` → along the guide curve of the top
     /// intact region (y_s(x, depth + 0.01)) every 2 cm to x = 0.64 → up to 0.40. Ends at 3.0 s.
     pub fn cut_at(model: &Model, q_home: &Vector7, depth: f64) -> Self {
-        let mut d = Data::new(model);
-        let r_init = lwr::kinematics::forward(model, &mut d, q_home).rotation;
         let y = |x: f64| y_surface(x, depth + 0.01);
         let mut targets = vec![(0.5, [0.36, y(0.36), 0.40]), (1.0, [0.36, y(0.36), depth])];
         for i in 1..=14 {
@@ -86,9 +84,16 @@ impl KnifeScript {
             targets.push((1.0 + 0.1 * i as f64, [x, y(x), depth]));
         }
         targets.push((2.9, [0.64, y(0.64), 0.40]));
+        Self::through(model, q_home, &targets)
+    }
+
+    /// From home (at t = 0) through knife-tip targets `(time (s), world point (m))`, knife down (R_init).
+    pub fn through(model: &Model, q_home: &Vector7, targets: &[(f64, [f64; 3])]) -> Self {
+        let mut d = Data::new(model);
+        let r_init = lwr::kinematics::forward(model, &mut d, q_home).rotation;
         let mut waypoints = vec![(0.0, *q_home)];
         let mut q = *q_home;
-        for (t, p) in targets {
+        for &(t, p) in targets {
             let target = lwr::Placement::new(r_init, lwr::Vector3::from(p));
             let sol = lwr::ik::solve(model, &mut d, &target, &q, &lwr::ik::IkOptions::default()).expect("IK converges");
             q = sol.q;
@@ -122,12 +127,13 @@ pub fn meat_energy_by_definition(c: &Cell) -> f64 {
     let (m, s) = (c.meat(), &c.state().meat);
     let modal: f64 =
         (0..m.n_modes()).map(|i| 0.5 * (s.v[i] * s.v[i] / m.inv_mass[i] + m.stiffness[i] * s.q[i] * s.q[i])).sum();
-    let links: f64 = (0..m.n_links())
-        .filter(|&l| s.intact[l])
-        .map(|l| {
-            let (ua, ub) = meat::dynamics::link_end_displacements(m, &s.q, l);
-            0.5 * m.params.link_stiffness * (0..3).map(|i| (ub[i] - ua[i]).powi(2)).sum::<f64>()
-        })
-        .sum();
+    let links: f64 = (0..m.n_links()).filter(|&l| s.intact[l]).map(|l| link_energy(c, l)).sum();
     modal + links
+}
+
+/// ½ k |u_B − u_A|² of link `l` from its ends' displacements, intact or not (J).
+pub fn link_energy(c: &Cell, l: usize) -> f64 {
+    let m = c.meat();
+    let (ua, ub) = meat::dynamics::link_end_displacements(m, &c.state().meat.q, l);
+    0.5 * m.params.link_stiffness * (0..3).map(|i| (ub[i] - ua[i]).powi(2)).sum::<f64>()
 }
