@@ -238,7 +238,8 @@ impl ControllerFmu {
 
     fn apply_passages(&mut self) {
         let n = self.passages.clamp(1, 5) as usize;
-        self.controller.params.sequence.depths.truncate(n);
+        // the parameters keep every depth: each stays readable, as the model description declares it
+        self.controller.params.sequence.passages = n;
     }
 }
 

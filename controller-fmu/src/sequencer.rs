@@ -15,6 +15,8 @@ pub use cell_interface::Phase;
 pub struct SequenceConfig {
     /// Cutting depths of the passages, Table II (m).
     pub depths: Vec<f64>,
+    /// How many passages run: the first ones of `depths` (all of them if more).
+    pub passages: usize,
     /// Block extremities along x (m); the cut runs from `x_start − margin` to `x_end + margin`.
     pub x_start: f64,
     pub x_end: f64,
@@ -35,6 +37,7 @@ impl Default for SequenceConfig {
     fn default() -> Self {
         Self {
             depths: cell_interface::passages::DEPTHS.to_vec(),
+            passages: cell_interface::passages::DEPTHS.len(),
             x_start: 0.38,
             x_end: 0.62,
             margin: 0.02,
@@ -46,6 +49,13 @@ impl Default for SequenceConfig {
             t_rise: 1.0,
             t_return: 1.5,
         }
+    }
+}
+
+impl SequenceConfig {
+    /// The depth of passage `passage` (0-based), if it runs (m).
+    fn depth(&self, passage: usize) -> Option<f64> {
+        self.depths.get(passage).copied().filter(|_| passage < self.passages)
     }
 }
 
@@ -144,7 +154,7 @@ impl Sequencer {
         // A bounded number of transitions per call (a very long communication step may pass several).
         for _ in 0..64 {
             let end = self.start + self.duration(cfg);
-            let depth = cfg.depths.get(self.passage).copied();
+            let depth = cfg.depth(self.passage);
             if self.phase == Phase::Hold {
                 match (guide, depth) {
                     (Some(c), Some(_)) => {
@@ -184,7 +194,7 @@ impl Sequencer {
                     self.dy_end = 0.0;
                     self.start = end;
                     self.segment = Segment::Move(rest(from.p, from.theta));
-                    if self.passage >= cfg.depths.len() {
+                    if cfg.depth(self.passage).is_none() {
                         self.phase = Phase::Done;
                         events.push(SequencerEvent::PhaseChanged(Phase::Done));
                         break;
@@ -296,6 +306,15 @@ mod tests {
         // The approach ends at the curve's heading at the start extremity (no orientation step at the cut).
         let d = at(2.5).1;
         assert!((d.theta - C.slope(0.36).atan()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fewer_passages_end_after_the_last_one_that_runs() {
+        let cfg = SequenceConfig { passages: 2, ..Default::default() };
+        let out = run(&cfg, Some(C), 1e-3, 19.0);
+        let at = |t: f64| out[(t / 1e-3).round() as usize];
+        assert_eq!((at(17.5).2, at(17.5).3), (Phase::Return, 1));
+        assert_eq!(at(18.5).2, Phase::Done);
     }
 
     #[test]
