@@ -460,6 +460,7 @@ fn without_damping_the_implicit_meat_update_is_the_explicit_one() {
     let a = meat::modal_accelerations(m, &s, &wrench, &mut ws).to_vec();
     let scale = a.iter().fold(0.0f64, |x, y| x.max(y.abs()));
     let err = dv.iter().zip(&a).map(|(d, a)| (d - 1e-3 * a).abs()).fold(0.0, f64::max);
+    println!("Δq̇ − h q̈: {:.2e} of the largest h q̈", err / (1e-3 * scale));
     // the implicit update's products are single precision: within 10⁻⁶ of the largest increment
     assert!(err <= 1e-6 * 1e-3 * scale, "Δq̇ differs from h q̈ by {err} (largest h q̈ {})", 1e-3 * scale);
 }
