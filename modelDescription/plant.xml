@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable list in code by crates/fmi2; do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{0cfc9370-720f-5aa8-92c1-ef76c002ab78}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{88ca5c02-dfce-5a0e-ad7e-38f33ebe456a}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -12,6 +12,7 @@
     <Unit name="N.s"/>
     <Unit name="N.s/m"/>
     <Unit name="N/m"/>
+    <Unit name="kg^0.5.m"/>
     <Unit name="m"/>
     <Unit name="m/s"/>
     <Unit name="rad"/>
@@ -2440,6 +2441,498 @@
     <ScalarVariable name="meat.energy" valueReference="602" description="Meat mechanical energy: modal kinetic + strain + link springs" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- index 604 -->
+    <ScalarVariable name="meat.A.q[1]" valueReference="603" description="Modal coordinate 1 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 605 -->
+    <ScalarVariable name="meat.A.q[2]" valueReference="604" description="Modal coordinate 2 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 606 -->
+    <ScalarVariable name="meat.A.q[3]" valueReference="605" description="Modal coordinate 3 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 607 -->
+    <ScalarVariable name="meat.A.q[4]" valueReference="606" description="Modal coordinate 4 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 608 -->
+    <ScalarVariable name="meat.A.q[5]" valueReference="607" description="Modal coordinate 5 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 609 -->
+    <ScalarVariable name="meat.A.q[6]" valueReference="608" description="Modal coordinate 6 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 610 -->
+    <ScalarVariable name="meat.A.q[7]" valueReference="609" description="Modal coordinate 7 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 611 -->
+    <ScalarVariable name="meat.A.q[8]" valueReference="610" description="Modal coordinate 8 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 612 -->
+    <ScalarVariable name="meat.A.q[9]" valueReference="611" description="Modal coordinate 9 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 613 -->
+    <ScalarVariable name="meat.A.q[10]" valueReference="612" description="Modal coordinate 10 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 614 -->
+    <ScalarVariable name="meat.A.q[11]" valueReference="613" description="Modal coordinate 11 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 615 -->
+    <ScalarVariable name="meat.A.q[12]" valueReference="614" description="Modal coordinate 12 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 616 -->
+    <ScalarVariable name="meat.A.q[13]" valueReference="615" description="Modal coordinate 13 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 617 -->
+    <ScalarVariable name="meat.A.q[14]" valueReference="616" description="Modal coordinate 14 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 618 -->
+    <ScalarVariable name="meat.A.q[15]" valueReference="617" description="Modal coordinate 15 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 619 -->
+    <ScalarVariable name="meat.A.q[16]" valueReference="618" description="Modal coordinate 16 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 620 -->
+    <ScalarVariable name="meat.A.q[17]" valueReference="619" description="Modal coordinate 17 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 621 -->
+    <ScalarVariable name="meat.A.q[18]" valueReference="620" description="Modal coordinate 18 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 622 -->
+    <ScalarVariable name="meat.A.q[19]" valueReference="621" description="Modal coordinate 19 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 623 -->
+    <ScalarVariable name="meat.A.q[20]" valueReference="622" description="Modal coordinate 20 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 624 -->
+    <ScalarVariable name="meat.A.q[21]" valueReference="623" description="Modal coordinate 21 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 625 -->
+    <ScalarVariable name="meat.A.q[22]" valueReference="624" description="Modal coordinate 22 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 626 -->
+    <ScalarVariable name="meat.A.q[23]" valueReference="625" description="Modal coordinate 23 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 627 -->
+    <ScalarVariable name="meat.A.q[24]" valueReference="626" description="Modal coordinate 24 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 628 -->
+    <ScalarVariable name="meat.A.q[25]" valueReference="627" description="Modal coordinate 25 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 629 -->
+    <ScalarVariable name="meat.A.q[26]" valueReference="628" description="Modal coordinate 26 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 630 -->
+    <ScalarVariable name="meat.A.q[27]" valueReference="629" description="Modal coordinate 27 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 631 -->
+    <ScalarVariable name="meat.A.q[28]" valueReference="630" description="Modal coordinate 28 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 632 -->
+    <ScalarVariable name="meat.A.q[29]" valueReference="631" description="Modal coordinate 29 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 633 -->
+    <ScalarVariable name="meat.A.q[30]" valueReference="632" description="Modal coordinate 30 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 634 -->
+    <ScalarVariable name="meat.A.q[31]" valueReference="633" description="Modal coordinate 31 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 635 -->
+    <ScalarVariable name="meat.A.q[32]" valueReference="634" description="Modal coordinate 32 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 636 -->
+    <ScalarVariable name="meat.A.q[33]" valueReference="635" description="Modal coordinate 33 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 637 -->
+    <ScalarVariable name="meat.A.q[34]" valueReference="636" description="Modal coordinate 34 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 638 -->
+    <ScalarVariable name="meat.A.q[35]" valueReference="637" description="Modal coordinate 35 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 639 -->
+    <ScalarVariable name="meat.A.q[36]" valueReference="638" description="Modal coordinate 36 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 640 -->
+    <ScalarVariable name="meat.A.q[37]" valueReference="639" description="Modal coordinate 37 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 641 -->
+    <ScalarVariable name="meat.A.q[38]" valueReference="640" description="Modal coordinate 38 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 642 -->
+    <ScalarVariable name="meat.A.q[39]" valueReference="641" description="Modal coordinate 39 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 643 -->
+    <ScalarVariable name="meat.A.q[40]" valueReference="642" description="Modal coordinate 40 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 644 -->
+    <ScalarVariable name="meat.A.q[41]" valueReference="643" description="Modal coordinate 41 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 645 -->
+    <ScalarVariable name="meat.A.q[42]" valueReference="644" description="Modal coordinate 42 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 646 -->
+    <ScalarVariable name="meat.A.q[43]" valueReference="645" description="Modal coordinate 43 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 647 -->
+    <ScalarVariable name="meat.A.q[44]" valueReference="646" description="Modal coordinate 44 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 648 -->
+    <ScalarVariable name="meat.A.q[45]" valueReference="647" description="Modal coordinate 45 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 649 -->
+    <ScalarVariable name="meat.A.q[46]" valueReference="648" description="Modal coordinate 46 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 650 -->
+    <ScalarVariable name="meat.A.q[47]" valueReference="649" description="Modal coordinate 47 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 651 -->
+    <ScalarVariable name="meat.A.q[48]" valueReference="650" description="Modal coordinate 48 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 652 -->
+    <ScalarVariable name="meat.A.q[49]" valueReference="651" description="Modal coordinate 49 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 653 -->
+    <ScalarVariable name="meat.A.q[50]" valueReference="652" description="Modal coordinate 50 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 654 -->
+    <ScalarVariable name="meat.A.q[51]" valueReference="653" description="Modal coordinate 51 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 655 -->
+    <ScalarVariable name="meat.A.q[52]" valueReference="654" description="Modal coordinate 52 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 656 -->
+    <ScalarVariable name="meat.A.q[53]" valueReference="655" description="Modal coordinate 53 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 657 -->
+    <ScalarVariable name="meat.A.q[54]" valueReference="656" description="Modal coordinate 54 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 658 -->
+    <ScalarVariable name="meat.A.q[55]" valueReference="657" description="Modal coordinate 55 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 659 -->
+    <ScalarVariable name="meat.A.q[56]" valueReference="658" description="Modal coordinate 56 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 660 -->
+    <ScalarVariable name="meat.A.q[57]" valueReference="659" description="Modal coordinate 57 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 661 -->
+    <ScalarVariable name="meat.A.q[58]" valueReference="660" description="Modal coordinate 58 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 662 -->
+    <ScalarVariable name="meat.A.q[59]" valueReference="661" description="Modal coordinate 59 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 663 -->
+    <ScalarVariable name="meat.A.q[60]" valueReference="662" description="Modal coordinate 60 of muscle A (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 664 -->
+    <ScalarVariable name="meat.B.q[1]" valueReference="663" description="Modal coordinate 1 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 665 -->
+    <ScalarVariable name="meat.B.q[2]" valueReference="664" description="Modal coordinate 2 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 666 -->
+    <ScalarVariable name="meat.B.q[3]" valueReference="665" description="Modal coordinate 3 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 667 -->
+    <ScalarVariable name="meat.B.q[4]" valueReference="666" description="Modal coordinate 4 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 668 -->
+    <ScalarVariable name="meat.B.q[5]" valueReference="667" description="Modal coordinate 5 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 669 -->
+    <ScalarVariable name="meat.B.q[6]" valueReference="668" description="Modal coordinate 6 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 670 -->
+    <ScalarVariable name="meat.B.q[7]" valueReference="669" description="Modal coordinate 7 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 671 -->
+    <ScalarVariable name="meat.B.q[8]" valueReference="670" description="Modal coordinate 8 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 672 -->
+    <ScalarVariable name="meat.B.q[9]" valueReference="671" description="Modal coordinate 9 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 673 -->
+    <ScalarVariable name="meat.B.q[10]" valueReference="672" description="Modal coordinate 10 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 674 -->
+    <ScalarVariable name="meat.B.q[11]" valueReference="673" description="Modal coordinate 11 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 675 -->
+    <ScalarVariable name="meat.B.q[12]" valueReference="674" description="Modal coordinate 12 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 676 -->
+    <ScalarVariable name="meat.B.q[13]" valueReference="675" description="Modal coordinate 13 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 677 -->
+    <ScalarVariable name="meat.B.q[14]" valueReference="676" description="Modal coordinate 14 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 678 -->
+    <ScalarVariable name="meat.B.q[15]" valueReference="677" description="Modal coordinate 15 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 679 -->
+    <ScalarVariable name="meat.B.q[16]" valueReference="678" description="Modal coordinate 16 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 680 -->
+    <ScalarVariable name="meat.B.q[17]" valueReference="679" description="Modal coordinate 17 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 681 -->
+    <ScalarVariable name="meat.B.q[18]" valueReference="680" description="Modal coordinate 18 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 682 -->
+    <ScalarVariable name="meat.B.q[19]" valueReference="681" description="Modal coordinate 19 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 683 -->
+    <ScalarVariable name="meat.B.q[20]" valueReference="682" description="Modal coordinate 20 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 684 -->
+    <ScalarVariable name="meat.B.q[21]" valueReference="683" description="Modal coordinate 21 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 685 -->
+    <ScalarVariable name="meat.B.q[22]" valueReference="684" description="Modal coordinate 22 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 686 -->
+    <ScalarVariable name="meat.B.q[23]" valueReference="685" description="Modal coordinate 23 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 687 -->
+    <ScalarVariable name="meat.B.q[24]" valueReference="686" description="Modal coordinate 24 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 688 -->
+    <ScalarVariable name="meat.B.q[25]" valueReference="687" description="Modal coordinate 25 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 689 -->
+    <ScalarVariable name="meat.B.q[26]" valueReference="688" description="Modal coordinate 26 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 690 -->
+    <ScalarVariable name="meat.B.q[27]" valueReference="689" description="Modal coordinate 27 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 691 -->
+    <ScalarVariable name="meat.B.q[28]" valueReference="690" description="Modal coordinate 28 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 692 -->
+    <ScalarVariable name="meat.B.q[29]" valueReference="691" description="Modal coordinate 29 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 693 -->
+    <ScalarVariable name="meat.B.q[30]" valueReference="692" description="Modal coordinate 30 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 694 -->
+    <ScalarVariable name="meat.B.q[31]" valueReference="693" description="Modal coordinate 31 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 695 -->
+    <ScalarVariable name="meat.B.q[32]" valueReference="694" description="Modal coordinate 32 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 696 -->
+    <ScalarVariable name="meat.B.q[33]" valueReference="695" description="Modal coordinate 33 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 697 -->
+    <ScalarVariable name="meat.B.q[34]" valueReference="696" description="Modal coordinate 34 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 698 -->
+    <ScalarVariable name="meat.B.q[35]" valueReference="697" description="Modal coordinate 35 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 699 -->
+    <ScalarVariable name="meat.B.q[36]" valueReference="698" description="Modal coordinate 36 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 700 -->
+    <ScalarVariable name="meat.B.q[37]" valueReference="699" description="Modal coordinate 37 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 701 -->
+    <ScalarVariable name="meat.B.q[38]" valueReference="700" description="Modal coordinate 38 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 702 -->
+    <ScalarVariable name="meat.B.q[39]" valueReference="701" description="Modal coordinate 39 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 703 -->
+    <ScalarVariable name="meat.B.q[40]" valueReference="702" description="Modal coordinate 40 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 704 -->
+    <ScalarVariable name="meat.B.q[41]" valueReference="703" description="Modal coordinate 41 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 705 -->
+    <ScalarVariable name="meat.B.q[42]" valueReference="704" description="Modal coordinate 42 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 706 -->
+    <ScalarVariable name="meat.B.q[43]" valueReference="705" description="Modal coordinate 43 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 707 -->
+    <ScalarVariable name="meat.B.q[44]" valueReference="706" description="Modal coordinate 44 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 708 -->
+    <ScalarVariable name="meat.B.q[45]" valueReference="707" description="Modal coordinate 45 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 709 -->
+    <ScalarVariable name="meat.B.q[46]" valueReference="708" description="Modal coordinate 46 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 710 -->
+    <ScalarVariable name="meat.B.q[47]" valueReference="709" description="Modal coordinate 47 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 711 -->
+    <ScalarVariable name="meat.B.q[48]" valueReference="710" description="Modal coordinate 48 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 712 -->
+    <ScalarVariable name="meat.B.q[49]" valueReference="711" description="Modal coordinate 49 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 713 -->
+    <ScalarVariable name="meat.B.q[50]" valueReference="712" description="Modal coordinate 50 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 714 -->
+    <ScalarVariable name="meat.B.q[51]" valueReference="713" description="Modal coordinate 51 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 715 -->
+    <ScalarVariable name="meat.B.q[52]" valueReference="714" description="Modal coordinate 52 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 716 -->
+    <ScalarVariable name="meat.B.q[53]" valueReference="715" description="Modal coordinate 53 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 717 -->
+    <ScalarVariable name="meat.B.q[54]" valueReference="716" description="Modal coordinate 54 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 718 -->
+    <ScalarVariable name="meat.B.q[55]" valueReference="717" description="Modal coordinate 55 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 719 -->
+    <ScalarVariable name="meat.B.q[56]" valueReference="718" description="Modal coordinate 56 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 720 -->
+    <ScalarVariable name="meat.B.q[57]" valueReference="719" description="Modal coordinate 57 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 721 -->
+    <ScalarVariable name="meat.B.q[58]" valueReference="720" description="Modal coordinate 58 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 722 -->
+    <ScalarVariable name="meat.B.q[59]" valueReference="721" description="Modal coordinate 59 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 723 -->
+    <ScalarVariable name="meat.B.q[60]" valueReference="722" description="Modal coordinate 60 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 724 -->
+    <ScalarVariable name="meat.B.q[61]" valueReference="723" description="Modal coordinate 61 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 725 -->
+    <ScalarVariable name="meat.B.q[62]" valueReference="724" description="Modal coordinate 62 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
+    <!-- index 726 -->
+    <ScalarVariable name="meat.B.q[63]" valueReference="725" description="Modal coordinate 63 of muscle B (mass-normalized mode; displacement = shape * q, shapes in resources/meat.modes)" causality="output" variability="continuous">
+      <Real unit="kg^0.5.m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -3003,6 +3496,129 @@
       <Unknown index="601"/>
       <Unknown index="602"/>
       <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="44"/>
@@ -3565,6 +4181,129 @@
       <Unknown index="601"/>
       <Unknown index="602"/>
       <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,9 +17,12 @@ use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
-pub const MODAL_FILE: &str = "meat.modes";
+pub const MODAL_FILE: &str = names::MODAL_FILE;
 /// Number of aponeurosis links the variable table exposes (the cell's grid, 13 × 10).
 pub const LINKS: usize = grid::LINKS;
+/// Modal coordinates the variable table exposes per muscle, A then B: the default reduction's 60 modes and
+/// B's 60 + 3 grasp corrections (docs/design.md §2.3). A modal file with other counts is refused.
+pub const MODES: [usize; 2] = [60, 63];
 
 const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     "joint_friction", "N.m.s/rad", "Viscous friction of every joint of both robots", |p| p.joint_friction;
@@ -58,6 +61,8 @@ enum Slot {
     LinksIntact,
     Opening,
     Energy,
+    /// Index into the stacked modal coordinates `q = [q_A; q_B]`.
+    ModalQ(usize),
 }
 
 /// Maps an array index to its slot.
@@ -189,6 +194,26 @@ impl TableBuilder {
     }
 }
 
+impl TableBuilder {
+    /// The meat's modal coordinates `meat.A.q[i]`, `meat.B.q[i]`: with the modal file in `resources/` they
+    /// give the deformed surface (docs/replay.md).
+    fn modal_coordinates(&mut self) {
+        let mut stacked = 0;
+        for (muscle, n) in names::Muscle::ALL.into_iter().zip(MODES) {
+            for i in 0..n {
+                let description = format!(
+                    "Modal coordinate {} of muscle {} (mass-normalized mode; displacement = shape * q, shapes in resources/{MODAL_FILE})",
+                    i + 1,
+                    muscle.name()
+                );
+                let vr = self.t.real_output(&names::modal_coordinate(muscle, i), "kg^0.5.m", &description);
+                self.slot(vr, Slot::ModalQ(stacked));
+                stacked += 1;
+            }
+        }
+    }
+}
+
 fn build_table() -> Table {
     let mut b = TableBuilder { t: VariableTable::new(), slots: vec![] };
     b.parameters();
@@ -196,6 +221,7 @@ fn build_table() -> Table {
     b.robot_outputs();
     let (coordinate_vrs, intact_vrs) = b.links();
     b.cell_outputs();
+    b.modal_coordinates();
     debug_assert_eq!(b.t.len(), b.slots.len());
     Table { variables: b.t.build(), slots: b.slots, coordinate_vrs, intact_vrs }
 }
@@ -252,6 +278,10 @@ fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
     let data = ModalData::read(&path).map_err(|e| {
         format!("{}: {e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)", path.display())
     })?;
+    let modes = [data.a.n_modes(), data.b.n_modes()];
+    if modes != MODES {
+        return Err(format!("{}: {modes:?} modes (A, B), but this FMU's variables expose {MODES:?}", path.display()));
+    }
     if data.links.len() != LINKS {
         return Err(format!("{}: {} links, but this FMU's variables expose {LINKS}", path.display(), data.links.len()));
     }
@@ -328,6 +358,7 @@ impl PlantFmu {
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
             Slot::Energy => *self.outputs.energy.get_or_insert_with(|| self.cell.meat_energy()),
+            Slot::ModalQ(i) => s.meat.q.get(i).copied().unwrap_or(f64::NAN),
             _ => return Err(format!("{vr} is not a Real")),
         })
     }

@@ -143,6 +143,44 @@ pub const OPENING: &str = "opening";
 /// The meat's mechanical energy (J).
 pub const MEAT_ENERGY: &str = "meat.energy";
 
+/// The two muscles of the meat (docs/design.md §2.2): A on the cutter's side, clamped on its outer face; B on
+/// the table, held by the puller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Muscle {
+    A,
+    B,
+}
+
+impl Muscle {
+    pub const ALL: [Muscle; 2] = [Muscle::A, Muscle::B];
+
+    /// The muscle's letter, as its variables write it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Muscle::A => "A",
+            Muscle::B => "B",
+        }
+    }
+}
+
+/// `meat.A.q[i+1]`: modal coordinate `i` (0-based) of `muscle` (kg^½·m, mass-normalized modes): the
+/// deformation a tool rebuilds as rest + Σ shape·q from the modal file (docs/replay.md).
+pub fn modal_coordinate(muscle: Muscle, i: usize) -> String {
+    indexed(&modal_array(muscle), i + 1)
+}
+
+/// The pattern of every modal coordinate of `muscle` (`meat.A.q[*]`).
+pub fn every_modal_coordinate(muscle: Muscle) -> String {
+    indexed(&modal_array(muscle), "*")
+}
+
+fn modal_array(muscle: Muscle) -> String {
+    format!("meat.{}.q", muscle.name())
+}
+
+/// The meat's modal file in the plant FMU's `resources/` (docs/design.md §2.3; its layout in docs/replay.md).
+pub const MODAL_FILE: &str = "meat.modes";
+
 /// The desired knife tip of the controller (m): `target.x`, `target.y`, `target.z`.
 pub const TARGET: [&str; 3] = ["target.x", "target.y", "target.z"];
 /// Coefficients a0, a1, a2 of the controller's latest guide line y = a2 x² + a1 x + a0 (eq. 7).
@@ -182,6 +220,8 @@ mod tests {
         assert_eq!(link_coord(129, 2), "link[130].z");
         assert_eq!(link_intact(0), "link[1].intact");
         assert_eq!(every_link(INTACT), "link[*].intact");
+        assert_eq!(modal_coordinate(Muscle::B, 62), "meat.B.q[63]");
+        assert_eq!(every_modal_coordinate(Muscle::A), "meat.A.q[*]");
         assert_eq!(DEPTHS.len(), crate::passages::PASSAGES);
         for (i, d) in DEPTHS.iter().enumerate() {
             assert_eq!(*d, indexed("depth", i + 1));
