@@ -79,6 +79,10 @@ pub struct RunArgs {
     /// At most this many figures.
     #[arg(long, default_value_t = 12)]
     pub max_plots: usize,
+    /// Also write replay.glb and replay.html, the run in 3-D (docs/replay.md); what they need is added to
+    /// --record. Needs an instance `plant` (our plant FMU: its modal file draws the meat).
+    #[arg(long)]
+    pub replay: bool,
     /// Switch the FMUs' debug logging on (loggingOn = true).
     #[arg(long)]
     pub debug_logging: bool,
@@ -106,6 +110,7 @@ impl RunArgs {
             flush_every: 1,
             no_plots: false,
             max_plots: 12,
+            replay: false,
             debug_logging: false,
             quiet: true,
         }

@@ -12,6 +12,7 @@
 //! - [`fmu_log`]: `fmu.log`, the FMUs' messages.
 //! - [`csv`]: `results.csv`, the recorded variables row by row.
 //! - [`plot`]: SVG figures of the recorded variables.
+//! - [`replay`]: `replay.glb` and `replay.html`, the run in 3-D, from its rows and the plant's modal file.
 //! - [`progress`]: the progress bar.
 //! - [`stepping`]: initialization and the fixed-step loop (`t = t0 + n·h`), the inputs set when they change.
 //! - [`summary`]: `summary.json`, its schema.
@@ -37,6 +38,7 @@ pub mod info;
 pub mod interrupt;
 pub mod plot;
 pub mod progress;
+pub mod replay;
 pub mod run;
 pub mod scenario;
 pub mod ssp;

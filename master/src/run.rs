@@ -111,7 +111,7 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     let experiment = experiment_summary(args, schedule);
     announce(&system, &experiment);
     summary.experiment = Some(experiment);
-    let record = recorded(&system, &args.record)?;
+    let record = recorded(&system, &record_patterns(args))?;
     let mut sim = Simulation::new(&system, &connections, &record, sim_options(args, schedule), &logs)?;
     let mut rows = Rows::create(out, &system, &sim, &record, args)?;
     let mut bar = Progress::new(schedule.steps, schedule.start, schedule.stop, progress::wanted(args.quiet));
@@ -136,6 +136,9 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     outcome.plots = rows.draw(out);
     stepped?;
     flushed?;
+    if args.replay {
+        write_replay(&system, out)?;
+    }
     let how = match &stopped {
         Some(Stop::Interrupted(signal)) => format!("interrupted by {signal} after "),
         _ => String::new(),
@@ -145,6 +148,32 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
         out.display()
     );
     Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, stopped })
+}
+
+/// `--record`, and with `--replay` what the replay needs (every output is recorded when `--record` is absent).
+fn record_patterns(args: &RunArgs) -> Vec<String> {
+    let mut patterns = args.record.clone();
+    if args.replay && !patterns.is_empty() {
+        patterns.extend(crate::replay::record());
+    }
+    patterns
+}
+
+/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file.
+fn write_replay(system: &System, out: &Path) -> Result<()> {
+    let plant = system
+        .index(cell_interface::names::PLANT)
+        .and_then(|i| system.components.get(i))
+        .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?;
+    let w = crate::replay::write(out, &crate::replay::modal_file(&plant.fmu))?;
+    eprintln!(
+        "master: replay: {} and {} ({} frames, written in {:.2} s)",
+        w.glb.display(),
+        w.html.display(),
+        w.frames,
+        w.seconds
+    );
+    Ok(())
 }
 
 fn fmu_summaries(system: &System) -> Vec<FmuSummary> {

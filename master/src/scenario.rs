@@ -184,6 +184,7 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.record_every = s.record_every;
     args.flush_every = 100;
     args.no_plots = true;
+    args.replay = true;
     args.quiet = s.quiet;
     let report = run(&args)?;
     if let Some(Stop::Interrupted(signal)) = report.stopped {
