@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, on a fresh machine: creates .venv with the pinned Python tools, checks the
 # formatting, builds and packs the FMUs into target/fmu/, runs the Rust tests of every crate, the lints
-# (clippy, warnings are errors), then the Python (fmpy, ctypes) tests.
+# (clippy, warnings are errors), then the Python (fmpy, ctypes, headless chromium) tests.
 #
 # Two steps run alongside others that leave a core idle: the virtual environment is made while cargo builds
 # (pip mostly waits on downloads), and clippy checks the workspace while pytest runs fmpy (single-threaded).
@@ -17,6 +17,11 @@ trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
         python3 -m venv .venv
     fi
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+    # the replay's tests (tests/python/test_replay.py): the pinned JavaScript (three.js, gltf-validator) and a browser
+    (cd tests/browser && npm ci --no-audit --no-fund --silent)
+    if ! command -v chromium > /dev/null; then
+        apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+    fi
 ) > target/venv.log 2>&1 &
 venv=$!
 
@@ -31,7 +36,7 @@ export FMU_PROFILE=dev
 echo "== build and pack the FMUs (${SECONDS} s)"
 cargo run --quiet -p xtask -- pack
 
-wait "$venv" || { cat target/venv.log; echo "== creating .venv failed"; exit 1; }
+wait "$venv" || { cat target/venv.log; echo "== creating .venv or installing the browser test tools failed"; exit 1; }
 
 echo "== cargo test (${SECONDS} s)"
 # A test that can skip (a missing test FMU, no pythonfmu, no shared libpython, no AVX2) says why under a bare

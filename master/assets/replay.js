@@ -25,9 +25,9 @@ const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xf4f4f2);
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
 camera.up.set(0, 0, 1);
-camera.position.set(1.3, -0.5, 0.85);
+camera.position.set(1.35, -0.4, 1.2);
 const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.set(0.42, 0.22, 0.3);
+controls.target.set(0.42, 0.22, 0.36);
 controls.update();
 scene.add(new THREE.HemisphereLight(0xffffff, 0x8a7f70, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.8);
@@ -60,7 +60,10 @@ const muscles = D.muscles.map((m) => {
   geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(rest), 3));
   geometry.setIndex(new THREE.BufferAttribute(u32(m.triangles), 1));
   const color = m.name === 'A' ? 0xb0303a : 0xc8505a;
-  const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color, roughness: 0.6, side: THREE.DoubleSide }));
+  // see-through, so that the links, the knife and the guide line inside the block show
+  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.6, side: THREE.DoubleSide, transparent: true,
+    opacity: 0.7, depthWrite: false });
+  const mesh = new THREE.Mesh(geometry, material);
   scene.add(mesh);
   return { name: m.name, rest, shapes: f32(m.shapes), q: f32(m.q), modes: m.modes, kept: m.kept, geometry };
 });
