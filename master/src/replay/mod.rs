@@ -54,7 +54,8 @@ pub fn write(out: &Path, modal_file: &Path) -> Result<Written> {
     let bytes = gltf::glb(&scene).map_err(|e| Error::config(format!("{}: {e}", glb.display())))?;
     std::fs::write(&glb, bytes).map_err(|e| Error::io(&glb, e))?;
     let html = out.join("replay.html");
-    let title = format!("meat-cutting cell: {}", out.display());
+    let run = out.file_name().map_or_else(|| out.display().to_string(), |n| n.to_string_lossy().into_owned());
+    let title = format!("meat-cutting cell: {run}");
     let page = html::page(&scene, &title).map_err(|e| Error::config(format!("{}: {e}", html.display())))?;
     std::fs::write(&html, page).map_err(|e| Error::io(&html, e))?;
     Ok(Written { glb, html, frames: scene.frames(), seconds: started.elapsed().as_secs_f64() })
