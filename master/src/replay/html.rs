@@ -166,12 +166,15 @@ fn fill(template: &str, values: &[(&str, &str)]) -> String {
     while let Some(at) = rest.find("{{") {
         out.push_str(&rest[..at]);
         let tail = &rest[at + 2..];
-        let end = tail.find("}}").unwrap_or(tail.len());
+        let Some(end) = tail.find("}}") else {
+            out.push_str(&rest[at..]);
+            return out;
+        };
         match values.iter().find(|(k, _)| *k == &tail[..end]) {
             Some((_, v)) => out.push_str(v),
-            None => out.push_str(&rest[at..at + 2 + end]),
+            None => out.push_str(&rest[at..at + 4 + end]),
         }
-        rest = tail.get(end + 2..).unwrap_or("");
+        rest = &tail[end + 2..];
     }
     out.push_str(rest);
     out
@@ -199,7 +202,7 @@ mod tests {
 
     #[test]
     fn every_placeholder_is_filled_and_the_core_import_is_renamed() {
-        assert_eq!(fill("a{{X}}b{{Y}}c{{Z}}", &[("X", "{{Y}}"), ("Y", "2")]), "a{{Y}}b2c{{Z}}");
+        assert_eq!(fill("a{{X}}b{{Y}}c{{Z}}d{{", &[("X", "{{Y}}"), ("Y", "2")]), "a{{Y}}b2c{{Z}}d{{");
         for token in ["TITLE", "THREE_VERSION", "THREE_LICENSE", "DATA", "IMPORT_MAP", "SCRIPT"] {
             assert!(TEMPLATE.contains(&format!("{{{{{token}}}}}")), "{token}");
         }
