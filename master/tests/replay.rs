@@ -88,4 +88,7 @@ fn a_results_directory_without_the_replay_columns_names_what_to_record() {
     for needed in ["no column `plant.", "plant.meat.A.q[*]", "plant.cutter.q[*]", "controller.guide.a0", "--replay"] {
         assert!(e.contains(needed), "{needed} in: {e}");
     }
+    std::fs::write(out.path().join("results.csv"), "time,plant.knife.x\n").expect("csv");
+    let e = replay::write(out.path(), &modal_file()).expect_err("a header only").to_string();
+    assert!(e.contains("no rows to replay"), "{e}");
 }

@@ -49,6 +49,9 @@ pub fn write(out: &Path, modal_file: &Path) -> Result<Written> {
     let started = Instant::now();
     let modes = ModalData::read(modal_file).map_err(|e| Error::config(format!("{}: {e}", modal_file.display())))?;
     let rows = columns::Columns::read(&out.join("results.csv"), scene::FPS, record())?;
+    if rows.frames() == 0 {
+        return Err(Error::config(format!("{}: no rows to replay", out.join("results.csv").display())));
+    }
     let scene = scene::Scene::build(&rows, &modes)?;
     let glb = out.join("replay.glb");
     let bytes = gltf::glb(&scene).map_err(|e| Error::config(format!("{}: {e}", glb.display())))?;

@@ -71,7 +71,7 @@ pub struct Scene {
     pub links_intact: Vec<i32>,
 }
 
-/// The table top's height and the block's footprint (docs/design.md §2.2), for the table solid.
+/// The table top's height (docs/design.md §2.2), for the table solid.
 const TABLE_TOP: f64 = 0.27;
 
 impl Scene {
