@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable list in code by crates/fmi2; do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{0cfc9370-720f-5aa8-92c1-ef76c002ab78}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{fec0373d-e4e8-5f2f-9e36-0cc71c49c875}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -2440,6 +2440,2086 @@
     <ScalarVariable name="meat.energy" valueReference="602" description="Meat mechanical energy: modal kinetic + strain + link springs" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- index 604 -->
+    <ScalarVariable name="truth.link[1].x" valueReference="603" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 1 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 605 -->
+    <ScalarVariable name="truth.link[1].y" valueReference="604" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 1 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 606 -->
+    <ScalarVariable name="truth.link[1].z" valueReference="605" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 1 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 607 -->
+    <ScalarVariable name="truth.link[1].intact" valueReference="606" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 1 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 608 -->
+    <ScalarVariable name="truth.link[2].x" valueReference="607" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 2 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 609 -->
+    <ScalarVariable name="truth.link[2].y" valueReference="608" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 2 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 610 -->
+    <ScalarVariable name="truth.link[2].z" valueReference="609" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 2 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 611 -->
+    <ScalarVariable name="truth.link[2].intact" valueReference="610" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 2 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 612 -->
+    <ScalarVariable name="truth.link[3].x" valueReference="611" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 3 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 613 -->
+    <ScalarVariable name="truth.link[3].y" valueReference="612" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 3 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 614 -->
+    <ScalarVariable name="truth.link[3].z" valueReference="613" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 3 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 615 -->
+    <ScalarVariable name="truth.link[3].intact" valueReference="614" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 3 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 616 -->
+    <ScalarVariable name="truth.link[4].x" valueReference="615" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 4 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 617 -->
+    <ScalarVariable name="truth.link[4].y" valueReference="616" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 4 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 618 -->
+    <ScalarVariable name="truth.link[4].z" valueReference="617" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 4 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 619 -->
+    <ScalarVariable name="truth.link[4].intact" valueReference="618" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 4 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 620 -->
+    <ScalarVariable name="truth.link[5].x" valueReference="619" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 5 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 621 -->
+    <ScalarVariable name="truth.link[5].y" valueReference="620" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 5 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 622 -->
+    <ScalarVariable name="truth.link[5].z" valueReference="621" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 5 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 623 -->
+    <ScalarVariable name="truth.link[5].intact" valueReference="622" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 5 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 624 -->
+    <ScalarVariable name="truth.link[6].x" valueReference="623" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 6 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 625 -->
+    <ScalarVariable name="truth.link[6].y" valueReference="624" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 6 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 626 -->
+    <ScalarVariable name="truth.link[6].z" valueReference="625" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 6 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 627 -->
+    <ScalarVariable name="truth.link[6].intact" valueReference="626" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 6 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 628 -->
+    <ScalarVariable name="truth.link[7].x" valueReference="627" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 7 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 629 -->
+    <ScalarVariable name="truth.link[7].y" valueReference="628" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 7 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 630 -->
+    <ScalarVariable name="truth.link[7].z" valueReference="629" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 7 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 631 -->
+    <ScalarVariable name="truth.link[7].intact" valueReference="630" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 7 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 632 -->
+    <ScalarVariable name="truth.link[8].x" valueReference="631" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 8 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 633 -->
+    <ScalarVariable name="truth.link[8].y" valueReference="632" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 8 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 634 -->
+    <ScalarVariable name="truth.link[8].z" valueReference="633" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 8 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 635 -->
+    <ScalarVariable name="truth.link[8].intact" valueReference="634" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 8 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 636 -->
+    <ScalarVariable name="truth.link[9].x" valueReference="635" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 9 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 637 -->
+    <ScalarVariable name="truth.link[9].y" valueReference="636" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 9 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 638 -->
+    <ScalarVariable name="truth.link[9].z" valueReference="637" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 9 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 639 -->
+    <ScalarVariable name="truth.link[9].intact" valueReference="638" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 9 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 640 -->
+    <ScalarVariable name="truth.link[10].x" valueReference="639" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 10 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 641 -->
+    <ScalarVariable name="truth.link[10].y" valueReference="640" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 10 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 642 -->
+    <ScalarVariable name="truth.link[10].z" valueReference="641" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 10 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 643 -->
+    <ScalarVariable name="truth.link[10].intact" valueReference="642" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 10 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 644 -->
+    <ScalarVariable name="truth.link[11].x" valueReference="643" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 11 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 645 -->
+    <ScalarVariable name="truth.link[11].y" valueReference="644" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 11 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 646 -->
+    <ScalarVariable name="truth.link[11].z" valueReference="645" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 11 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 647 -->
+    <ScalarVariable name="truth.link[11].intact" valueReference="646" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 11 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 648 -->
+    <ScalarVariable name="truth.link[12].x" valueReference="647" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 12 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 649 -->
+    <ScalarVariable name="truth.link[12].y" valueReference="648" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 12 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 650 -->
+    <ScalarVariable name="truth.link[12].z" valueReference="649" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 12 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 651 -->
+    <ScalarVariable name="truth.link[12].intact" valueReference="650" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 12 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 652 -->
+    <ScalarVariable name="truth.link[13].x" valueReference="651" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 13 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 653 -->
+    <ScalarVariable name="truth.link[13].y" valueReference="652" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 13 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 654 -->
+    <ScalarVariable name="truth.link[13].z" valueReference="653" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 13 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 655 -->
+    <ScalarVariable name="truth.link[13].intact" valueReference="654" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 13 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 656 -->
+    <ScalarVariable name="truth.link[14].x" valueReference="655" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 14 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 657 -->
+    <ScalarVariable name="truth.link[14].y" valueReference="656" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 14 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 658 -->
+    <ScalarVariable name="truth.link[14].z" valueReference="657" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 14 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 659 -->
+    <ScalarVariable name="truth.link[14].intact" valueReference="658" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 14 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 660 -->
+    <ScalarVariable name="truth.link[15].x" valueReference="659" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 15 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 661 -->
+    <ScalarVariable name="truth.link[15].y" valueReference="660" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 15 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 662 -->
+    <ScalarVariable name="truth.link[15].z" valueReference="661" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 15 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 663 -->
+    <ScalarVariable name="truth.link[15].intact" valueReference="662" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 15 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 664 -->
+    <ScalarVariable name="truth.link[16].x" valueReference="663" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 16 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 665 -->
+    <ScalarVariable name="truth.link[16].y" valueReference="664" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 16 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 666 -->
+    <ScalarVariable name="truth.link[16].z" valueReference="665" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 16 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 667 -->
+    <ScalarVariable name="truth.link[16].intact" valueReference="666" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 16 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 668 -->
+    <ScalarVariable name="truth.link[17].x" valueReference="667" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 17 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 669 -->
+    <ScalarVariable name="truth.link[17].y" valueReference="668" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 17 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 670 -->
+    <ScalarVariable name="truth.link[17].z" valueReference="669" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 17 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 671 -->
+    <ScalarVariable name="truth.link[17].intact" valueReference="670" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 17 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 672 -->
+    <ScalarVariable name="truth.link[18].x" valueReference="671" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 18 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 673 -->
+    <ScalarVariable name="truth.link[18].y" valueReference="672" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 18 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 674 -->
+    <ScalarVariable name="truth.link[18].z" valueReference="673" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 18 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 675 -->
+    <ScalarVariable name="truth.link[18].intact" valueReference="674" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 18 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 676 -->
+    <ScalarVariable name="truth.link[19].x" valueReference="675" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 19 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 677 -->
+    <ScalarVariable name="truth.link[19].y" valueReference="676" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 19 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 678 -->
+    <ScalarVariable name="truth.link[19].z" valueReference="677" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 19 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 679 -->
+    <ScalarVariable name="truth.link[19].intact" valueReference="678" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 19 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 680 -->
+    <ScalarVariable name="truth.link[20].x" valueReference="679" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 20 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 681 -->
+    <ScalarVariable name="truth.link[20].y" valueReference="680" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 20 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 682 -->
+    <ScalarVariable name="truth.link[20].z" valueReference="681" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 20 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 683 -->
+    <ScalarVariable name="truth.link[20].intact" valueReference="682" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 20 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 684 -->
+    <ScalarVariable name="truth.link[21].x" valueReference="683" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 21 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 685 -->
+    <ScalarVariable name="truth.link[21].y" valueReference="684" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 21 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 686 -->
+    <ScalarVariable name="truth.link[21].z" valueReference="685" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 21 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 687 -->
+    <ScalarVariable name="truth.link[21].intact" valueReference="686" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 21 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 688 -->
+    <ScalarVariable name="truth.link[22].x" valueReference="687" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 22 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 689 -->
+    <ScalarVariable name="truth.link[22].y" valueReference="688" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 22 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 690 -->
+    <ScalarVariable name="truth.link[22].z" valueReference="689" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 22 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 691 -->
+    <ScalarVariable name="truth.link[22].intact" valueReference="690" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 22 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 692 -->
+    <ScalarVariable name="truth.link[23].x" valueReference="691" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 23 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 693 -->
+    <ScalarVariable name="truth.link[23].y" valueReference="692" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 23 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 694 -->
+    <ScalarVariable name="truth.link[23].z" valueReference="693" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 23 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 695 -->
+    <ScalarVariable name="truth.link[23].intact" valueReference="694" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 23 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 696 -->
+    <ScalarVariable name="truth.link[24].x" valueReference="695" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 24 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 697 -->
+    <ScalarVariable name="truth.link[24].y" valueReference="696" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 24 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 698 -->
+    <ScalarVariable name="truth.link[24].z" valueReference="697" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 24 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 699 -->
+    <ScalarVariable name="truth.link[24].intact" valueReference="698" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 24 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 700 -->
+    <ScalarVariable name="truth.link[25].x" valueReference="699" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 25 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 701 -->
+    <ScalarVariable name="truth.link[25].y" valueReference="700" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 25 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 702 -->
+    <ScalarVariable name="truth.link[25].z" valueReference="701" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 25 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 703 -->
+    <ScalarVariable name="truth.link[25].intact" valueReference="702" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 25 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 704 -->
+    <ScalarVariable name="truth.link[26].x" valueReference="703" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 26 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 705 -->
+    <ScalarVariable name="truth.link[26].y" valueReference="704" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 26 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 706 -->
+    <ScalarVariable name="truth.link[26].z" valueReference="705" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 26 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 707 -->
+    <ScalarVariable name="truth.link[26].intact" valueReference="706" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 26 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 708 -->
+    <ScalarVariable name="truth.link[27].x" valueReference="707" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 27 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 709 -->
+    <ScalarVariable name="truth.link[27].y" valueReference="708" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 27 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 710 -->
+    <ScalarVariable name="truth.link[27].z" valueReference="709" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 27 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 711 -->
+    <ScalarVariable name="truth.link[27].intact" valueReference="710" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 27 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 712 -->
+    <ScalarVariable name="truth.link[28].x" valueReference="711" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 28 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 713 -->
+    <ScalarVariable name="truth.link[28].y" valueReference="712" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 28 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 714 -->
+    <ScalarVariable name="truth.link[28].z" valueReference="713" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 28 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 715 -->
+    <ScalarVariable name="truth.link[28].intact" valueReference="714" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 28 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 716 -->
+    <ScalarVariable name="truth.link[29].x" valueReference="715" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 29 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 717 -->
+    <ScalarVariable name="truth.link[29].y" valueReference="716" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 29 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 718 -->
+    <ScalarVariable name="truth.link[29].z" valueReference="717" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 29 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 719 -->
+    <ScalarVariable name="truth.link[29].intact" valueReference="718" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 29 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 720 -->
+    <ScalarVariable name="truth.link[30].x" valueReference="719" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 30 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 721 -->
+    <ScalarVariable name="truth.link[30].y" valueReference="720" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 30 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 722 -->
+    <ScalarVariable name="truth.link[30].z" valueReference="721" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 30 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 723 -->
+    <ScalarVariable name="truth.link[30].intact" valueReference="722" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 30 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 724 -->
+    <ScalarVariable name="truth.link[31].x" valueReference="723" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 31 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 725 -->
+    <ScalarVariable name="truth.link[31].y" valueReference="724" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 31 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 726 -->
+    <ScalarVariable name="truth.link[31].z" valueReference="725" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 31 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 727 -->
+    <ScalarVariable name="truth.link[31].intact" valueReference="726" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 31 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 728 -->
+    <ScalarVariable name="truth.link[32].x" valueReference="727" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 32 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 729 -->
+    <ScalarVariable name="truth.link[32].y" valueReference="728" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 32 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 730 -->
+    <ScalarVariable name="truth.link[32].z" valueReference="729" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 32 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 731 -->
+    <ScalarVariable name="truth.link[32].intact" valueReference="730" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 32 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 732 -->
+    <ScalarVariable name="truth.link[33].x" valueReference="731" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 33 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 733 -->
+    <ScalarVariable name="truth.link[33].y" valueReference="732" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 33 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 734 -->
+    <ScalarVariable name="truth.link[33].z" valueReference="733" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 33 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 735 -->
+    <ScalarVariable name="truth.link[33].intact" valueReference="734" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 33 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 736 -->
+    <ScalarVariable name="truth.link[34].x" valueReference="735" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 34 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 737 -->
+    <ScalarVariable name="truth.link[34].y" valueReference="736" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 34 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 738 -->
+    <ScalarVariable name="truth.link[34].z" valueReference="737" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 34 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 739 -->
+    <ScalarVariable name="truth.link[34].intact" valueReference="738" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 34 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 740 -->
+    <ScalarVariable name="truth.link[35].x" valueReference="739" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 35 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 741 -->
+    <ScalarVariable name="truth.link[35].y" valueReference="740" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 35 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 742 -->
+    <ScalarVariable name="truth.link[35].z" valueReference="741" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 35 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 743 -->
+    <ScalarVariable name="truth.link[35].intact" valueReference="742" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 35 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 744 -->
+    <ScalarVariable name="truth.link[36].x" valueReference="743" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 36 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 745 -->
+    <ScalarVariable name="truth.link[36].y" valueReference="744" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 36 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 746 -->
+    <ScalarVariable name="truth.link[36].z" valueReference="745" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 36 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 747 -->
+    <ScalarVariable name="truth.link[36].intact" valueReference="746" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 36 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 748 -->
+    <ScalarVariable name="truth.link[37].x" valueReference="747" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 37 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 749 -->
+    <ScalarVariable name="truth.link[37].y" valueReference="748" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 37 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 750 -->
+    <ScalarVariable name="truth.link[37].z" valueReference="749" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 37 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 751 -->
+    <ScalarVariable name="truth.link[37].intact" valueReference="750" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 37 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 752 -->
+    <ScalarVariable name="truth.link[38].x" valueReference="751" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 38 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 753 -->
+    <ScalarVariable name="truth.link[38].y" valueReference="752" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 38 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 754 -->
+    <ScalarVariable name="truth.link[38].z" valueReference="753" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 38 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 755 -->
+    <ScalarVariable name="truth.link[38].intact" valueReference="754" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 38 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 756 -->
+    <ScalarVariable name="truth.link[39].x" valueReference="755" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 39 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 757 -->
+    <ScalarVariable name="truth.link[39].y" valueReference="756" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 39 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 758 -->
+    <ScalarVariable name="truth.link[39].z" valueReference="757" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 39 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 759 -->
+    <ScalarVariable name="truth.link[39].intact" valueReference="758" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 39 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 760 -->
+    <ScalarVariable name="truth.link[40].x" valueReference="759" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 40 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 761 -->
+    <ScalarVariable name="truth.link[40].y" valueReference="760" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 40 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 762 -->
+    <ScalarVariable name="truth.link[40].z" valueReference="761" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 40 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 763 -->
+    <ScalarVariable name="truth.link[40].intact" valueReference="762" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 40 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 764 -->
+    <ScalarVariable name="truth.link[41].x" valueReference="763" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 41 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 765 -->
+    <ScalarVariable name="truth.link[41].y" valueReference="764" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 41 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 766 -->
+    <ScalarVariable name="truth.link[41].z" valueReference="765" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 41 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 767 -->
+    <ScalarVariable name="truth.link[41].intact" valueReference="766" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 41 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 768 -->
+    <ScalarVariable name="truth.link[42].x" valueReference="767" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 42 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 769 -->
+    <ScalarVariable name="truth.link[42].y" valueReference="768" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 42 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 770 -->
+    <ScalarVariable name="truth.link[42].z" valueReference="769" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 42 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 771 -->
+    <ScalarVariable name="truth.link[42].intact" valueReference="770" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 42 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 772 -->
+    <ScalarVariable name="truth.link[43].x" valueReference="771" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 43 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 773 -->
+    <ScalarVariable name="truth.link[43].y" valueReference="772" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 43 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 774 -->
+    <ScalarVariable name="truth.link[43].z" valueReference="773" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 43 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 775 -->
+    <ScalarVariable name="truth.link[43].intact" valueReference="774" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 43 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 776 -->
+    <ScalarVariable name="truth.link[44].x" valueReference="775" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 44 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 777 -->
+    <ScalarVariable name="truth.link[44].y" valueReference="776" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 44 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 778 -->
+    <ScalarVariable name="truth.link[44].z" valueReference="777" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 44 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 779 -->
+    <ScalarVariable name="truth.link[44].intact" valueReference="778" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 44 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 780 -->
+    <ScalarVariable name="truth.link[45].x" valueReference="779" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 45 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 781 -->
+    <ScalarVariable name="truth.link[45].y" valueReference="780" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 45 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 782 -->
+    <ScalarVariable name="truth.link[45].z" valueReference="781" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 45 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 783 -->
+    <ScalarVariable name="truth.link[45].intact" valueReference="782" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 45 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 784 -->
+    <ScalarVariable name="truth.link[46].x" valueReference="783" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 46 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 785 -->
+    <ScalarVariable name="truth.link[46].y" valueReference="784" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 46 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 786 -->
+    <ScalarVariable name="truth.link[46].z" valueReference="785" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 46 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 787 -->
+    <ScalarVariable name="truth.link[46].intact" valueReference="786" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 46 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 788 -->
+    <ScalarVariable name="truth.link[47].x" valueReference="787" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 47 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 789 -->
+    <ScalarVariable name="truth.link[47].y" valueReference="788" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 47 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 790 -->
+    <ScalarVariable name="truth.link[47].z" valueReference="789" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 47 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 791 -->
+    <ScalarVariable name="truth.link[47].intact" valueReference="790" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 47 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 792 -->
+    <ScalarVariable name="truth.link[48].x" valueReference="791" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 48 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 793 -->
+    <ScalarVariable name="truth.link[48].y" valueReference="792" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 48 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 794 -->
+    <ScalarVariable name="truth.link[48].z" valueReference="793" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 48 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 795 -->
+    <ScalarVariable name="truth.link[48].intact" valueReference="794" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 48 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 796 -->
+    <ScalarVariable name="truth.link[49].x" valueReference="795" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 49 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 797 -->
+    <ScalarVariable name="truth.link[49].y" valueReference="796" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 49 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 798 -->
+    <ScalarVariable name="truth.link[49].z" valueReference="797" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 49 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 799 -->
+    <ScalarVariable name="truth.link[49].intact" valueReference="798" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 49 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 800 -->
+    <ScalarVariable name="truth.link[50].x" valueReference="799" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 50 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 801 -->
+    <ScalarVariable name="truth.link[50].y" valueReference="800" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 50 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 802 -->
+    <ScalarVariable name="truth.link[50].z" valueReference="801" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 50 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 803 -->
+    <ScalarVariable name="truth.link[50].intact" valueReference="802" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 50 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 804 -->
+    <ScalarVariable name="truth.link[51].x" valueReference="803" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 51 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 805 -->
+    <ScalarVariable name="truth.link[51].y" valueReference="804" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 51 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 806 -->
+    <ScalarVariable name="truth.link[51].z" valueReference="805" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 51 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 807 -->
+    <ScalarVariable name="truth.link[51].intact" valueReference="806" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 51 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 808 -->
+    <ScalarVariable name="truth.link[52].x" valueReference="807" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 52 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 809 -->
+    <ScalarVariable name="truth.link[52].y" valueReference="808" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 52 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 810 -->
+    <ScalarVariable name="truth.link[52].z" valueReference="809" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 52 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 811 -->
+    <ScalarVariable name="truth.link[52].intact" valueReference="810" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 52 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 812 -->
+    <ScalarVariable name="truth.link[53].x" valueReference="811" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 53 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 813 -->
+    <ScalarVariable name="truth.link[53].y" valueReference="812" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 53 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 814 -->
+    <ScalarVariable name="truth.link[53].z" valueReference="813" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 53 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 815 -->
+    <ScalarVariable name="truth.link[53].intact" valueReference="814" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 53 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 816 -->
+    <ScalarVariable name="truth.link[54].x" valueReference="815" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 54 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 817 -->
+    <ScalarVariable name="truth.link[54].y" valueReference="816" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 54 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 818 -->
+    <ScalarVariable name="truth.link[54].z" valueReference="817" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 54 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 819 -->
+    <ScalarVariable name="truth.link[54].intact" valueReference="818" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 54 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 820 -->
+    <ScalarVariable name="truth.link[55].x" valueReference="819" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 55 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 821 -->
+    <ScalarVariable name="truth.link[55].y" valueReference="820" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 55 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 822 -->
+    <ScalarVariable name="truth.link[55].z" valueReference="821" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 55 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 823 -->
+    <ScalarVariable name="truth.link[55].intact" valueReference="822" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 55 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 824 -->
+    <ScalarVariable name="truth.link[56].x" valueReference="823" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 56 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 825 -->
+    <ScalarVariable name="truth.link[56].y" valueReference="824" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 56 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 826 -->
+    <ScalarVariable name="truth.link[56].z" valueReference="825" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 56 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 827 -->
+    <ScalarVariable name="truth.link[56].intact" valueReference="826" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 56 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 828 -->
+    <ScalarVariable name="truth.link[57].x" valueReference="827" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 57 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 829 -->
+    <ScalarVariable name="truth.link[57].y" valueReference="828" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 57 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 830 -->
+    <ScalarVariable name="truth.link[57].z" valueReference="829" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 57 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 831 -->
+    <ScalarVariable name="truth.link[57].intact" valueReference="830" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 57 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 832 -->
+    <ScalarVariable name="truth.link[58].x" valueReference="831" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 58 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 833 -->
+    <ScalarVariable name="truth.link[58].y" valueReference="832" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 58 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 834 -->
+    <ScalarVariable name="truth.link[58].z" valueReference="833" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 58 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 835 -->
+    <ScalarVariable name="truth.link[58].intact" valueReference="834" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 58 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 836 -->
+    <ScalarVariable name="truth.link[59].x" valueReference="835" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 59 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 837 -->
+    <ScalarVariable name="truth.link[59].y" valueReference="836" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 59 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 838 -->
+    <ScalarVariable name="truth.link[59].z" valueReference="837" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 59 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 839 -->
+    <ScalarVariable name="truth.link[59].intact" valueReference="838" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 59 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 840 -->
+    <ScalarVariable name="truth.link[60].x" valueReference="839" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 60 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 841 -->
+    <ScalarVariable name="truth.link[60].y" valueReference="840" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 60 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 842 -->
+    <ScalarVariable name="truth.link[60].z" valueReference="841" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 60 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 843 -->
+    <ScalarVariable name="truth.link[60].intact" valueReference="842" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 60 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 844 -->
+    <ScalarVariable name="truth.link[61].x" valueReference="843" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 61 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 845 -->
+    <ScalarVariable name="truth.link[61].y" valueReference="844" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 61 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 846 -->
+    <ScalarVariable name="truth.link[61].z" valueReference="845" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 61 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 847 -->
+    <ScalarVariable name="truth.link[61].intact" valueReference="846" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 61 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 848 -->
+    <ScalarVariable name="truth.link[62].x" valueReference="847" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 62 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 849 -->
+    <ScalarVariable name="truth.link[62].y" valueReference="848" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 62 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 850 -->
+    <ScalarVariable name="truth.link[62].z" valueReference="849" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 62 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 851 -->
+    <ScalarVariable name="truth.link[62].intact" valueReference="850" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 62 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 852 -->
+    <ScalarVariable name="truth.link[63].x" valueReference="851" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 63 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 853 -->
+    <ScalarVariable name="truth.link[63].y" valueReference="852" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 63 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 854 -->
+    <ScalarVariable name="truth.link[63].z" valueReference="853" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 63 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 855 -->
+    <ScalarVariable name="truth.link[63].intact" valueReference="854" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 63 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 856 -->
+    <ScalarVariable name="truth.link[64].x" valueReference="855" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 64 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 857 -->
+    <ScalarVariable name="truth.link[64].y" valueReference="856" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 64 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 858 -->
+    <ScalarVariable name="truth.link[64].z" valueReference="857" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 64 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 859 -->
+    <ScalarVariable name="truth.link[64].intact" valueReference="858" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 64 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 860 -->
+    <ScalarVariable name="truth.link[65].x" valueReference="859" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 65 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 861 -->
+    <ScalarVariable name="truth.link[65].y" valueReference="860" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 65 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 862 -->
+    <ScalarVariable name="truth.link[65].z" valueReference="861" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 65 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 863 -->
+    <ScalarVariable name="truth.link[65].intact" valueReference="862" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 65 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 864 -->
+    <ScalarVariable name="truth.link[66].x" valueReference="863" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 66 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 865 -->
+    <ScalarVariable name="truth.link[66].y" valueReference="864" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 66 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 866 -->
+    <ScalarVariable name="truth.link[66].z" valueReference="865" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 66 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 867 -->
+    <ScalarVariable name="truth.link[66].intact" valueReference="866" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 66 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 868 -->
+    <ScalarVariable name="truth.link[67].x" valueReference="867" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 67 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 869 -->
+    <ScalarVariable name="truth.link[67].y" valueReference="868" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 67 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 870 -->
+    <ScalarVariable name="truth.link[67].z" valueReference="869" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 67 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 871 -->
+    <ScalarVariable name="truth.link[67].intact" valueReference="870" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 67 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 872 -->
+    <ScalarVariable name="truth.link[68].x" valueReference="871" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 68 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 873 -->
+    <ScalarVariable name="truth.link[68].y" valueReference="872" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 68 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 874 -->
+    <ScalarVariable name="truth.link[68].z" valueReference="873" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 68 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 875 -->
+    <ScalarVariable name="truth.link[68].intact" valueReference="874" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 68 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 876 -->
+    <ScalarVariable name="truth.link[69].x" valueReference="875" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 69 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 877 -->
+    <ScalarVariable name="truth.link[69].y" valueReference="876" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 69 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 878 -->
+    <ScalarVariable name="truth.link[69].z" valueReference="877" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 69 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 879 -->
+    <ScalarVariable name="truth.link[69].intact" valueReference="878" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 69 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 880 -->
+    <ScalarVariable name="truth.link[70].x" valueReference="879" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 70 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 881 -->
+    <ScalarVariable name="truth.link[70].y" valueReference="880" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 70 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 882 -->
+    <ScalarVariable name="truth.link[70].z" valueReference="881" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 70 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 883 -->
+    <ScalarVariable name="truth.link[70].intact" valueReference="882" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 70 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 884 -->
+    <ScalarVariable name="truth.link[71].x" valueReference="883" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 71 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 885 -->
+    <ScalarVariable name="truth.link[71].y" valueReference="884" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 71 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 886 -->
+    <ScalarVariable name="truth.link[71].z" valueReference="885" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 71 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 887 -->
+    <ScalarVariable name="truth.link[71].intact" valueReference="886" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 71 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 888 -->
+    <ScalarVariable name="truth.link[72].x" valueReference="887" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 72 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 889 -->
+    <ScalarVariable name="truth.link[72].y" valueReference="888" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 72 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 890 -->
+    <ScalarVariable name="truth.link[72].z" valueReference="889" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 72 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 891 -->
+    <ScalarVariable name="truth.link[72].intact" valueReference="890" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 72 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 892 -->
+    <ScalarVariable name="truth.link[73].x" valueReference="891" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 73 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 893 -->
+    <ScalarVariable name="truth.link[73].y" valueReference="892" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 73 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 894 -->
+    <ScalarVariable name="truth.link[73].z" valueReference="893" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 73 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 895 -->
+    <ScalarVariable name="truth.link[73].intact" valueReference="894" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 73 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 896 -->
+    <ScalarVariable name="truth.link[74].x" valueReference="895" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 74 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 897 -->
+    <ScalarVariable name="truth.link[74].y" valueReference="896" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 74 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 898 -->
+    <ScalarVariable name="truth.link[74].z" valueReference="897" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 74 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 899 -->
+    <ScalarVariable name="truth.link[74].intact" valueReference="898" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 74 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 900 -->
+    <ScalarVariable name="truth.link[75].x" valueReference="899" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 75 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 901 -->
+    <ScalarVariable name="truth.link[75].y" valueReference="900" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 75 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 902 -->
+    <ScalarVariable name="truth.link[75].z" valueReference="901" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 75 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 903 -->
+    <ScalarVariable name="truth.link[75].intact" valueReference="902" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 75 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 904 -->
+    <ScalarVariable name="truth.link[76].x" valueReference="903" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 76 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 905 -->
+    <ScalarVariable name="truth.link[76].y" valueReference="904" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 76 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 906 -->
+    <ScalarVariable name="truth.link[76].z" valueReference="905" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 76 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 907 -->
+    <ScalarVariable name="truth.link[76].intact" valueReference="906" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 76 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 908 -->
+    <ScalarVariable name="truth.link[77].x" valueReference="907" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 77 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 909 -->
+    <ScalarVariable name="truth.link[77].y" valueReference="908" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 77 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 910 -->
+    <ScalarVariable name="truth.link[77].z" valueReference="909" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 77 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 911 -->
+    <ScalarVariable name="truth.link[77].intact" valueReference="910" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 77 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 912 -->
+    <ScalarVariable name="truth.link[78].x" valueReference="911" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 78 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 913 -->
+    <ScalarVariable name="truth.link[78].y" valueReference="912" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 78 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 914 -->
+    <ScalarVariable name="truth.link[78].z" valueReference="913" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 78 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 915 -->
+    <ScalarVariable name="truth.link[78].intact" valueReference="914" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 78 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 916 -->
+    <ScalarVariable name="truth.link[79].x" valueReference="915" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 79 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 917 -->
+    <ScalarVariable name="truth.link[79].y" valueReference="916" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 79 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 918 -->
+    <ScalarVariable name="truth.link[79].z" valueReference="917" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 79 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 919 -->
+    <ScalarVariable name="truth.link[79].intact" valueReference="918" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 79 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 920 -->
+    <ScalarVariable name="truth.link[80].x" valueReference="919" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 80 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 921 -->
+    <ScalarVariable name="truth.link[80].y" valueReference="920" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 80 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 922 -->
+    <ScalarVariable name="truth.link[80].z" valueReference="921" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 80 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 923 -->
+    <ScalarVariable name="truth.link[80].intact" valueReference="922" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 80 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 924 -->
+    <ScalarVariable name="truth.link[81].x" valueReference="923" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 81 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 925 -->
+    <ScalarVariable name="truth.link[81].y" valueReference="924" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 81 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 926 -->
+    <ScalarVariable name="truth.link[81].z" valueReference="925" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 81 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 927 -->
+    <ScalarVariable name="truth.link[81].intact" valueReference="926" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 81 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 928 -->
+    <ScalarVariable name="truth.link[82].x" valueReference="927" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 82 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 929 -->
+    <ScalarVariable name="truth.link[82].y" valueReference="928" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 82 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 930 -->
+    <ScalarVariable name="truth.link[82].z" valueReference="929" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 82 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 931 -->
+    <ScalarVariable name="truth.link[82].intact" valueReference="930" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 82 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 932 -->
+    <ScalarVariable name="truth.link[83].x" valueReference="931" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 83 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 933 -->
+    <ScalarVariable name="truth.link[83].y" valueReference="932" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 83 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 934 -->
+    <ScalarVariable name="truth.link[83].z" valueReference="933" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 83 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 935 -->
+    <ScalarVariable name="truth.link[83].intact" valueReference="934" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 83 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 936 -->
+    <ScalarVariable name="truth.link[84].x" valueReference="935" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 84 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 937 -->
+    <ScalarVariable name="truth.link[84].y" valueReference="936" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 84 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 938 -->
+    <ScalarVariable name="truth.link[84].z" valueReference="937" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 84 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 939 -->
+    <ScalarVariable name="truth.link[84].intact" valueReference="938" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 84 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 940 -->
+    <ScalarVariable name="truth.link[85].x" valueReference="939" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 85 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 941 -->
+    <ScalarVariable name="truth.link[85].y" valueReference="940" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 85 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 942 -->
+    <ScalarVariable name="truth.link[85].z" valueReference="941" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 85 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 943 -->
+    <ScalarVariable name="truth.link[85].intact" valueReference="942" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 85 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 944 -->
+    <ScalarVariable name="truth.link[86].x" valueReference="943" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 86 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 945 -->
+    <ScalarVariable name="truth.link[86].y" valueReference="944" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 86 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 946 -->
+    <ScalarVariable name="truth.link[86].z" valueReference="945" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 86 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 947 -->
+    <ScalarVariable name="truth.link[86].intact" valueReference="946" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 86 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 948 -->
+    <ScalarVariable name="truth.link[87].x" valueReference="947" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 87 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 949 -->
+    <ScalarVariable name="truth.link[87].y" valueReference="948" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 87 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 950 -->
+    <ScalarVariable name="truth.link[87].z" valueReference="949" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 87 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 951 -->
+    <ScalarVariable name="truth.link[87].intact" valueReference="950" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 87 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 952 -->
+    <ScalarVariable name="truth.link[88].x" valueReference="951" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 88 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 953 -->
+    <ScalarVariable name="truth.link[88].y" valueReference="952" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 88 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 954 -->
+    <ScalarVariable name="truth.link[88].z" valueReference="953" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 88 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 955 -->
+    <ScalarVariable name="truth.link[88].intact" valueReference="954" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 88 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 956 -->
+    <ScalarVariable name="truth.link[89].x" valueReference="955" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 89 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 957 -->
+    <ScalarVariable name="truth.link[89].y" valueReference="956" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 89 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 958 -->
+    <ScalarVariable name="truth.link[89].z" valueReference="957" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 89 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 959 -->
+    <ScalarVariable name="truth.link[89].intact" valueReference="958" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 89 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 960 -->
+    <ScalarVariable name="truth.link[90].x" valueReference="959" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 90 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 961 -->
+    <ScalarVariable name="truth.link[90].y" valueReference="960" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 90 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 962 -->
+    <ScalarVariable name="truth.link[90].z" valueReference="961" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 90 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 963 -->
+    <ScalarVariable name="truth.link[90].intact" valueReference="962" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 90 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 964 -->
+    <ScalarVariable name="truth.link[91].x" valueReference="963" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 91 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 965 -->
+    <ScalarVariable name="truth.link[91].y" valueReference="964" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 91 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 966 -->
+    <ScalarVariable name="truth.link[91].z" valueReference="965" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 91 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 967 -->
+    <ScalarVariable name="truth.link[91].intact" valueReference="966" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 91 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 968 -->
+    <ScalarVariable name="truth.link[92].x" valueReference="967" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 92 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 969 -->
+    <ScalarVariable name="truth.link[92].y" valueReference="968" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 92 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 970 -->
+    <ScalarVariable name="truth.link[92].z" valueReference="969" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 92 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 971 -->
+    <ScalarVariable name="truth.link[92].intact" valueReference="970" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 92 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 972 -->
+    <ScalarVariable name="truth.link[93].x" valueReference="971" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 93 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 973 -->
+    <ScalarVariable name="truth.link[93].y" valueReference="972" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 93 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 974 -->
+    <ScalarVariable name="truth.link[93].z" valueReference="973" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 93 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 975 -->
+    <ScalarVariable name="truth.link[93].intact" valueReference="974" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 93 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 976 -->
+    <ScalarVariable name="truth.link[94].x" valueReference="975" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 94 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 977 -->
+    <ScalarVariable name="truth.link[94].y" valueReference="976" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 94 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 978 -->
+    <ScalarVariable name="truth.link[94].z" valueReference="977" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 94 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 979 -->
+    <ScalarVariable name="truth.link[94].intact" valueReference="978" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 94 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 980 -->
+    <ScalarVariable name="truth.link[95].x" valueReference="979" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 95 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 981 -->
+    <ScalarVariable name="truth.link[95].y" valueReference="980" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 95 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 982 -->
+    <ScalarVariable name="truth.link[95].z" valueReference="981" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 95 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 983 -->
+    <ScalarVariable name="truth.link[95].intact" valueReference="982" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 95 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 984 -->
+    <ScalarVariable name="truth.link[96].x" valueReference="983" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 96 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 985 -->
+    <ScalarVariable name="truth.link[96].y" valueReference="984" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 96 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 986 -->
+    <ScalarVariable name="truth.link[96].z" valueReference="985" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 96 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 987 -->
+    <ScalarVariable name="truth.link[96].intact" valueReference="986" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 96 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 988 -->
+    <ScalarVariable name="truth.link[97].x" valueReference="987" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 97 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 989 -->
+    <ScalarVariable name="truth.link[97].y" valueReference="988" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 97 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 990 -->
+    <ScalarVariable name="truth.link[97].z" valueReference="989" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 97 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 991 -->
+    <ScalarVariable name="truth.link[97].intact" valueReference="990" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 97 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 992 -->
+    <ScalarVariable name="truth.link[98].x" valueReference="991" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 98 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 993 -->
+    <ScalarVariable name="truth.link[98].y" valueReference="992" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 98 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 994 -->
+    <ScalarVariable name="truth.link[98].z" valueReference="993" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 98 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 995 -->
+    <ScalarVariable name="truth.link[98].intact" valueReference="994" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 98 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 996 -->
+    <ScalarVariable name="truth.link[99].x" valueReference="995" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 99 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 997 -->
+    <ScalarVariable name="truth.link[99].y" valueReference="996" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 99 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 998 -->
+    <ScalarVariable name="truth.link[99].z" valueReference="997" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 99 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 999 -->
+    <ScalarVariable name="truth.link[99].intact" valueReference="998" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 99 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1000 -->
+    <ScalarVariable name="truth.link[100].x" valueReference="999" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 100 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1001 -->
+    <ScalarVariable name="truth.link[100].y" valueReference="1000" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 100 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1002 -->
+    <ScalarVariable name="truth.link[100].z" valueReference="1001" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 100 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1003 -->
+    <ScalarVariable name="truth.link[100].intact" valueReference="1002" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 100 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1004 -->
+    <ScalarVariable name="truth.link[101].x" valueReference="1003" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 101 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1005 -->
+    <ScalarVariable name="truth.link[101].y" valueReference="1004" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 101 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1006 -->
+    <ScalarVariable name="truth.link[101].z" valueReference="1005" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 101 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1007 -->
+    <ScalarVariable name="truth.link[101].intact" valueReference="1006" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 101 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1008 -->
+    <ScalarVariable name="truth.link[102].x" valueReference="1007" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 102 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1009 -->
+    <ScalarVariable name="truth.link[102].y" valueReference="1008" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 102 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1010 -->
+    <ScalarVariable name="truth.link[102].z" valueReference="1009" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 102 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1011 -->
+    <ScalarVariable name="truth.link[102].intact" valueReference="1010" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 102 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1012 -->
+    <ScalarVariable name="truth.link[103].x" valueReference="1011" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 103 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1013 -->
+    <ScalarVariable name="truth.link[103].y" valueReference="1012" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 103 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1014 -->
+    <ScalarVariable name="truth.link[103].z" valueReference="1013" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 103 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1015 -->
+    <ScalarVariable name="truth.link[103].intact" valueReference="1014" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 103 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1016 -->
+    <ScalarVariable name="truth.link[104].x" valueReference="1015" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 104 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1017 -->
+    <ScalarVariable name="truth.link[104].y" valueReference="1016" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 104 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1018 -->
+    <ScalarVariable name="truth.link[104].z" valueReference="1017" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 104 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1019 -->
+    <ScalarVariable name="truth.link[104].intact" valueReference="1018" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 104 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1020 -->
+    <ScalarVariable name="truth.link[105].x" valueReference="1019" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 105 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1021 -->
+    <ScalarVariable name="truth.link[105].y" valueReference="1020" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 105 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1022 -->
+    <ScalarVariable name="truth.link[105].z" valueReference="1021" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 105 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1023 -->
+    <ScalarVariable name="truth.link[105].intact" valueReference="1022" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 105 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1024 -->
+    <ScalarVariable name="truth.link[106].x" valueReference="1023" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 106 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1025 -->
+    <ScalarVariable name="truth.link[106].y" valueReference="1024" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 106 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1026 -->
+    <ScalarVariable name="truth.link[106].z" valueReference="1025" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 106 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1027 -->
+    <ScalarVariable name="truth.link[106].intact" valueReference="1026" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 106 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1028 -->
+    <ScalarVariable name="truth.link[107].x" valueReference="1027" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 107 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1029 -->
+    <ScalarVariable name="truth.link[107].y" valueReference="1028" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 107 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1030 -->
+    <ScalarVariable name="truth.link[107].z" valueReference="1029" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 107 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1031 -->
+    <ScalarVariable name="truth.link[107].intact" valueReference="1030" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 107 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1032 -->
+    <ScalarVariable name="truth.link[108].x" valueReference="1031" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 108 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1033 -->
+    <ScalarVariable name="truth.link[108].y" valueReference="1032" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 108 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1034 -->
+    <ScalarVariable name="truth.link[108].z" valueReference="1033" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 108 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1035 -->
+    <ScalarVariable name="truth.link[108].intact" valueReference="1034" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 108 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1036 -->
+    <ScalarVariable name="truth.link[109].x" valueReference="1035" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 109 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1037 -->
+    <ScalarVariable name="truth.link[109].y" valueReference="1036" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 109 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1038 -->
+    <ScalarVariable name="truth.link[109].z" valueReference="1037" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 109 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1039 -->
+    <ScalarVariable name="truth.link[109].intact" valueReference="1038" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 109 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1040 -->
+    <ScalarVariable name="truth.link[110].x" valueReference="1039" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 110 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1041 -->
+    <ScalarVariable name="truth.link[110].y" valueReference="1040" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 110 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1042 -->
+    <ScalarVariable name="truth.link[110].z" valueReference="1041" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 110 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1043 -->
+    <ScalarVariable name="truth.link[110].intact" valueReference="1042" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 110 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1044 -->
+    <ScalarVariable name="truth.link[111].x" valueReference="1043" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 111 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1045 -->
+    <ScalarVariable name="truth.link[111].y" valueReference="1044" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 111 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1046 -->
+    <ScalarVariable name="truth.link[111].z" valueReference="1045" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 111 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1047 -->
+    <ScalarVariable name="truth.link[111].intact" valueReference="1046" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 111 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1048 -->
+    <ScalarVariable name="truth.link[112].x" valueReference="1047" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 112 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1049 -->
+    <ScalarVariable name="truth.link[112].y" valueReference="1048" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 112 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1050 -->
+    <ScalarVariable name="truth.link[112].z" valueReference="1049" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 112 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1051 -->
+    <ScalarVariable name="truth.link[112].intact" valueReference="1050" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 112 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1052 -->
+    <ScalarVariable name="truth.link[113].x" valueReference="1051" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 113 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1053 -->
+    <ScalarVariable name="truth.link[113].y" valueReference="1052" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 113 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1054 -->
+    <ScalarVariable name="truth.link[113].z" valueReference="1053" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 113 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1055 -->
+    <ScalarVariable name="truth.link[113].intact" valueReference="1054" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 113 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1056 -->
+    <ScalarVariable name="truth.link[114].x" valueReference="1055" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 114 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1057 -->
+    <ScalarVariable name="truth.link[114].y" valueReference="1056" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 114 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1058 -->
+    <ScalarVariable name="truth.link[114].z" valueReference="1057" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 114 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1059 -->
+    <ScalarVariable name="truth.link[114].intact" valueReference="1058" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 114 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1060 -->
+    <ScalarVariable name="truth.link[115].x" valueReference="1059" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 115 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1061 -->
+    <ScalarVariable name="truth.link[115].y" valueReference="1060" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 115 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1062 -->
+    <ScalarVariable name="truth.link[115].z" valueReference="1061" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 115 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1063 -->
+    <ScalarVariable name="truth.link[115].intact" valueReference="1062" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 115 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1064 -->
+    <ScalarVariable name="truth.link[116].x" valueReference="1063" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 116 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1065 -->
+    <ScalarVariable name="truth.link[116].y" valueReference="1064" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 116 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1066 -->
+    <ScalarVariable name="truth.link[116].z" valueReference="1065" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 116 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1067 -->
+    <ScalarVariable name="truth.link[116].intact" valueReference="1066" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 116 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1068 -->
+    <ScalarVariable name="truth.link[117].x" valueReference="1067" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 117 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1069 -->
+    <ScalarVariable name="truth.link[117].y" valueReference="1068" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 117 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1070 -->
+    <ScalarVariable name="truth.link[117].z" valueReference="1069" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 117 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1071 -->
+    <ScalarVariable name="truth.link[117].intact" valueReference="1070" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 117 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1072 -->
+    <ScalarVariable name="truth.link[118].x" valueReference="1071" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 118 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1073 -->
+    <ScalarVariable name="truth.link[118].y" valueReference="1072" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 118 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1074 -->
+    <ScalarVariable name="truth.link[118].z" valueReference="1073" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 118 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1075 -->
+    <ScalarVariable name="truth.link[118].intact" valueReference="1074" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 118 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1076 -->
+    <ScalarVariable name="truth.link[119].x" valueReference="1075" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 119 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1077 -->
+    <ScalarVariable name="truth.link[119].y" valueReference="1076" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 119 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1078 -->
+    <ScalarVariable name="truth.link[119].z" valueReference="1077" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 119 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1079 -->
+    <ScalarVariable name="truth.link[119].intact" valueReference="1078" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 119 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1080 -->
+    <ScalarVariable name="truth.link[120].x" valueReference="1079" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 120 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1081 -->
+    <ScalarVariable name="truth.link[120].y" valueReference="1080" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 120 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1082 -->
+    <ScalarVariable name="truth.link[120].z" valueReference="1081" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 120 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1083 -->
+    <ScalarVariable name="truth.link[120].intact" valueReference="1082" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 120 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1084 -->
+    <ScalarVariable name="truth.link[121].x" valueReference="1083" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 121 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1085 -->
+    <ScalarVariable name="truth.link[121].y" valueReference="1084" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 121 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1086 -->
+    <ScalarVariable name="truth.link[121].z" valueReference="1085" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 121 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1087 -->
+    <ScalarVariable name="truth.link[121].intact" valueReference="1086" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 121 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1088 -->
+    <ScalarVariable name="truth.link[122].x" valueReference="1087" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 122 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1089 -->
+    <ScalarVariable name="truth.link[122].y" valueReference="1088" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 122 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1090 -->
+    <ScalarVariable name="truth.link[122].z" valueReference="1089" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 122 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1091 -->
+    <ScalarVariable name="truth.link[122].intact" valueReference="1090" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 122 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1092 -->
+    <ScalarVariable name="truth.link[123].x" valueReference="1091" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 123 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1093 -->
+    <ScalarVariable name="truth.link[123].y" valueReference="1092" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 123 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1094 -->
+    <ScalarVariable name="truth.link[123].z" valueReference="1093" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 123 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1095 -->
+    <ScalarVariable name="truth.link[123].intact" valueReference="1094" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 123 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1096 -->
+    <ScalarVariable name="truth.link[124].x" valueReference="1095" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 124 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1097 -->
+    <ScalarVariable name="truth.link[124].y" valueReference="1096" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 124 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1098 -->
+    <ScalarVariable name="truth.link[124].z" valueReference="1097" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 124 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1099 -->
+    <ScalarVariable name="truth.link[124].intact" valueReference="1098" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 124 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1100 -->
+    <ScalarVariable name="truth.link[125].x" valueReference="1099" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 125 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1101 -->
+    <ScalarVariable name="truth.link[125].y" valueReference="1100" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 125 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1102 -->
+    <ScalarVariable name="truth.link[125].z" valueReference="1101" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 125 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1103 -->
+    <ScalarVariable name="truth.link[125].intact" valueReference="1102" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 125 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1104 -->
+    <ScalarVariable name="truth.link[126].x" valueReference="1103" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 126 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1105 -->
+    <ScalarVariable name="truth.link[126].y" valueReference="1104" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 126 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1106 -->
+    <ScalarVariable name="truth.link[126].z" valueReference="1105" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 126 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1107 -->
+    <ScalarVariable name="truth.link[126].intact" valueReference="1106" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 126 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1108 -->
+    <ScalarVariable name="truth.link[127].x" valueReference="1107" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 127 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1109 -->
+    <ScalarVariable name="truth.link[127].y" valueReference="1108" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 127 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1110 -->
+    <ScalarVariable name="truth.link[127].z" valueReference="1109" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 127 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1111 -->
+    <ScalarVariable name="truth.link[127].intact" valueReference="1110" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 127 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1112 -->
+    <ScalarVariable name="truth.link[128].x" valueReference="1111" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 128 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1113 -->
+    <ScalarVariable name="truth.link[128].y" valueReference="1112" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 128 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1114 -->
+    <ScalarVariable name="truth.link[128].z" valueReference="1113" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 128 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1115 -->
+    <ScalarVariable name="truth.link[128].intact" valueReference="1114" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 128 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1116 -->
+    <ScalarVariable name="truth.link[129].x" valueReference="1115" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 129 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1117 -->
+    <ScalarVariable name="truth.link[129].y" valueReference="1116" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 129 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1118 -->
+    <ScalarVariable name="truth.link[129].z" valueReference="1117" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 129 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1119 -->
+    <ScalarVariable name="truth.link[129].intact" valueReference="1118" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 129 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 1120 -->
+    <ScalarVariable name="truth.link[130].x" valueReference="1119" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 130 (world x); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1121 -->
+    <ScalarVariable name="truth.link[130].y" valueReference="1120" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 130 (world y); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1122 -->
+    <ScalarVariable name="truth.link[130].z" valueReference="1121" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Midpoint of aponeurosis link 130 (world z); links column-major from low x, top layer first" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 1123 -->
+    <ScalarVariable name="truth.link[130].intact" valueReference="1122" description="Ground truth at the communication point (not the camera&apos;s: for judging a run, not for control): Whether aponeurosis link 130 is intact (not cut)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -3003,6 +5083,526 @@
       <Unknown index="601"/>
       <Unknown index="602"/>
       <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
+      <Unknown index="795"/>
+      <Unknown index="796"/>
+      <Unknown index="797"/>
+      <Unknown index="798"/>
+      <Unknown index="799"/>
+      <Unknown index="800"/>
+      <Unknown index="801"/>
+      <Unknown index="802"/>
+      <Unknown index="803"/>
+      <Unknown index="804"/>
+      <Unknown index="805"/>
+      <Unknown index="806"/>
+      <Unknown index="807"/>
+      <Unknown index="808"/>
+      <Unknown index="809"/>
+      <Unknown index="810"/>
+      <Unknown index="811"/>
+      <Unknown index="812"/>
+      <Unknown index="813"/>
+      <Unknown index="814"/>
+      <Unknown index="815"/>
+      <Unknown index="816"/>
+      <Unknown index="817"/>
+      <Unknown index="818"/>
+      <Unknown index="819"/>
+      <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
+      <Unknown index="1100"/>
+      <Unknown index="1101"/>
+      <Unknown index="1102"/>
+      <Unknown index="1103"/>
+      <Unknown index="1104"/>
+      <Unknown index="1105"/>
+      <Unknown index="1106"/>
+      <Unknown index="1107"/>
+      <Unknown index="1108"/>
+      <Unknown index="1109"/>
+      <Unknown index="1110"/>
+      <Unknown index="1111"/>
+      <Unknown index="1112"/>
+      <Unknown index="1113"/>
+      <Unknown index="1114"/>
+      <Unknown index="1115"/>
+      <Unknown index="1116"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1119"/>
+      <Unknown index="1120"/>
+      <Unknown index="1121"/>
+      <Unknown index="1122"/>
+      <Unknown index="1123"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="44"/>
@@ -3565,6 +6165,526 @@
       <Unknown index="601"/>
       <Unknown index="602"/>
       <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
+      <Unknown index="726"/>
+      <Unknown index="727"/>
+      <Unknown index="728"/>
+      <Unknown index="729"/>
+      <Unknown index="730"/>
+      <Unknown index="731"/>
+      <Unknown index="732"/>
+      <Unknown index="733"/>
+      <Unknown index="734"/>
+      <Unknown index="735"/>
+      <Unknown index="736"/>
+      <Unknown index="737"/>
+      <Unknown index="738"/>
+      <Unknown index="739"/>
+      <Unknown index="740"/>
+      <Unknown index="741"/>
+      <Unknown index="742"/>
+      <Unknown index="743"/>
+      <Unknown index="744"/>
+      <Unknown index="745"/>
+      <Unknown index="746"/>
+      <Unknown index="747"/>
+      <Unknown index="748"/>
+      <Unknown index="749"/>
+      <Unknown index="750"/>
+      <Unknown index="751"/>
+      <Unknown index="752"/>
+      <Unknown index="753"/>
+      <Unknown index="754"/>
+      <Unknown index="755"/>
+      <Unknown index="756"/>
+      <Unknown index="757"/>
+      <Unknown index="758"/>
+      <Unknown index="759"/>
+      <Unknown index="760"/>
+      <Unknown index="761"/>
+      <Unknown index="762"/>
+      <Unknown index="763"/>
+      <Unknown index="764"/>
+      <Unknown index="765"/>
+      <Unknown index="766"/>
+      <Unknown index="767"/>
+      <Unknown index="768"/>
+      <Unknown index="769"/>
+      <Unknown index="770"/>
+      <Unknown index="771"/>
+      <Unknown index="772"/>
+      <Unknown index="773"/>
+      <Unknown index="774"/>
+      <Unknown index="775"/>
+      <Unknown index="776"/>
+      <Unknown index="777"/>
+      <Unknown index="778"/>
+      <Unknown index="779"/>
+      <Unknown index="780"/>
+      <Unknown index="781"/>
+      <Unknown index="782"/>
+      <Unknown index="783"/>
+      <Unknown index="784"/>
+      <Unknown index="785"/>
+      <Unknown index="786"/>
+      <Unknown index="787"/>
+      <Unknown index="788"/>
+      <Unknown index="789"/>
+      <Unknown index="790"/>
+      <Unknown index="791"/>
+      <Unknown index="792"/>
+      <Unknown index="793"/>
+      <Unknown index="794"/>
+      <Unknown index="795"/>
+      <Unknown index="796"/>
+      <Unknown index="797"/>
+      <Unknown index="798"/>
+      <Unknown index="799"/>
+      <Unknown index="800"/>
+      <Unknown index="801"/>
+      <Unknown index="802"/>
+      <Unknown index="803"/>
+      <Unknown index="804"/>
+      <Unknown index="805"/>
+      <Unknown index="806"/>
+      <Unknown index="807"/>
+      <Unknown index="808"/>
+      <Unknown index="809"/>
+      <Unknown index="810"/>
+      <Unknown index="811"/>
+      <Unknown index="812"/>
+      <Unknown index="813"/>
+      <Unknown index="814"/>
+      <Unknown index="815"/>
+      <Unknown index="816"/>
+      <Unknown index="817"/>
+      <Unknown index="818"/>
+      <Unknown index="819"/>
+      <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
+      <Unknown index="1100"/>
+      <Unknown index="1101"/>
+      <Unknown index="1102"/>
+      <Unknown index="1103"/>
+      <Unknown index="1104"/>
+      <Unknown index="1105"/>
+      <Unknown index="1106"/>
+      <Unknown index="1107"/>
+      <Unknown index="1108"/>
+      <Unknown index="1109"/>
+      <Unknown index="1110"/>
+      <Unknown index="1111"/>
+      <Unknown index="1112"/>
+      <Unknown index="1113"/>
+      <Unknown index="1114"/>
+      <Unknown index="1115"/>
+      <Unknown index="1116"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1119"/>
+      <Unknown index="1120"/>
+      <Unknown index="1121"/>
+      <Unknown index="1122"/>
+      <Unknown index="1123"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

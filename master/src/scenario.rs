@@ -4,9 +4,11 @@
 //!
 //! A run goes through [`crate::run::run`] (the ordinary `master run`) with `--record` patterns that keep
 //! `results.csv` to what the metrics and figures need (knife, target, guide, passage/phase, the puller's
-//! wrench and joints, links intact, opening, and every link midpoint's x, y and intact flag); the metrics
+//! wrench and joints, links intact, opening, and every link's true midpoint x, y and intact flag, apart from
+//! the camera: docs/design.md §2.8); the metrics
 //! and figures are then computed from that file ([`metrics`], [`figures`]), so the stepping loop is the
-//! ordinary one and allocates nothing per step.
+//! ordinary one and allocates nothing per step. The plant runs with its parameters as a user gets them, so an
+//! experiment is the same run as `master run --experiment expN` with the same `--record`.
 //!
 //! The stop time is the controller's sequence duration, read from the start values of its `duration.*`
 //! and `passages` parameters in its model description, plus [`STOP_MARGIN`].
@@ -18,7 +20,7 @@ pub mod summary;
 use crate::args::{RunArgs, SystemArgs};
 use crate::error::{Error, Result};
 use crate::run::{run, Stop};
-use cell_interface::names::{self, CAMERA_PERIOD};
+use cell_interface::names;
 use fmi2::model_description::{ModelDescription, VariableKind};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -28,7 +30,7 @@ use summary::{MetricsSummary, ScenarioSummary, WithScenario};
 pub const STOP_MARGIN: f64 = 1.0;
 
 /// What is recorded (patterns of `--record`): knife, target, guide, passage/phase, the puller's wrench and
-/// joints, links intact, opening, the meat's energy, and every link midpoint's x, y and intact flag.
+/// joints, links intact, opening, the meat's energy, and every link's true midpoint x, y and intact flag.
 pub fn record() -> Vec<String> {
     use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
     let plant = names::KNIFE
@@ -36,7 +38,7 @@ pub fn record() -> Vec<String> {
         .map(str::to_owned)
         .chain([names::every_wrench(), names::every_joint(Robot::Puller, Joint::Q)])
         .chain([names::LINKS_INTACT, names::OPENING, names::MEAT_ENERGY].map(str::to_owned))
-        .chain(["x", "y", names::INTACT].map(names::every_link));
+        .chain(["x", "y", names::INTACT].map(names::every_truth_link));
     let controller =
         names::TARGET.into_iter().chain(names::GUIDE).chain([names::GUIDE_DY, names::PASSAGE, names::PHASE]);
     plant.map(|n| format!("{PLANT}.{n}")).chain(controller.map(|n| format!("{CONTROLLER}.{n}"))).collect()
@@ -139,12 +141,6 @@ impl Sequence {
     }
 }
 
-/// Whether the FMU has a variable of that name.
-fn has_variable(fmu: &Path, name: &str) -> Result<bool> {
-    let fmu = fmi2::import::Fmu::load(fmu).map_err(|e| Error::config(format!("{}: {e}", fmu.display())))?;
-    Ok(fmu.model_description().variable(name).is_some())
-}
-
 /// A finished experiment: its metrics, what its summary says of them, and where they are.
 #[derive(Debug)]
 pub struct Outcome {
@@ -168,11 +164,6 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     let stop = seq.duration() + STOP_MARGIN;
     let mut set: Vec<String> =
         s.passages.iter().map(|p| format!("{}.{}={p}", names::CONTROLLER, names::PASSAGES)).collect();
-    // The metrics measure the surface from the recorded link midpoints: have the plant's camera
-    // take a frame at every recorded point (the controller's 40 ms samples are among them).
-    if has_variable(&s.plant, CAMERA_PERIOD)? {
-        set.push(format!("{}.{CAMERA_PERIOD}={}", names::PLANT, s.step * s.record_every as f64));
-    }
     set.extend(s.set.iter().cloned());
     let system =
         SystemArgs { plant: Some(s.plant.clone()), controller: Some(s.controller.clone()), set, ..Default::default() };

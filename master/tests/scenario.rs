@@ -37,7 +37,7 @@ fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {
     for c in 0..cell_interface::grid::COLUMNS {
         for l in 0..cell_interface::grid::LAYERS {
             let k = cell_interface::grid::link(c, l) + 1;
-            let col = header.iter().position(|h| *h == format!("plant.link[{k}].intact")).expect("intact column");
+            let col = header.iter().position(|h| *h == format!("plant.truth.link[{k}].intact")).expect("intact column");
             let intact = last[col] == "1";
             assert_eq!(intact, l >= 2, "link {k} (column {c}, layer {l}): intact = {intact}");
         }

@@ -3,7 +3,8 @@
 //!
 //! Outputs are read from the state at the communication point; `meat.energy` and `opening` are computed
 //! on their first read after a step or a state restore. The vision outputs
-//! (`link[k].*`) come from the [`Camera`]'s held frame.
+//! (`link[k].*`) come from the [`Camera`]'s held frame; the ground truth (`truth.link[k].*`, docs/design.md
+//! §2.8) from the cell at the communication point, computed on its first read.
 
 use crate::camera::Camera;
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
@@ -54,6 +55,8 @@ enum Slot {
     Wrench(usize),
     LinkCoord(usize, usize),
     LinkIntact(usize),
+    TruthCoord(usize, usize),
+    TruthIntact(usize),
     Knife(usize),
     LinksIntact,
     Opening,
@@ -68,11 +71,44 @@ struct Table {
     variables: Vec<ScalarVariable>,
     /// Indexed by value reference.
     slots: Vec<Slot>,
-    /// The value references of the held frame's values in its order (see [`copy_held_run`]): x, y, z of
-    /// link 1, then of link 2, …; and every link's intact flag.
-    coordinate_vrs: Vec<u32>,
-    intact_vrs: Vec<u32>,
+    /// The camera's link outputs.
+    camera: LinkVrs,
+    /// The ground-truth link outputs.
+    truth: LinkVrs,
 }
+
+/// The value references of one set of link outputs in the order of its values (see [`copy_held_run`]):
+/// x, y, z of link 1, then of link 2, …; and every link's intact flag.
+struct LinkVrs {
+    coordinates: Vec<u32>,
+    intact: Vec<u32>,
+}
+
+/// One set of link outputs: the camera's (`link[k].*`) or the ground truth (`truth.link[k].*`).
+struct LinkOutputs {
+    coord: fn(usize, usize) -> String,
+    intact: fn(usize) -> String,
+    coord_slot: fn(usize, usize) -> Slot,
+    intact_slot: SlotOf,
+    /// How the descriptions begin.
+    what: &'static str,
+}
+
+const CAMERA_LINKS: LinkOutputs = LinkOutputs {
+    coord: names::link_coord,
+    intact: names::link_intact,
+    coord_slot: Slot::LinkCoord,
+    intact_slot: Slot::LinkIntact,
+    what: "",
+};
+
+const TRUTH_LINKS: LinkOutputs = LinkOutputs {
+    coord: names::truth_link_coord,
+    intact: names::truth_link_intact,
+    coord_slot: Slot::TruthCoord,
+    intact_slot: Slot::TruthIntact,
+    what: "Ground truth at the communication point (not the camera's: for judging a run, not for control): ",
+};
 
 fn table() -> &'static Table {
     static TABLE: OnceLock<Table> = OnceLock::new();
@@ -152,24 +188,24 @@ impl TableBuilder {
         }
     }
 
-    /// The camera's link primitives (docs/design.md §2.4); returns the value references of the coordinates
-    /// (x, y, z of link 1, then of link 2, …) and of the intact flags, the held frame's order.
-    fn links(&mut self) -> (Vec<u32>, Vec<u32>) {
-        let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
+    /// The link primitives (docs/design.md §2.4, §2.8) of the camera or of the ground truth.
+    fn links(&mut self, o: &LinkOutputs) -> LinkVrs {
+        let mut vrs = LinkVrs { coordinates: vec![], intact: vec![] };
         for k in 0..LINKS {
             for (c, axis) in names::AXES.iter().enumerate() {
                 let description = format!(
-                    "Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
+                    "{}Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
+                    o.what,
                     k + 1
                 );
-                let vr = self.t.real_output(&names::link_coord(k, c), "m", &description);
-                coordinate_vrs.push(self.slot(vr, Slot::LinkCoord(k, c)));
+                let vr = self.t.real_output(&(o.coord)(k, c), "m", &description);
+                vrs.coordinates.push(self.slot(vr, (o.coord_slot)(k, c)));
             }
-            let description = format!("Whether aponeurosis link {} is intact (not cut)", k + 1);
-            let vr = self.t.boolean_output(&names::link_intact(k), &description);
-            intact_vrs.push(self.slot(vr, Slot::LinkIntact(k)));
+            let description = format!("{}Whether aponeurosis link {} is intact (not cut)", o.what, k + 1);
+            let vr = self.t.boolean_output(&(o.intact)(k), &description);
+            vrs.intact.push(self.slot(vr, (o.intact_slot)(k)));
         }
-        (coordinate_vrs, intact_vrs)
+        vrs
     }
 
     /// The cell's outputs: the knife tip, the links intact, the layer opening, the meat's energy.
@@ -194,10 +230,11 @@ fn build_table() -> Table {
     b.parameters();
     b.inputs();
     b.robot_outputs();
-    let (coordinate_vrs, intact_vrs) = b.links();
+    let camera = b.links(&CAMERA_LINKS);
     b.cell_outputs();
+    let truth = b.links(&TRUTH_LINKS);
     debug_assert_eq!(b.t.len(), b.slots.len());
-    Table { variables: b.t.build(), slots: b.slots, coordinate_vrs, intact_vrs }
+    Table { variables: b.t.build(), slots: b.slots, camera, truth }
 }
 
 /// The outputs computed from the state, each on its first read at this communication point.
@@ -205,6 +242,8 @@ fn build_table() -> Table {
 struct Outputs {
     opening: Option<f64>,
     energy: Option<f64>,
+    /// The true link midpoints (m, world), link order.
+    truth: Option<Vec<[f64; 3]>>,
 }
 
 /// The FMU instance.
@@ -258,7 +297,8 @@ fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
     Ok(data)
 }
 
-/// From a slot of the held camera frame: the frame's values and their value references from that slot on.
+/// From a slot of the held camera frame or of the ground truth: its values and their value references from
+/// that slot on.
 type HeldRun<T> = for<'a> fn(&'a mut PlantFmu, Slot) -> Option<(&'a [T], &'static [u32])>;
 
 impl PlantFmu {
@@ -294,20 +334,31 @@ impl PlantFmu {
         Ok(())
     }
 
-    /// The held link coordinates from the one of `slot` on, and their value references.
-    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
-        let Slot::LinkCoord(k, c) = slot else { return None };
-        let first = 3 * k + c;
-        Some((
-            self.camera.frame(&self.cell).midpoints.as_flattened().get(first..)?,
-            table().coordinate_vrs.get(first..)?,
-        ))
+    /// The true link midpoints at the communication point (computed on the first read).
+    fn truth(&mut self) -> &[[f64; 3]] {
+        self.outputs.truth.get_or_insert_with(|| self.cell.link_midpoints())
     }
 
-    /// The held intact flags from the one of `slot` on, and their value references.
+    /// The link coordinates (camera or truth) from the one of `slot` on, and their value references.
+    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
+        let t = table();
+        let (values, vrs, first) = match slot {
+            Slot::LinkCoord(k, c) => (self.camera.frame(&self.cell).midpoints.as_flattened(), &t.camera, 3 * k + c),
+            Slot::TruthCoord(k, c) => (self.truth().as_flattened(), &t.truth, 3 * k + c),
+            _ => return None,
+        };
+        Some((values.get(first..)?, vrs.coordinates.get(first..)?))
+    }
+
+    /// The link intact flags (camera or truth) from the one of `slot` on, and their value references.
     fn held_flags(&mut self, slot: Slot) -> Option<(&[bool], &'static [u32])> {
-        let Slot::LinkIntact(k) = slot else { return None };
-        Some((self.camera.frame(&self.cell).intact.get(k..)?, table().intact_vrs.get(k..)?))
+        let t = table();
+        let (values, vrs, k) = match slot {
+            Slot::LinkIntact(k) => (&self.camera.frame(&self.cell).intact, &t.camera, k),
+            Slot::TruthIntact(k) => (&self.cell.state().meat.intact, &t.truth, k),
+            _ => return None,
+        };
+        Some((values.get(k..)?, vrs.intact.get(k..)?))
     }
 
     /// The value of one Real (the cell is built).
@@ -326,6 +377,7 @@ impl PlantFmu {
             Slot::Wrench(i) => self.cell.sensor_wrench()[i],
             Slot::Knife(i) => self.cell.knife()[i],
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
+            Slot::TruthCoord(k, c) => self.truth().get(k).map_or(f64::NAN, |p| p[c]),
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
             Slot::Energy => *self.outputs.energy.get_or_insert_with(|| self.cell.meat_energy()),
             _ => return Err(format!("{vr} is not a Real")),
@@ -336,6 +388,7 @@ impl PlantFmu {
     fn boolean(&mut self, vr: u32, slot: Slot) -> Result<bool, String> {
         match slot {
             Slot::LinkIntact(k) => Ok(self.camera.frame(&self.cell).intact.get(k).copied().unwrap_or(false)),
+            Slot::TruthIntact(k) => Ok(self.cell.state().meat.intact.get(k).copied().unwrap_or(false)),
             _ => Err(format!("{vr} is not a Boolean")),
         }
     }
@@ -557,9 +610,11 @@ mod tests {
         let t = table();
         for k in 0..LINKS {
             for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-                assert_eq!(t.coordinate_vrs[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
+                assert_eq!(t.camera.coordinates[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
+                assert_eq!(t.truth.coordinates[3 * k + c], vr(&format!("truth.link[{}].{axis}", k + 1)));
             }
-            assert_eq!(t.intact_vrs[k], vr(&format!("link[{}].intact", k + 1)));
+            assert_eq!(t.camera.intact[k], vr(&format!("link[{}].intact", k + 1)));
+            assert_eq!(t.truth.intact[k], vr(&format!("truth.link[{}].intact", k + 1)));
         }
         let held = [1.0, 2.0, 3.0, 4.0];
         let mut out = [0.0; 4];
@@ -569,16 +624,17 @@ mod tests {
         assert_eq!(copy_held_run(&[8], &[7, 8], &held, &mut out), 0);
     }
 
-    /// The batch getters (runs served from the held frame) give exactly the values of one get per
-    /// reference, for the whole table, for runs that start and end inside a link or at its boundaries,
+    /// The batch getters (runs served from the held frame or the truth) give exactly the values of one get
+    /// per reference, for the whole table, for runs that start and end inside a link or at its boundaries,
     /// for references out of order and repeated, and with per-point frames (period 0).
     #[test]
     fn batch_gets_equal_one_get_per_reference() {
-        for period in [0.01, 0.0] {
+        for (period, set) in [(0.01, ""), (0.0, ""), (0.01, "truth.")] {
             let mut p = moved_plant(period);
             let reals = vrs_of(BaseType::Real);
+            let v = |name: &str| vr(&format!("{set}{name}"));
             let (x1, z1, y2, x130, z130) =
-                (vr("link[1].x"), vr("link[1].z"), vr("link[2].y"), vr("link[130].x"), vr("link[130].z"));
+                (v("link[1].x"), v("link[1].z"), v("link[2].y"), v("link[130].x"), v("link[130].z"));
             let coords: Vec<u32> = (0..LINKS as u32).flat_map(|k| [0, 1, 2].map(|c| x1 + 4 * k + c)).collect();
             let lists: Vec<Vec<u32>> = vec![
                 reals.clone(),
@@ -606,11 +662,12 @@ mod tests {
                     "{list:?}"
                 );
             }
-            let frame = p.camera.frame(&p.cell).clone();
+            let frame =
+                if set.is_empty() { p.camera.frame(&p.cell).midpoints.clone() } else { p.cell.link_midpoints() };
             let mut all = vec![0.0; coords.len()];
             p.get_reals(&coords, &mut all).expect("valid");
-            assert_eq!(all, frame.midpoints.as_flattened(), "every coordinate of the held frame, in order");
-            assert!(frame.midpoints.iter().any(|m| m[1] != 0.0));
+            assert_eq!(all, frame.as_flattened(), "every coordinate of the held frame or the truth, in order");
+            assert!(frame.iter().any(|m| m[1] != 0.0));
 
             let intact: Vec<u32> = (0..LINKS as u32).map(|k| x1 + 3 + 4 * k).collect();
             for list in [
@@ -626,6 +683,26 @@ mod tests {
                 assert_eq!(batch, single, "{list:?}");
             }
         }
+    }
+
+    /// The ground truth is the cell at the communication point: between the camera's frames it differs from
+    /// the held frame; at a frame time, and with per-point frames (period 0), the two are the same bits.
+    #[test]
+    fn the_truth_is_the_cell_now_and_the_camera_holds_its_frame() {
+        let coords = |p: &mut PlantFmu, set: &str| -> Vec<u64> {
+            let list: Vec<u32> =
+                (0..LINKS).flat_map(|k| names::AXES.map(|a| vr(&format!("{set}link[{}].{a}", k + 1)))).collect();
+            let mut out = vec![0.0; list.len()];
+            p.get_reals(&list, &mut out).expect("valid references");
+            out.iter().map(|x| x.to_bits()).collect()
+        };
+        // 25 steps of 1 ms: frames at 0, 10, 20 ms with a 10 ms camera; the held one is 5 ms old.
+        let mut p = moved_plant(0.01);
+        assert_ne!(coords(&mut p, ""), coords(&mut p, "truth."));
+        let mut p = moved_plant(0.025);
+        assert_eq!(coords(&mut p, ""), coords(&mut p, "truth."));
+        let mut p = moved_plant(0.0);
+        assert_eq!(coords(&mut p, ""), coords(&mut p, "truth."));
     }
 
     /// A reference that breaks a run is reported at its index with the message of one get, and the

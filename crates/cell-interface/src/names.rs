@@ -126,6 +126,26 @@ pub fn every_link(field: &str) -> String {
 /// The field of `link[k].intact`.
 pub const INTACT: &str = "intact";
 
+/// The prefix of the plant's ground-truth link outputs: `truth.link[k].x/y/z/intact` are the cell's own
+/// midpoints and flags at the communication point, apart from the camera (not held, delayed or noisy),
+/// for judging a run (docs/design.md §2.8, §6); a controller reads `link[k].*`.
+pub const TRUTH: &str = "truth";
+
+/// `truth.link[k+1].x` … `.z`: the true midpoint of link `k` (0-based), coordinate `axis`, m.
+pub fn truth_link_coord(k: usize, axis: usize) -> String {
+    format!("{TRUTH}.{}", link_coord(k, axis))
+}
+
+/// `truth.link[k+1].intact`: whether link `k` (0-based) is intact now (Boolean).
+pub fn truth_link_intact(k: usize) -> String {
+    format!("{TRUTH}.{}", link_intact(k))
+}
+
+/// The pattern of one field of every true link (`truth.link[*].x`); `field` as for [`every_link`].
+pub fn every_truth_link(field: &str) -> String {
+    format!("{TRUTH}.{}", every_link(field))
+}
+
 fn link(k: impl Display, field: &str) -> String {
     format!("{}.{field}", indexed("link", k))
 }
@@ -180,6 +200,9 @@ mod tests {
         assert_eq!(link_coord(129, 2), "link[130].z");
         assert_eq!(link_intact(0), "link[1].intact");
         assert_eq!(every_link(INTACT), "link[*].intact");
+        assert_eq!(truth_link_coord(129, 1), "truth.link[130].y");
+        assert_eq!(truth_link_intact(0), "truth.link[1].intact");
+        assert_eq!(every_truth_link("x"), "truth.link[*].x");
         assert_eq!(DEPTHS.len(), crate::passages::PASSAGES);
         for (i, d) in DEPTHS.iter().enumerate() {
             assert_eq!(*d, indexed("depth", i + 1));

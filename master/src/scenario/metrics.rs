@@ -1,6 +1,7 @@
 //! The scenario metrics of docs/design.md §6, from the recorded `results.csv`.
 //!
-//! The guide line is measured independently of the controller, from the plant's link midpoints: the
+//! The guide line is measured independently of the controller, from the plant's ground-truth link midpoints
+//! and flags (`truth.link[k].*`, not what the camera saw): the
 //! deformed aponeurosis surface y(x, z) is interpolated on the 13 × 10 grid of all link midpoints
 //! (piecewise linear in x along each layer using the midpoints' recorded x and y, linear in z between the
 //! two layers bracketing the knife; the layers' nominal depths are used for z, as the midpoints move less
@@ -40,7 +41,7 @@ pub struct Data {
     pub opening: Vec<f64>,
     /// Puller joint positions, 7 per row.
     pub puller_q: Vec<[f64; 7]>,
-    /// Link midpoints, `LINKS` per row (k = column·10 + layer).
+    /// True link midpoints and flags, `LINKS` per row (k = column·10 + layer).
     pub link_x: Vec<f64>,
     pub link_y: Vec<f64>,
     pub link_intact: Vec<bool>,
@@ -91,9 +92,9 @@ impl Data {
         let c_op = plant(names::OPENING)?;
         let c_q: Vec<usize> =
             (0..names::JOINTS).map(|i| plant(&names::joint(Robot::Puller, Joint::Q, i))).collect::<Result<_>>()?;
-        let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 0))).collect::<Result<_>>()?;
-        let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 1))).collect::<Result<_>>()?;
-        let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_intact(k))).collect::<Result<_>>()?;
+        let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 0))).collect::<Result<_>>()?;
+        let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 1))).collect::<Result<_>>()?;
+        let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_intact(k))).collect::<Result<_>>()?;
         let mut d = Data::default();
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
