@@ -15,6 +15,7 @@ use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable}
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
 use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 /// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
@@ -46,6 +47,7 @@ enum Slot {
     PullerQ0(usize),
     Param(usize),
     CutTest,
+    MeatFile,
     CutterTau(usize),
     PullerTau(usize),
     CutterQ(usize),
@@ -153,6 +155,8 @@ impl TableBuilder {
         }
         let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
         self.slot(vr, Slot::CutTest);
+        let vr = self.t.string_parameter(names::MEAT_FILE, "", "The meat's modal file (written by meat's reduce), read at initialization: an absolute path, or a file name under the FMU's resources/; empty: the meat this FMU ships (resources/meat.modes)");
+        self.slot(vr, Slot::MeatFile);
     }
 
     /// The inputs: both robots' joint torques.
@@ -248,6 +252,12 @@ struct Outputs {
 
 /// The FMU instance.
 pub struct PlantFmu {
+    /// The FMU's `resources/` directory.
+    resources: PathBuf,
+    /// The `meat_file` parameter.
+    meat_file: String,
+    /// The `meat_file` that `data` was read from.
+    loaded: String,
     data: ModalData,
     params: CellParams,
     cell: Cell,
@@ -263,6 +273,7 @@ pub struct PlantFmu {
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot {
     params: CellParams,
+    meat_file: String,
     #[serde(with = "seven")]
     cutter_tau: lwr::Vector7,
     #[serde(with = "seven")]
@@ -284,17 +295,35 @@ fn copy_held_run<T: Copy>(vrs: &[u32], order: &[u32], held: &[T], out: &mut [T])
     n
 }
 
-/// Reads and checks the modal file in the resources directory.
-fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
-    let dir = ctx.require_resources()?;
-    let path = dir.join(MODAL_FILE);
-    let data = ModalData::read(&path).map_err(|e| {
-        format!("{}: {e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)", path.display())
-    })?;
+/// Reads and checks a modal file; the message names the file and the fault.
+fn read_modal_file(path: &Path) -> Result<ModalData, String> {
+    let data = ModalData::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
     if data.links.len() != LINKS {
         return Err(format!("{}: {} links, but this FMU's variables expose {LINKS}", path.display(), data.links.len()));
     }
     Ok(data)
+}
+
+/// The modal file the FMU ships in its resources directory.
+fn load_shipped(resources: &Path) -> Result<ModalData, String> {
+    read_modal_file(&resources.join(MODAL_FILE)).map_err(|e| {
+        format!("{e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)")
+    })
+}
+
+/// The modal file `meat_file` names (empty: the shipped one): an absolute path, or a name under `resources`.
+fn load_meat(resources: &Path, meat_file: &str) -> Result<ModalData, String> {
+    if meat_file.is_empty() {
+        return load_shipped(resources);
+    }
+    let path = Path::new(meat_file);
+    let path = if path.is_absolute() { path.to_owned() } else { resources.join(path) };
+    read_modal_file(&path).map_err(|e| {
+        format!(
+            "{} = {meat_file:?}: {e} (write a meat's modal file with `cargo run --release -p meat --bin reduce`)",
+            names::MEAT_FILE
+        )
+    })
 }
 
 /// From a slot of the held camera frame or of the ground truth: its values and their value references from
@@ -397,8 +426,13 @@ impl PlantFmu {
         self.outputs = Outputs::default();
     }
 
-    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters).
+    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters),
+    /// reading the meat's modal file first if `meat_file` names another than the one read.
     fn rebuild(&mut self) -> Result<(), String> {
+        if self.loaded != self.meat_file {
+            self.data = load_meat(&self.resources, &self.meat_file)?;
+            self.loaded.clone_from(&self.meat_file);
+        }
         let (tc, tp) = (self.cell.cutter_tau, self.cell.puller_tau);
         self.cell = Cell::new(self.data.clone(), self.params.clone())?;
         self.cell.cutter_tau = tc;
@@ -437,11 +471,23 @@ impl FmuModel for PlantFmu {
     }
 
     fn instantiate(ctx: &Context) -> Result<Self, String> {
-        let data = load_modal_data(ctx)?;
+        let resources = ctx.require_resources()?.to_owned();
+        let data = load_shipped(&resources)?;
         let params = CellParams::default();
         let cell = Cell::new(data.clone(), params.clone())?;
         let camera = Camera::new(params.camera_period, 0.0, &cell);
-        Ok(Self { data, params, cell, needs_rebuild: false, outputs: Outputs::default(), start_time: 0.0, camera })
+        Ok(Self {
+            resources,
+            meat_file: String::new(),
+            loaded: String::new(),
+            data,
+            params,
+            cell,
+            needs_rebuild: false,
+            outputs: Outputs::default(),
+            start_time: 0.0,
+            camera,
+        })
     }
 
     fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>, _tolerance: Option<f64>) {
@@ -450,7 +496,7 @@ impl FmuModel for PlantFmu {
     }
 
     fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
-        // Parameters are final: the cell starts at rest at q₀ with every link intact.
+        // Parameters are final: the meat is read, and the cell starts at rest at q₀ with every link intact.
         self.rebuild().map_err(ModelError::error)
     }
 
@@ -535,9 +581,28 @@ impl FmuModel for PlantFmu {
         self.boolean(vr, Self::slot(vr)?)
     }
 
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        match Self::slot(vr)? {
+            Slot::MeatFile => Ok(self.meat_file.clone()),
+            _ => Err(format!("{vr} is not a String")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        match Self::slot(vr)? {
+            Slot::MeatFile => {
+                value.clone_into(&mut self.meat_file);
+                self.needs_rebuild = true;
+                Ok(())
+            }
+            _ => Err(format!("{vr} is not a settable String")),
+        }
+    }
+
     fn save_state(&self) -> Snapshot {
         Snapshot {
             params: self.params.clone(),
+            meat_file: self.meat_file.clone(),
             cutter_tau: self.cell.cutter_tau,
             puller_tau: self.cell.puller_tau,
             state: self.cell.state().clone(),
@@ -547,9 +612,11 @@ impl FmuModel for PlantFmu {
     }
 
     fn restore_state(&mut self, snap: &Snapshot) {
-        if snap.params != self.params || self.needs_rebuild {
+        if snap.params != self.params || snap.meat_file != self.meat_file || self.needs_rebuild {
             self.params = snap.params.clone();
-            // The parameters were valid when the snapshot was taken (a failure keeps the old cell).
+            self.meat_file.clone_from(&snap.meat_file);
+            // The parameters and the meat file were valid when the snapshot was taken (a failure keeps the
+            // old cell, and the state sizes check below refuses another meat's state).
             let _ = self.rebuild();
         }
         // The sizes are those of this model's modal file (the exporter checked the snapshot's GUID); a

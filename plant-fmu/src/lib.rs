@@ -17,6 +17,9 @@
 //! reader, and ships that folder as the FMU's `resources/`. A missing, truncated, damaged (checksum),
 //! inconsistent file or one of another format version makes `fmi2Instantiate` return NULL with an
 //! fmi2Error message that names the file, the fault and how to regenerate it (docs/design.md §2.3).
+//! The String parameter `meat_file` names another meat's modal file (an absolute path, or a name under
+//! `resources/`), read at initialization; one that cannot be read or fails its checks makes
+//! fmi2ExitInitializationMode return fmi2Error with the same kind of message (docs/design.md §4.2).
 //!
 //! # Cost
 //! One 1 ms communication step is one internal step (see [`cell`]'s integrator): the robots (grasp

@@ -7,15 +7,14 @@ mod common;
 
 use common::{cell, computed_torque, gravity, layers_above, meat_energy_by_definition, KnifeScript};
 use fmi2::export::{Context, FmuModel};
-use fmi2::import::{Fmu, Instance, LogRecord};
+use fmi2::import::{Fmu, Instance};
 use fmi2::model_description::{Causality, ScalarVariable, Variability, VariableKind};
 use lwr::Vector7;
 use plant::cell::CellParams;
-use std::sync::{Arc, Mutex};
 
 struct Plant {
     inst: Instance,
-    log: Arc<Mutex<Vec<String>>>,
+    log: common::Messages,
     vr: std::collections::HashMap<String, u32>,
 }
 
@@ -34,12 +33,7 @@ impl Plant {
     /// Instantiated, not initialized.
     fn instantiated() -> Self {
         let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
-        let log = Arc::new(Mutex::new(vec![]));
-        let sink = log.clone();
-        let inst = fmu
-            .instantiate("plant", false, true, move |r: LogRecord| sink.lock().expect("log").push(r.message))
-            .expect("instantiates");
-        let vr = fmu.model_description().variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
+        let (inst, log, vr) = common::instantiate_logged(&fmu);
         Self { inst, log, vr }
     }
 
@@ -191,6 +185,7 @@ fn set_start(p: &mut Plant, v: &ScalarVariable) -> Result<(), fmi2::import::Impo
         VariableKind::Real { start: Some(s), .. } => p.inst.set_real(&vr, &[*s]),
         VariableKind::Integer { start: Some(s), .. } => p.inst.set_integer(&vr, &[*s]),
         VariableKind::Boolean { start: Some(s) } => p.inst.set_boolean(&vr, &[*s]),
+        VariableKind::String { start: Some(s) } => p.inst.set_string(&vr, &[s.as_str()]),
         _ => Ok(()),
     }
 }

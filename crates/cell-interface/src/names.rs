@@ -186,6 +186,9 @@ pub const DURATIONS: [&str; 5] =
 pub const DEPTHS: [&str; 5] = ["depth[1]", "depth[2]", "depth[3]", "depth[4]", "depth[5]"];
 /// Plant parameter: the simulated camera's frame period (s).
 pub const CAMERA_PERIOD: &str = "camera_period";
+/// Plant String parameter: the meat's modal file, an absolute path or a name under the FMU's `resources/`
+/// (empty: the meat the FMU ships).
+pub const MEAT_FILE: &str = "meat_file";
 
 #[cfg(test)]
 mod tests {

@@ -36,6 +36,22 @@ pub fn plant_fmu() -> std::path::PathBuf {
     .clone()
 }
 
+/// The FMU's messages, as an instance's logger collects them.
+pub type Messages = std::sync::Arc<Mutex<Vec<String>>>;
+
+/// An instance of `fmu` whose messages are collected, and its value references by name.
+pub fn instantiate_logged(
+    fmu: &fmi2::import::Fmu,
+) -> (fmi2::import::Instance, Messages, std::collections::HashMap<String, u32>) {
+    let log = Messages::default();
+    let sink = log.clone();
+    let inst = fmu
+        .instantiate("plant", false, true, move |r: fmi2::import::LogRecord| sink.lock().expect("log").push(r.message))
+        .expect("instantiates");
+    let vr = fmu.model_description().variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
+    (inst, log, vr)
+}
+
 /// Gravity compensation torques of a robot at q (N·m).
 pub fn gravity(model: &Model, q: &Vector7) -> Vector7 {
     let mut d = Data::new(model);
