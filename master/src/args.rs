@@ -61,7 +61,8 @@ pub struct RunArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// The paper's experiment: exp1 (local_update = false) or exp2 (local_update = true); sets the
-    /// controller's `local_update` and names the output folder.
+    /// controller's `local_update`, names the output folder, runs the sequence's duration unless --stop is
+    /// given, and writes the scenario's metrics into summary.json under "scenario".
     #[arg(long)]
     pub experiment: Option<String>,
     /// Variables to record, INSTANCE.VARIABLE, `*` and `?` as wildcards (default: every output). Repeatable.

@@ -56,6 +56,7 @@ pub fn main_with(cli: Cli) -> i32 {
     }
     let outcome = match cli.command {
         None => crate::demo::run_default(),
+        Some(Command::Run(args)) if args.experiment.is_some() => crate::scenario::run_cli(&args).map(|_| ()),
         Some(Command::Run(args)) => crate::run::run(&args).map(|_| ()),
         Some(Command::Info { fmu, json }) => crate::info::info(&fmu, json),
         Some(Command::Validate(args)) => crate::info::validate(&args),

@@ -134,6 +134,29 @@ impl Sequence {
         })
     }
 
+    /// The sequence with the `--set NAME=VALUE` settings of its parameters applied (`controller.passages=3`,
+    /// `duration.cut=5`, …; other settings are the run's business).
+    pub fn with_settings(mut self, settings: &[String]) -> Result<Sequence> {
+        let prefix = format!("{}.", names::CONTROLLER);
+        for text in settings {
+            let Some((name, value)) = text.split_once('=') else { continue };
+            let name = name.strip_prefix(&prefix).unwrap_or(name);
+            let bad = || Error::config(format!("--set `{text}`: `{value}` is not a valid value of `{name}`"));
+            let value = value.trim();
+            if name == names::PASSAGES {
+                self.passages = value.parse().ok().filter(|p| *p > 0).ok_or_else(bad)?;
+            } else if let Some(i) = names::DURATIONS.iter().position(|d| *d == name) {
+                let t: f64 = value.parse().map_err(|_| bad())?;
+                let slot =
+                    [&mut self.t_move, &mut self.t_descend, &mut self.t_cut, &mut self.t_rise, &mut self.t_return];
+                if let Some(d) = slot.into_iter().nth(i) {
+                    *d = t;
+                }
+            }
+        }
+        Ok(self)
+    }
+
     pub fn read(controller: &Path) -> Result<Sequence> {
         let fmu =
             fmi2::import::Fmu::load(controller).map_err(|e| Error::config(format!("{}: {e}", controller.display())))?;
@@ -157,43 +180,66 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
         eprintln!("master: {}: not started ({signal})", s.experiment);
         return Err(Error::Interrupted(signal));
     }
-    let mut seq = Sequence::read(&s.controller)?;
-    if let Some(p) = s.passages {
-        seq.passages = p;
-    }
-    let stop = seq.duration() + STOP_MARGIN;
     let mut set: Vec<String> =
         s.passages.iter().map(|p| format!("{}.{}={p}", names::CONTROLLER, names::PASSAGES)).collect();
     set.extend(s.set.iter().cloned());
+    let seq = Sequence::read(&s.controller)?.with_settings(&set)?;
     let system =
         SystemArgs { plant: Some(s.plant.clone()), controller: Some(s.controller.clone()), set, ..Default::default() };
     let mut args = RunArgs::new(system, s.out.clone());
     args.experiment = Some(s.experiment.clone());
-    args.stop = Some(stop);
+    args.stop = Some(seq.duration() + STOP_MARGIN);
     args.step = Some(s.step);
     args.record = record();
     args.record_every = s.record_every;
     args.flush_every = 100;
     args.no_plots = true;
     args.quiet = s.quiet;
-    let report = run(&args)?;
+    run_and_judge(&args, &s.experiment, seq)
+}
+
+/// `master run --experiment expN …` (docs/design.md §5.6): the run as asked, every option and `--set` kept,
+/// with the columns the metrics need added to a `--record` list and, without `--stop`, the sequence's duration
+/// (its parameters' `--set` values applied) plus [`STOP_MARGIN`]; then the scenario's metrics and figures, as
+/// the no-argument run writes them. A run that fails writes its summary with the status and error, as any run.
+pub fn run_cli(args: &RunArgs) -> Result<Outcome> {
+    let experiment = args.experiment.clone().unwrap_or_default();
+    let controller = args
+        .system
+        .controller
+        .clone()
+        .ok_or_else(|| Error::config(format!("--experiment {experiment} needs --controller")))?;
+    let seq = Sequence::read(&controller)?.with_settings(&args.system.set)?;
+    let mut args = args.clone();
+    args.stop = args.stop.or(Some(seq.duration() + STOP_MARGIN));
+    if !args.record.is_empty() {
+        args.record.extend(record());
+    }
+    run_and_judge(&args, &experiment, seq)
+}
+
+/// Runs `args`, then computes the metrics and figures of the experiment from its `results.csv` and adds
+/// `"scenario"` to its summary. Stopped by a signal, it keeps the run's results without them.
+fn run_and_judge(args: &RunArgs, experiment: &str, seq: Sequence) -> Result<Outcome> {
+    let report = run(args)?;
     if let Some(Stop::Interrupted(signal)) = report.stopped {
         return Err(Error::Interrupted(signal));
     }
-    let csv = s.out.join("results.csv");
+    let out = report.out.clone();
+    let csv = out.join("results.csv");
     let data = metrics::Data::read(&csv)?;
     let m = metrics::compute(&data, &seq, report.wall, report.final_time);
-    let files = figures::experiment(&s.out, &s.experiment, &data, &m)?;
+    let files = figures::experiment(&out, experiment, &data, &m)?;
     let summary = ScenarioSummary {
         metrics: MetricsSummary::from(&m),
-        experiment: s.experiment.clone(),
-        stop,
+        experiment: experiment.to_owned(),
+        stop: args.stop.unwrap_or(report.final_time),
         sequence: seq,
         figures: files.iter().map(|p| p.display().to_string()).collect(),
         csv_bytes: std::fs::metadata(&csv).map(|m| m.len()).unwrap_or(0),
     };
-    crate::summary::write(&s.out.join("summary.json"), &WithScenario { run: &report.summary, scenario: &summary })?;
-    Ok(Outcome { out: s.out.clone(), metrics: m, summary })
+    crate::summary::write(&out.join("summary.json"), &WithScenario { run: &report.summary, scenario: &summary })?;
+    Ok(Outcome { out, metrics: m, summary })
 }
 
 /// Both experiments into `root/exp1`, `root/exp2`, and the comparison figure `root/comparison.svg`.
