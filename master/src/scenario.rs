@@ -29,8 +29,9 @@ use summary::{MetricsSummary, ScenarioSummary, WithScenario};
 /// Seconds simulated after the controller's last phase ends (B slides into the puller's dead zone).
 pub const STOP_MARGIN: f64 = 1.0;
 
-/// What is recorded (patterns of `--record`): knife, target, guide, passage/phase, the puller's wrench and
-/// joints, links intact, opening, the meat's energy, and every link's true midpoint x, y and intact flag.
+/// What is recorded (patterns of `--record`): knife, target, guide, passage/phase, the controller's plan
+/// feasibility, the puller's wrench and joints, links intact, opening, the meat's energy, and every link's true
+/// midpoint x, y and intact flag.
 pub fn record() -> Vec<String> {
     use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
     let plant = names::KNIFE
@@ -39,8 +40,12 @@ pub fn record() -> Vec<String> {
         .chain([names::every_wrench(), names::every_joint(Robot::Puller, Joint::Q)])
         .chain([names::LINKS_INTACT, names::OPENING, names::MEAT_ENERGY].map(str::to_owned))
         .chain(["x", "y", names::INTACT].map(names::every_truth_link));
-    let controller =
-        names::TARGET.into_iter().chain(names::GUIDE).chain([names::GUIDE_DY, names::PASSAGE, names::PHASE]);
+    let controller = names::TARGET.into_iter().chain(names::GUIDE).chain([
+        names::GUIDE_DY,
+        names::PASSAGE,
+        names::PHASE,
+        names::PLAN_FEASIBLE,
+    ]);
     plant.map(|n| format!("{PLANT}.{n}")).chain(controller.map(|n| format!("{CONTROLLER}.{n}"))).collect()
 }
 

@@ -54,10 +54,21 @@ fn a_hand_run_of_an_experiment_carries_the_scenarios_metrics_with_its_overrides(
     assert_eq!(scenario["experiment"], "exp2");
     assert_eq!(scenario["sequence"]["passages"], 1, "the --set of passages is the sequence's");
     assert_eq!(judged(scenario), judged(&reference), "the same metrics as the scenario's run of the point");
+    assert_eq!(scenario["plan_feasible"], true, "the paper's plan fits the paper's meat");
     // the override is applied: a default-stiffness run of the same passage opens the layer differently
     let (_, default) = hand_run("exp2", &[], &dir.path().join("default"));
     let opening = |v: &Value| v["scenario"]["final_opening_mm"].as_f64().expect("opening");
     assert_ne!(opening(&summary), opening(&default));
+}
+
+#[test]
+fn a_plan_the_controller_finds_infeasible_is_in_the_summary() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // an approach height that does not clear the top links: the controller warns and goes on
+    let (ok, summary) = hand_run("exp1", &[format!("{CONTROLLER}.safe_height=0.37")], dir.path());
+    assert!(ok, "{summary}");
+    assert_eq!(summary["status"], "completed");
+    assert_eq!(summary["scenario"]["plan_feasible"], false);
 }
 
 #[test]

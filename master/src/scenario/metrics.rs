@@ -45,6 +45,8 @@ pub struct Data {
     pub link_x: Vec<f64>,
     pub link_y: Vec<f64>,
     pub link_intact: Vec<bool>,
+    /// The controller's `plan_feasible` per row; empty when the results do not have it.
+    pub plan_feasible: Vec<bool>,
 }
 
 impl Data {
@@ -95,6 +97,7 @@ impl Data {
         let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 0))).collect::<Result<_>>()?;
         let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 1))).collect::<Result<_>>()?;
         let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_intact(k))).collect::<Result<_>>()?;
+        let c_pf = controller(names::PLAN_FEASIBLE).ok();
         let mut d = Data::default();
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
@@ -134,6 +137,7 @@ impl Data {
             d.link_x.extend(c_lx.iter().map(|&c| fields[c]));
             d.link_y.extend(c_ly.iter().map(|&c| fields[c]));
             d.link_intact.extend(c_li.iter().map(|&c| fields[c] != 0.0));
+            d.plan_feasible.extend(c_pf.map(|c| fields[c] != 0.0));
         }
         Ok(d)
     }
@@ -344,6 +348,8 @@ pub struct Metrics {
     pub within_open_layer: bool,
     pub puller_y_initial: f64,
     pub puller_y_final: f64,
+    /// Whether the controller found every passage's plan feasible (docs/design.md §3.9); None when not recorded.
+    pub plan_feasible: Option<bool>,
 }
 
 /// Computes the metrics from the recorded data.
@@ -358,6 +364,7 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
         wall_time: wall,
         real_time_factor: final_time / wall.max(1e-9),
         open_layer_margin: f64::NEG_INFINITY,
+        plan_feasible: (!d.plan_feasible.is_empty()).then(|| d.plan_feasible.iter().all(|f| *f)),
         ..Default::default()
     };
     for p in 1..=seq.passages {
@@ -493,6 +500,9 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
                 .join(" → "),
             (m.puller_y_final - m.puller_y_initial) * 1e3
         )
+    });
+    row("controller's plan feasible (docs/design.md §3.9)", &|m| {
+        m.plan_feasible.map_or("not recorded".to_owned(), |f| if f { "yes" } else { "no" }.to_owned())
     });
     row("simulated / wall time (s), real-time factor", &|m| {
         format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor)

@@ -49,6 +49,10 @@ pub struct MetricsSummary {
     pub cut: CutSummary,
     pub passages: Vec<PassageSummary>,
     /// What each metric measures, in words.
+    /// Whether the controller found every passage's plan feasible (its `plan_feasible` output); absent when
+    /// not recorded.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan_feasible: Option<bool>,
     pub definitions: BTreeMap<&'static str, &'static str>,
 }
 
@@ -189,6 +193,7 @@ impl From<&Metrics> for MetricsSummary {
                 within_open_layer: m.within_open_layer,
             },
             passages: m.passages.iter().map(PassageSummary::from).collect(),
+            plan_feasible: m.plan_feasible,
             definitions: DEFINITIONS.into_iter().collect(),
         }
     }
