@@ -9,16 +9,19 @@
 //! | 4 | format version ([`FORMAT_VERSION`]) |
 //! | 4 + n | GUID of the model description, length-prefixed UTF-8 |
 //! | 8 | payload length |
+//! | 4 | CRC-32 of the payload |
 //! | payload | postcard encoding of [`Snapshot`] |
 //!
 //! Deserialization refuses other magic, versions, GUIDs (a state of another model or of another variable
-//! table), and truncated or trailing bytes.
+//! table), truncated or trailing bytes, and a payload whose checksum differs: postcard reads most corrupted
+//! payloads as some other snapshot (a flipped bit of a float is another float), which would be restored as
+//! garbage dynamics.
 
 use super::instance::Phase;
 use serde::{Deserialize, Serialize};
 
 pub const MAGIC: [u8; 8] = *b"FMI2RSst";
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Snapshot<S> {
@@ -34,12 +37,13 @@ pub struct Snapshot<S> {
 impl<S: Serialize> Snapshot<S> {
     pub fn to_bytes(&self, guid: &str) -> Result<Vec<u8>, String> {
         let payload = postcard::to_stdvec(self).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
-        let mut out = Vec::with_capacity(24 + guid.len() + payload.len());
+        let mut out = Vec::with_capacity(28 + guid.len() + payload.len());
         out.extend_from_slice(&MAGIC);
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
         out.extend_from_slice(guid.as_bytes());
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
         out.extend_from_slice(&payload);
         Ok(out)
     }
@@ -82,9 +86,13 @@ impl<S: for<'de> Deserialize<'de>> Snapshot<S> {
         let mut len = [0u8; 8];
         len.copy_from_slice(take(b, 8, "payload length")?);
         let len = usize::try_from(u64::from_le_bytes(len)).map_err(|_| "payload length overflows".to_owned())?;
+        let crc = le_u32(take(b, 4, "checksum")?);
         let payload = take(b, len, "payload")?;
         if !b.is_empty() {
             return Err(format!("serialized FMU state has {} trailing bytes", b.len()));
+        }
+        if crc32fast::hash(payload) != crc {
+            return Err("serialized FMU state is corrupt (its checksum does not match)".to_owned());
         }
         let (snap, rest) =
             postcard::take_from_bytes(payload).map_err(|e| format!("serialized FMU state is corrupt: {e}"))?;
@@ -138,6 +146,21 @@ mod tests {
         }
     }
 
+    /// A flipped bit anywhere in the payload is refused, though postcard would read most such payloads.
+    #[test]
+    fn every_bit_flip_in_the_payload_is_refused() {
+        let bytes = snap().to_bytes("{g}").unwrap();
+        let payload = bytes.len() - postcard::to_stdvec(&snap()).unwrap().len();
+        for at in payload..bytes.len() {
+            for bit in 0..8 {
+                let mut bad = bytes.clone();
+                bad[at] ^= 1 << bit;
+                let e = Snapshot::<Vec<f64>>::from_bytes(&bad, "{g}").unwrap_err();
+                assert!(e.contains("checksum"), "byte {at} bit {bit}: {e}");
+            }
+        }
+    }
+
     #[test]
     fn foreign_bytes_are_refused() {
         let bytes = snap().to_bytes("{g}").unwrap();
@@ -147,7 +170,7 @@ mod tests {
         bad[0] ^= 1;
         assert!(Snapshot::<Vec<f64>>::from_bytes(&bad, "{g}").unwrap_err().contains("magic"));
         let mut newer = bytes.clone();
-        newer[8] = 2;
+        newer[8] = 3;
         assert!(Snapshot::<Vec<f64>>::from_bytes(&newer, "{g}").unwrap_err().contains("version"));
         let mut longer = bytes;
         longer.push(0);
