@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable list in code by crates/fmi2; do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{0cfc9370-720f-5aa8-92c1-ef76c002ab78}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="plant" guid="{f43017fc-6990-5a36-8c58-a00d1decd29e}" description="Plant of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): two KUKA LWR4+ driven by joint torques, a modal two-muscle meat with 130 aponeurosis links, grasp spring, force sensor, knife cutting, vision primitives" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -142,7 +142,7 @@
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="cut_test" valueReference="28" description="Cut test at every internal step: 0 the knife tip&apos;s swept segment (default; no link skipped at any step size), 1 the paper&apos;s instantaneous test, eqs. (3)-(6)" causality="parameter" variability="fixed">
-      <Integer start="0"/>
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="cutter.tau[1]" valueReference="29" description="Joint torque of joint 1 of the cutter robot" causality="input" variability="continuous">

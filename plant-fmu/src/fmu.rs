@@ -112,7 +112,8 @@ fn build_table() -> Table {
         }
         slots.push(Slot::Param(i));
     }
-    t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+    let cut_test = t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+    t.with_integer_range(cut_test, Some(0), Some(1));
     slots.push(Slot::CutTest);
     for (robot, slot) in [(Robot::Cutter, Slot::CutterTau as SlotOf), (Robot::Puller, Slot::PullerTau as SlotOf)] {
         for i in 0..names::JOINTS {
@@ -607,6 +608,16 @@ mod tests {
                 assert_eq!(batch, single, "{list:?}");
             }
         }
+    }
+
+    /// `cut_test` declares the two values it takes, so that a host knows them and the exporter refuses others.
+    #[test]
+    fn cut_test_declares_its_range() {
+        let v = table().variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
+        assert_eq!(
+            v.kind,
+            fmi2::model_description::VariableKind::Integer { start: Some(0), min: Some(0), max: Some(1) }
+        );
     }
 
     /// A reference that breaks a run is reported at its index with the message of one get, and the

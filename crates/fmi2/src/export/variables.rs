@@ -112,6 +112,15 @@ impl VariableTable {
         self
     }
 
+    /// Sets `min` and `max` of the Integer variable `vr` (the exporter refuses values outside them).
+    pub fn with_integer_range(&mut self, vr: u32, lo: Option<i32>, hi: Option<i32>) -> &mut Self {
+        if let Some(VariableKind::Integer { min, max, .. }) = self.vars.get_mut(vr as usize).map(|v| &mut v.kind) {
+            *min = lo;
+            *max = hi;
+        }
+        self
+    }
+
     pub fn len(&self) -> usize {
         self.vars.len()
     }
