@@ -110,6 +110,22 @@ fn bad_arguments_return_error_and_change_nothing() {
     }
 }
 
+/// Finite parameters whose energy overflows (x0 = -1e300) fail initialization with fmi2Error, so that the
+/// energy output is never reported as inf by an instance that is not in the Error state.
+#[test]
+fn an_overflowing_energy_fails_initialization() {
+    let cb = callbacks();
+    let c = instantiate(&cb);
+    unsafe {
+        assert_eq!(fmi2SetReal(c, &PARAMS[3], 1, &-1e300), OK);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), ERROR);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), ERROR, "the instance is in the Error state");
+        fmi2FreeInstance(c);
+    }
+}
+
 #[test]
 fn instantiate_refuses_bad_arguments_with_null() {
     let cb = callbacks();

@@ -142,6 +142,10 @@ impl FmuModel for Oscillator {
         self.x = self.x0;
         self.v = self.v0;
         self.steps = 0;
+        // Finite parameters can still overflow the energy output (k = 1e300, say): refused, not reported as inf.
+        if !self.energy().is_finite() {
+            return Err(ModelError::error(format!("the energy at x0 = {}, v0 = {} is not finite", self.x, self.v)));
+        }
         log.event(&format!("initialized at x = {}, v = {}", self.x, self.v));
         Ok(())
     }
@@ -164,7 +168,7 @@ impl FmuModel for Oscillator {
             self.rk4(self.h_int);
         }
         self.rk4(h - full as f64 * self.h_int);
-        if !(self.x.is_finite() && self.v.is_finite()) {
+        if !(self.x.is_finite() && self.v.is_finite() && self.energy().is_finite()) {
             return Err(ModelError::error(format!("the state became non-finite (x = {}, v = {})", self.x, self.v)));
         }
         Ok(())
