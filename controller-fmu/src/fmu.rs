@@ -236,9 +236,9 @@ impl ControllerFmu {
         }
     }
 
+    /// The sequence runs the first `passages` passages; the five depths stay parameters (readable, restorable).
     fn apply_passages(&mut self) {
-        let n = self.passages.clamp(1, 5) as usize;
-        self.controller.params.sequence.depths.truncate(n);
+        self.controller.params.sequence.passages = self.passages.clamp(1, 5) as usize;
     }
 }
 
@@ -439,6 +439,22 @@ mod tests {
     fn instance() -> ControllerFmu {
         let ctx = Context { instance_name: "c".to_owned(), resource_dir: None, visible: false };
         ControllerFmu::instantiate(&ctx).expect("instantiates")
+    }
+
+    /// With fewer passages every depth stays a parameter to read after initialization (the sequence runs the
+    /// first ones only).
+    #[test]
+    fn every_depth_reads_after_initializing_fewer_passages() {
+        let (vars, _) = table();
+        let vr = |name: &str| vars.iter().find(|v| v.name == name).map(|v| v.value_reference).expect(name);
+        let mut c = instance();
+        c.set_integer(vr(names::PASSAGES), 1).expect("settable");
+        let logger = fmi2::export::logger::Logger::new(None, std::ptr::null_mut(), "c", false);
+        c.exit_initialization_mode(&Log::new(&logger)).expect("initializes");
+        for (name, depth) in names::DEPTHS.iter().zip(cell_interface::passages::DEPTHS) {
+            assert_eq!(c.get_real(vr(name)), Ok(depth), "{name}");
+        }
+        assert_eq!(c.controller.params.sequence.passages, 1);
     }
 
     /// Setting inputs marks the outputs stale and a refused value does not; a batch read gives what

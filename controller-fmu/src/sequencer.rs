@@ -15,6 +15,8 @@ pub use cell_interface::Phase;
 pub struct SequenceConfig {
     /// Cutting depths of the passages, Table II (m).
     pub depths: Vec<f64>,
+    /// How many passages run: the first ones of `depths`.
+    pub passages: usize,
     /// Block extremities along x (m); the cut runs from `x_start − margin` to `x_end + margin`.
     pub x_start: f64,
     pub x_end: f64,
@@ -35,6 +37,7 @@ impl Default for SequenceConfig {
     fn default() -> Self {
         Self {
             depths: cell_interface::passages::DEPTHS.to_vec(),
+            passages: cell_interface::passages::DEPTHS.len(),
             x_start: 0.38,
             x_end: 0.62,
             margin: 0.02,
@@ -144,7 +147,7 @@ impl Sequencer {
         // A bounded number of transitions per call (a very long communication step may pass several).
         for _ in 0..64 {
             let end = self.start + self.duration(cfg);
-            let depth = cfg.depths.get(self.passage).copied();
+            let depth = cfg.depths.get(self.passage).copied().filter(|_| self.passage < cfg.passages);
             if self.phase == Phase::Hold {
                 match (guide, depth) {
                     (Some(c), Some(_)) => {
@@ -184,7 +187,7 @@ impl Sequencer {
                     self.dy_end = 0.0;
                     self.start = end;
                     self.segment = Segment::Move(rest(from.p, from.theta));
-                    if self.passage >= cfg.depths.len() {
+                    if self.passage >= cfg.passages.min(cfg.depths.len()) {
                         self.phase = Phase::Done;
                         events.push(SequencerEvent::PhaseChanged(Phase::Done));
                         break;
