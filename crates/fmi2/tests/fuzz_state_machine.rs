@@ -1458,7 +1458,9 @@ fn total_calls() -> u64 {
 /// prints the rate and the coverage.
 fn fuzz(t: &Target, calls: u64, max_len: usize) {
     count_panics();
-    let seed = std::env::var("FUZZ_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x15_f022);
+    let seed = std::env::var("FUZZ_SEED").ok().and_then(|v| v.parse::<u64>().ok()).unwrap_or(0x15_f022);
+    // Each FMU its own sequences (the same seed would give the plant and the controller the same calls).
+    let seed = t.name.bytes().fold(seed, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3));
     let cases = (calls / (max_len as u64 / 2).max(1)).max(1);
     let config = Config {
         cases: u32::try_from(cases).unwrap_or(u32::MAX),
