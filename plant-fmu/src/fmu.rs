@@ -154,6 +154,7 @@ impl TableBuilder {
             self.slot(vr, Slot::Param(i));
         }
         let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+        self.t.with_integer_range(vr, Some(0), Some(1));
         self.slot(vr, Slot::CutTest);
         let vr = self.t.string_parameter(names::MEAT_FILE, "", "The meat's modal file (written by meat's reduce), read at initialization: an absolute path, or a file name under the FMU's resources/; empty: the meat this FMU ships (resources/meat.modes)");
         self.slot(vr, Slot::MeatFile);
@@ -792,5 +793,15 @@ mod tests {
         let list = [x1 + 3, x1 + 7, x1 + 4, x1 + 11];
         let mut out = [true; 4];
         assert_eq!(p.get_booleans(&list, &mut out), Err((2, format!("{} is not a Boolean", x1 + 4))));
+    }
+
+    /// `cut_test` declares the two values it takes, so that a host knows them and the exporter refuses others.
+    #[test]
+    fn cut_test_declares_its_range() {
+        let v = table().variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
+        assert_eq!(
+            v.kind,
+            fmi2::model_description::VariableKind::Integer { start: Some(0), min: Some(0), max: Some(1) }
+        );
     }
 }
