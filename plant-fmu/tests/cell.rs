@@ -414,6 +414,26 @@ fn a_non_finite_step_is_refused_and_the_state_restored() {
 }
 
 #[test]
+fn parameters_so_large_that_the_implicit_operator_overflows_fail_the_step_without_a_panic() {
+    // found by the FMI fuzzer: table_friction = 1e300 made M + h C0 overflow, and its factorization asserted
+    let mut c = cell(CellParams { table_friction: 1e300, ..Default::default() });
+    let before = c.state().clone();
+    let e = c.advance(COMM).expect_err("the overflow is a failed step");
+    assert!(e.message.contains("non-finite") && e.message.contains("restored"), "{}", e.message);
+    assert_eq!(c.state(), &before);
+    // damping that large is stiff, not an overflow: the implicit step takes it
+    for p in [
+        CellParams { link_damping: 1e300, ..Default::default() },
+        CellParams { modal_damping: 1e300, ..Default::default() },
+    ] {
+        let mut c = cell(p);
+        for _ in 0..20 {
+            c.advance(COMM).expect("a stiff but finite step");
+        }
+    }
+}
+
+#[test]
 fn any_communication_step_size_lands_on_the_same_internal_grid() {
     // 2.5 internal steps per communication step: the last sub-step is shortened; still stable/finite.
     let mut c = cell(CellParams::default());

@@ -118,10 +118,12 @@ fn build(model: &MeatModel, h: f64, intact: &[bool], link_matrix: &[f64]) -> Imp
             *x = m + h * c;
         }
     }
-    // M > 0 and C₀ ⪰ 0 (modal damping ≥ 0, K_L = k GᵀG, C_f a sum of b RᵀR): W is SPD, and the
-    // parameters are checked finite and ≥ 0, so this cannot fail short of a corrupt model.
-    let ok = kernels::invert_spd_in_place(&mut w, n);
-    assert!(ok, "M + h C0 is not symmetric positive definite");
+    // M > 0 and C₀ ⪰ 0 (modal damping ≥ 0, K_L = k GᵀG, C_f a sum of b RᵀR): W is SPD in exact arithmetic;
+    // parameters so large that it overflows (μ = 1e300) make the factorization fail. Then the operator is NaN,
+    // so the step's velocities are, and the caller's non-finite check refuses the step (no panic).
+    if !kernels::invert_spd_in_place(&mut w, n) {
+        w.fill(f64::NAN);
+    }
     let mut op = ImplicitOperator { h, intact: intact.to_vec(), w_inv: w, w_inv32: Vec::new() };
     op.refresh_single();
     op
