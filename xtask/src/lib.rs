@@ -243,6 +243,7 @@ mod tests {
             grasp_weights: vec![],
             table_nodes: vec![],
             table_normal: vec![],
+            description: None,
         }
     }
 

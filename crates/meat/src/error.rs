@@ -20,6 +20,29 @@ pub enum MeatError {
     /// A parameter is out of its valid range.
     #[error("invalid parameter: {0}")]
     InvalidParameter(String),
+    /// The meat description cannot be read or fails its checks.
+    #[error(transparent)]
+    Description(#[from] DescriptionError),
+}
+
+/// Errors of a meat description (docs/meat-description.md), found before any FE work.
+#[derive(Debug, Error)]
+pub enum DescriptionError {
+    /// Not TOML, an unknown key, or a value of the wrong type: the TOML reader's message names the key
+    /// and its line.
+    #[error("meat description: {0}")]
+    Toml(String),
+    /// A value out of its range or inconsistent with another; `field` is its TOML path.
+    #[error("meat description: {field} {problem}")]
+    Invalid {
+        /// The field's TOML path, e.g. `muscle_b.poisson_ratio` or `surface.height_map.y[3][5]`.
+        field: String,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// The file cannot be read.
+    #[error("cannot read meat description: {0}")]
+    Io(#[from] std::io::Error),
 }
 
 /// Errors reading a modal file, one per fault, in the order a reader checks them.

@@ -1,38 +1,14 @@
-//! Geometry of the meat block of docs/design.md §2: bounds, cutting surface `y_s(x, z)`, aponeurosis layer.
+//! Geometry of the meat block of docs/design.md §2: bounds, aponeurosis layer around the cutting surface
+//! `y_s(x, z)` ([`crate::surface`]).
 //!
 //! All lengths in metres, world frame (z up, table top at z = 0.27 m).
 
-/// The curved, leaning cutting surface `y_s(x, z) = y0 + cx·(x − x0)² + cz·(z − z0)` (m).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CuttingSurface {
-    /// Offset `y0` (m).
-    pub y0: f64,
-    /// Curvature along x, `cx` (1/m).
-    pub cx: f64,
-    /// Centre of the curvature, `x0` (m).
-    pub x0: f64,
-    /// Lean along z, `cz` (dimensionless, dy/dz).
-    pub cz: f64,
-    /// Reference height of the lean, `z0` (m).
-    pub z0: f64,
-}
-
-impl Default for CuttingSurface {
-    fn default() -> Self {
-        // docs/design.md §2: y_s(x, z) = 0.22 + 0.8·(x − 0.50)² + 0.15·(z − 0.32)
-        Self { y0: 0.22, cx: 0.8, x0: 0.50, cz: 0.15, z0: 0.32 }
-    }
-}
-
-impl CuttingSurface {
-    /// `y_s(x, z)` (m), world frame.
-    pub fn y(&self, x: f64, z: f64) -> f64 {
-        self.y0 + self.cx * (x - self.x0).powi(2) + self.cz * (z - self.z0)
-    }
-}
+use crate::surface::CuttingSurface;
 
 /// The two-muscle block: muscle A from `y_a_outer` to `y_s − g/2`, muscle B from `y_s + g/2` to `y_b_outer`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+// The meat description's `[block]` (docs/meat-description.md); the surface is its own section.
+#[serde(default, deny_unknown_fields)]
 pub struct BlockGeometry {
     /// Block extent along x (m).
     pub x_min: f64,
@@ -49,6 +25,7 @@ pub struct BlockGeometry {
     /// Aponeurosis layer thickness `g` (m), centred on `y_s`.
     pub layer_thickness: f64,
     /// The cutting surface.
+    #[serde(skip)]
     pub surface: CuttingSurface,
 }
 

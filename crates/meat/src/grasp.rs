@@ -13,7 +13,9 @@ use nalgebra::{Matrix3, Vector3};
 use crate::mesh::HexMesh;
 
 /// The patch box: nodes with |x − cx| ≤ half_x, |y − cy| ≤ half_y and z ≥ z_top − depth (m).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+// A section of the meat description (docs/meat-description.md): missing fields keep their defaults.
+#[serde(default, deny_unknown_fields)]
 pub struct GraspPatchSpec {
     /// Centre x (m).
     pub center_x: f64,

@@ -57,6 +57,7 @@
 
 pub mod assembly;
 pub mod cutting;
+pub mod description;
 pub mod dynamics;
 pub mod eigen;
 pub mod element;
@@ -76,13 +77,15 @@ pub mod pipeline;
 pub mod reduction;
 pub mod state;
 pub mod statics;
+pub mod surface;
 
 pub use cutting::{cut, CutParams, CutTest};
+pub use description::MeatDescription;
 pub use dynamics::{
     energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
     GraspMotion,
 };
-pub use error::{MeatError, ModalFileError};
+pub use error::{DescriptionError, MeatError, ModalFileError};
 pub use implicit::implicit_velocity_increment;
 pub use model::{MeatModel, MeatParams};
 pub use state::{LinkOperators, MeatState, MeatWorkspace};

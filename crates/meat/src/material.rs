@@ -3,7 +3,9 @@
 use nalgebra::SMatrix;
 
 /// Linear-elastic isotropic material.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+// A section of the meat description (docs/meat-description.md): missing fields keep their defaults.
+#[serde(default, deny_unknown_fields)]
 pub struct Material {
     /// Young's modulus E (Pa).
     pub youngs_modulus: f64,

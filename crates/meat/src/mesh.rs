@@ -9,7 +9,9 @@
 use crate::geometry::BlockGeometry;
 
 /// Number of elements along each axis of a structured mesh.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+// A section of the meat description (docs/meat-description.md): missing fields keep their defaults.
+#[serde(default, deny_unknown_fields)]
 pub struct Resolution {
     /// Elements along x.
     pub nx: usize,

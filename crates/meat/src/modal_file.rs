@@ -33,8 +33,13 @@
 //! ```
 //! `vec<T>` is a u64 element count followed by the elements; a pair vector stores count then
 //! (u32, f64) pairs. Kept nodes: the boundary of each muscle plus B's grasp-patch nodes.
+//!
+//! Section `DESC` (optional, after `MODE`): the meat description the modes were reduced from, as UTF-8
+//! TOML with every field written out (docs/meat-description.md). A file without it reads with
+//! `description = None`.
 //! Version 1 was the `MODE` body directly after the version, with no length, checksum or sections.
 
+use crate::description::MeatDescription;
 use crate::error::ModalFileError;
 use crate::reduction::ModeKind;
 
@@ -46,6 +51,8 @@ pub const VERSION: u32 = 2;
 pub const HEADER_LEN: usize = 24;
 /// Tag of the section that holds the reduced meat.
 const MODES: [u8; 4] = *b"MODE";
+/// Tag of the section that holds the meat description.
+const DESCRIPTION: [u8; 4] = *b"DESC";
 /// Most modes a muscle may have: the plant keeps dense operators over both muscles' modes (n × n),
 /// so a file's mode counts are bounded before anything is sized by them.
 pub const MAX_MODES: usize = 1000;
@@ -53,11 +60,11 @@ pub const MAX_MODES: usize = 1000;
 /// Physical and default parameters stored with the modes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StoredParams {
-    /// Young's modulus (Pa).
+    /// Young's modulus (Pa) of muscle A (B's is in the description).
     pub youngs_modulus: f64,
-    /// Poisson's ratio.
+    /// Poisson's ratio of muscle A.
     pub poisson_ratio: f64,
-    /// Density (kg/m³).
+    /// Density (kg/m³) of muscle A.
     pub density: f64,
     /// Default modal damping ratio ζ.
     pub damping_ratio: f64,
@@ -152,6 +159,8 @@ pub struct ModalData {
     pub table_nodes: Vec<u32>,
     /// Normal force at each friction point (N).
     pub table_normal: Vec<f64>,
+    /// The meat description the modes were reduced from (the `DESC` section), if the file has one.
+    pub description: Option<MeatDescription>,
 }
 
 struct W(Vec<u8>);
@@ -341,10 +350,11 @@ fn checked_payload(bytes: &[u8]) -> Result<&[u8], ModalFileError> {
     Ok(payload)
 }
 
-/// The body of the payload's one `MODE` section; sections of other tags are skipped.
-fn modes_section(payload: &[u8]) -> Result<&[u8], ModalFileError> {
+/// The bodies of the payload's one `MODE` section and of its `DESC` section if any; sections of other
+/// tags are skipped.
+fn sections(payload: &[u8]) -> Result<(&[u8], Option<&[u8]>), ModalFileError> {
     let mut r = R { b: payload, at: 0, within: "the payload" };
-    let mut modes = None;
+    let (mut modes, mut description) = (None, None);
     while r.at < payload.len() {
         let tag: [u8; 4] = r.array("a section tag")?;
         let name = String::from_utf8_lossy(&tag).into_owned();
@@ -353,11 +363,22 @@ fn modes_section(payload: &[u8]) -> Result<&[u8], ModalFileError> {
             let left = payload.len() - r.at;
             ModalFileError::Corrupt(format!("section {name}: {len} bytes, the payload has {left} left"))
         })?;
-        if tag == MODES && modes.replace(body).is_some() {
-            return Err(ModalFileError::Corrupt("two MODE sections".into()));
+        let slot = match tag {
+            MODES => &mut modes,
+            DESCRIPTION => &mut description,
+            _ => continue,
+        };
+        if slot.replace(body).is_some() {
+            return Err(ModalFileError::Corrupt(format!("two {name} sections")));
         }
     }
-    modes.ok_or_else(|| ModalFileError::Corrupt("no MODE section".into()))
+    Ok((modes.ok_or_else(|| ModalFileError::Corrupt("no MODE section".into()))?, description))
+}
+
+/// The meat description of a `DESC` section body.
+fn parse_description(body: &[u8]) -> Result<MeatDescription, ModalFileError> {
+    let text = std::str::from_utf8(body).map_err(|e| ModalFileError::Corrupt(format!("DESC section: {e}")))?;
+    MeatDescription::from_toml(text).map_err(|e| ModalFileError::Corrupt(format!("DESC section: {e}")))
 }
 
 /// The range a stored value must lie in.
@@ -430,13 +451,19 @@ impl MuscleData {
 }
 
 impl ModalData {
-    /// Serializes to the version-2 format: the header and one `MODE` section.
+    /// Serializes to the version-2 format: the header, the `MODE` section and, with a description, the
+    /// `DESC` section.
     pub fn to_bytes(&self) -> Vec<u8> {
-        let body = self.modes_body();
-        let mut payload = Vec::with_capacity(12 + body.len());
-        payload.extend_from_slice(&MODES);
-        payload.extend_from_slice(&(body.len() as u64).to_le_bytes());
-        payload.extend_from_slice(&body);
+        let mut payload = Vec::new();
+        let mut section = |tag: [u8; 4], body: &[u8]| {
+            payload.extend_from_slice(&tag);
+            payload.extend_from_slice(&(body.len() as u64).to_le_bytes());
+            payload.extend_from_slice(body);
+        };
+        section(MODES, &self.modes_body());
+        if let Some(d) = &self.description {
+            section(DESCRIPTION, d.to_toml().as_bytes());
+        }
         let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&VERSION.to_le_bytes());
@@ -478,7 +505,8 @@ impl ModalData {
     /// Parses a modal file; each fault (bad magic, another version, a length other than the header's,
     /// a checksum mismatch, inconsistent contents) gives its own error naming what is wrong.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, ModalFileError> {
-        let body = modes_section(checked_payload(bytes)?)?;
+        let (body, description) = sections(checked_payload(bytes)?)?;
+        let description = description.map(parse_description).transpose()?;
         let mut r = R { b: body, at: 0, within: "the MODE section" };
         let params = r.params()?;
         let a = r.muscle("A")?;
@@ -495,7 +523,7 @@ impl ModalData {
         if r.at != body.len() {
             return Err(ModalFileError::Corrupt(format!("{} bytes after the MODE section's data", body.len() - r.at)));
         }
-        let data = Self { params, a, b, links, grasp_nodes, grasp_weights, table_nodes, table_normal };
+        let data = Self { params, a, b, links, grasp_nodes, grasp_weights, table_nodes, table_normal, description };
         data.check()?;
         Ok(data)
     }
@@ -534,6 +562,12 @@ impl ModalData {
         check_nodes("a table friction point", self.table_nodes.iter().copied(), nb)?;
         check_values("grasp weights", &self.grasp_weights, Range::Finite)?;
         check_values("table normal forces", &self.table_normal, Range::NonNegative)
+    }
+
+    /// The link grid the file was reduced with: its description's, or today's (`cell_interface::grid`) for a
+    /// file without one.
+    pub fn link_grid(&self) -> crate::links::LinkGrid {
+        self.description.as_ref().map(MeatDescription::link_grid).unwrap_or_default()
     }
 
     /// Reads and parses a modal file from disk.

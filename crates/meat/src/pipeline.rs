@@ -10,15 +10,18 @@ use crate::mesh::{Muscle, Resolution};
 use crate::modal_file::{LinkData, ModalData, MuscleData, StoredParams};
 use crate::reduction::{patch_loads, ModeKind, MuscleFe, MuscleModes};
 
-/// Parameters of the reduction (defaults: docs/design.md §2).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Parameters of the reduction (defaults: docs/design.md §2); made from a meat description by
+/// [`crate::description::MeatDescription::reduce_params`].
+#[derive(Clone, Debug, PartialEq)]
 pub struct ReduceParams {
     /// Block geometry.
     pub geometry: BlockGeometry,
     /// Mesh resolution per muscle.
     pub resolution: Resolution,
-    /// Material of both muscles.
-    pub material: Material,
+    /// Material of muscle A.
+    pub material_a: Material,
+    /// Material of muscle B.
+    pub material_b: Material,
     /// Eigenmodes kept for A.
     pub modes_a: usize,
     /// Eigenmodes kept for B, its three rigid modes included.
@@ -41,7 +44,8 @@ impl Default for ReduceParams {
         Self {
             geometry: BlockGeometry::default(),
             resolution: Resolution::default(),
-            material: Material::default(),
+            material_a: Material::default(),
+            material_b: Material::default(),
             modes_a: 60,
             modes_b: 60,
             grasp_corrections: true,
@@ -87,8 +91,8 @@ impl Reduction {
         if r.nx == 0 || r.ny == 0 || r.nz == 0 {
             return Err(MeatError::InvalidParameter("mesh resolution must be at least 1".into()));
         }
-        let fe_a = MuscleFe::new(&params.geometry, r, params.material, Muscle::A)?;
-        let fe_b = MuscleFe::new(&params.geometry, r, params.material, Muscle::B)?;
+        let fe_a = MuscleFe::new(&params.geometry, r, params.material_a, Muscle::A)?;
+        let fe_b = MuscleFe::new(&params.geometry, r, params.material_b, Muscle::B)?;
         let links = (0..params.links.len())
             .map(|k| {
                 let (x, z) = params.links.point(k);
@@ -197,10 +201,11 @@ impl Reduction {
                 b: eb.nodes.iter().map(|&(n, w)| (map(&lb, n), w)).collect(),
             })
             .collect();
+        // The MODE section has room for one material: A's (both are in the DESC section).
         let mut stored = self.params.stored;
-        stored.youngs_modulus = self.params.material.youngs_modulus;
-        stored.poisson_ratio = self.params.material.poisson_ratio;
-        stored.density = self.params.material.density;
+        stored.youngs_modulus = self.params.material_a.youngs_modulus;
+        stored.poisson_ratio = self.params.material_a.poisson_ratio;
+        stored.density = self.params.material_a.density;
         ModalData {
             params: stored,
             a,
@@ -210,6 +215,16 @@ impl Reduction {
             grasp_weights: self.patch_weights.clone(),
             table_nodes: self.table.iter().map(|&(n, _)| map(&lb, n)).collect(),
             table_normal: self.table.iter().map(|&(_, f)| f).collect(),
+            description: None,
         }
     }
+}
+
+/// The whole reduction: the FE models, the truncated bases with the counts of `params`, and the
+/// modal file's content (without a description: [`crate::description::MeatDescription::reduce`] adds it).
+pub fn reduce(params: ReduceParams) -> Result<ModalData, MeatError> {
+    let red = Reduction::new(params)?;
+    let p = &red.params;
+    let (ma, mb) = red.modes(p.modes_a, p.modes_b, p.grasp_corrections)?;
+    Ok(red.modal_data(&ma, &mb))
 }

@@ -148,10 +148,10 @@ fn a_flipped_bit_anywhere_after_the_version_is_caught() {
 #[test]
 fn sections_are_framed_so_that_later_writers_can_add_one() {
     let modes = &bytes()[HEADER_LEN..];
-    let with_more = framed(&[modes, &section(b"DESC", b"[meat]\nE = 2e5\n")].concat());
+    let with_more = framed(&[modes, &section(b"NOTE", b"[meat]\nE = 2e5\n")].concat());
     assert_eq!(&ModalData::from_bytes(&with_more).expect("an unknown section is skipped"), data());
     refused(&framed(&[modes, modes].concat()), "two MODE sections");
-    refused(&framed(&section(b"DESC", b"x")), "no MODE section");
+    refused(&framed(&section(b"NOTE", b"x")), "no MODE section");
     let n = modes.len() - 12;
     refused(&framed(&modes[..modes.len() - 1]), &format!("section MODE: {n} bytes, the payload has {} left", n - 1));
     refused(&framed(&[modes, b"DE"].concat()), "a section tag runs past the end of the payload");

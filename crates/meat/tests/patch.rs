@@ -81,7 +81,8 @@ fn total_mass_is_density_times_volume() {
         // Against the exact volume of the curved block: the mesh interpolates the parabola in x
         // linearly (trapezoid rule), so it differs by O(dx²).
         let mean_sq = (g.x_max - g.x_min).powi(2) / 12.0; // mean of (x − 0.5)² over [0.38, 0.62]
-        let mean_ys = g.surface.y0 + g.surface.cx * mean_sq;
+        let c = meat::surface::PolynomialSurface::default().coefficients;
+        let mean_ys = c[0][0] + c[2][0] * mean_sq; // y0 + cx·mean((x − x0)²); the z term averages to 0
         let thickness = match mm.muscle {
             Muscle::A => mean_ys - 0.5 * g.layer_thickness - g.y_a_outer,
             Muscle::B => g.y_b_outer - mean_ys - 0.5 * g.layer_thickness,

@@ -1,37 +1,54 @@
-//! Offline modal reduction of the meat (docs/design.md §2): writes the modal file the plant ships.
+//! Offline modal reduction of the meat (docs/design.md §2): writes the modal file the plant loads, made
+//! from a meat description (docs/meat-description.md; none = today's meat), which the file records.
 //!
-//! `cargo run --release -p meat --bin reduce -- --out meat.modes [--nx 12 --ny 6 --nz 10]
+//! `cargo run --release -p meat --bin reduce -- [--config my.toml] --out my.modes [--nx 12 --ny 6 --nz 10]
 //! [--modes-a 60 --modes-b 60] [--no-corrections] [--friction-stride 2]`
+//!
+//! The flags after `--config` override the file's `[mesh]`, `[modes]` and `[table]` fields; the file
+//! records the description with the overrides applied.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use meat::pipeline::{ReduceParams, Reduction};
+use meat::MeatDescription;
 
-fn parse() -> Result<(std::path::PathBuf, ReduceParams), String> {
-    let mut p = ReduceParams::default();
-    let mut out = None;
+/// The output file and the description with the flags' overrides.
+fn parse() -> Result<(PathBuf, MeatDescription), String> {
     let mut args = std::env::args().skip(1);
+    let mut overrides: Vec<(String, Option<String>)> = Vec::new();
+    let (mut out, mut config) = (None, None);
     while let Some(a) = args.next() {
-        let mut num = |name: &str| -> Result<usize, String> {
-            args.next().and_then(|v| v.parse().ok()).ok_or(format!("{name} needs a positive integer"))
-        };
         match a.as_str() {
-            "--out" => out = args.next().map(std::path::PathBuf::from),
-            "--nx" => p.resolution.nx = num("--nx")?,
-            "--ny" => p.resolution.ny = num("--ny")?,
-            "--nz" => p.resolution.nz = num("--nz")?,
-            "--modes-a" => p.modes_a = num("--modes-a")?,
-            "--modes-b" => p.modes_b = num("--modes-b")?,
-            "--friction-stride" => p.friction_stride = num("--friction-stride")?,
-            "--no-corrections" => p.grasp_corrections = false,
+            "--out" => out = args.next().map(PathBuf::from),
+            "--config" => config = args.next().map(PathBuf::from),
+            "--no-corrections" => overrides.push((a, None)),
+            _ => overrides.push((a, args.next())),
+        }
+    }
+    let mut d = match &config {
+        Some(path) => MeatDescription::read(path).map_err(|e| format!("{}: {e}", path.display()))?,
+        None => MeatDescription::default(),
+    };
+    for (flag, value) in overrides {
+        let num = || -> Result<usize, String> {
+            value.as_deref().and_then(|v| v.parse().ok()).ok_or(format!("{flag} needs a non-negative integer"))
+        };
+        match flag.as_str() {
+            "--nx" => d.mesh.nx = num()?,
+            "--ny" => d.mesh.ny = num()?,
+            "--nz" => d.mesh.nz = num()?,
+            "--modes-a" => d.modes.a = num()?,
+            "--modes-b" => d.modes.b = num()?,
+            "--friction-stride" => d.table.friction_stride = num()?,
+            "--no-corrections" => d.modes.grasp_corrections = false,
             other => return Err(format!("unknown argument {other}")),
         }
     }
-    Ok((out.ok_or("--out <file> is required")?, p))
+    Ok((out.ok_or("--out <file> is required")?, d))
 }
 
 fn main() -> ExitCode {
-    let (out, params) = match parse() {
+    let (out, description) = match parse() {
         Ok(x) => x,
         Err(e) => {
             eprintln!("reduce: {e}");
@@ -39,33 +56,26 @@ fn main() -> ExitCode {
         }
     };
     let t = std::time::Instant::now();
-    let run = || -> Result<meat::modal_file::ModalData, meat::error::MeatError> {
-        let red = Reduction::new(params)?;
-        let (ma, mb) = red.modes(params.modes_a, params.modes_b, params.grasp_corrections)?;
-        Ok(red.modal_data(&ma, &mb))
-    };
-    match run() {
-        Ok(data) => {
-            if let Err(e) = data.write(&out) {
-                eprintln!("reduce: cannot write {}: {e}", out.display());
-                return ExitCode::FAILURE;
-            }
-            let hz =
-                |w: &[f64]| w.iter().map(|w| format!("{:.2}", w / std::f64::consts::TAU)).collect::<Vec<_>>().join(" ");
-            println!("A: {:.3} kg, {} modes, f (Hz): {}", data.a.mass, data.a.omega.len(), hz(&data.a.omega));
-            println!("B: {:.3} kg, {} modes, f (Hz): {}", data.b.mass, data.b.omega.len(), hz(&data.b.omega));
-            println!(
-                "{} links, {} grasp nodes, {} friction points",
-                data.links.len(),
-                data.grasp_nodes.len(),
-                data.table_nodes.len()
-            );
-            println!("wrote {} in {:.2} s", out.display(), t.elapsed().as_secs_f64());
-            ExitCode::SUCCESS
-        }
+    let data = match description.reduce() {
+        Ok(data) => data,
         Err(e) => {
             eprintln!("reduce: {e}");
-            ExitCode::FAILURE
+            return ExitCode::FAILURE;
         }
+    };
+    if let Err(e) = data.write(&out) {
+        eprintln!("reduce: cannot write {}: {e}", out.display());
+        return ExitCode::FAILURE;
     }
+    let hz = |w: &[f64]| w.iter().map(|w| format!("{:.2}", w / std::f64::consts::TAU)).collect::<Vec<_>>().join(" ");
+    println!("A: {:.3} kg, {} modes, f (Hz): {}", data.a.mass, data.a.omega.len(), hz(&data.a.omega));
+    println!("B: {:.3} kg, {} modes, f (Hz): {}", data.b.mass, data.b.omega.len(), hz(&data.b.omega));
+    println!(
+        "{} links, {} grasp nodes, {} friction points",
+        data.links.len(),
+        data.grasp_nodes.len(),
+        data.table_nodes.len()
+    );
+    println!("wrote {} in {:.2} s", out.display(), t.elapsed().as_secs_f64());
+    ExitCode::SUCCESS
 }

@@ -13,7 +13,7 @@ pub fn coarse_reduction() -> (Reduction, MuscleModes, MuscleModes) {
     let params =
         ReduceParams { resolution: Resolution { nx: 6, ny: 3, nz: 5 }, modes_a: 20, modes_b: 20, ..Default::default() };
     let red = Reduction::new(params).expect("reduce");
-    let (ma, mb) = red.modes(params.modes_a, params.modes_b, true).expect("modes");
+    let (ma, mb) = red.modes(red.params.modes_a, red.params.modes_b, true).expect("modes");
     (red, ma, mb)
 }
 
