@@ -461,27 +461,29 @@ impl MeatDescription {
         let r = self.mesh;
         let h = ((g.x_max - g.x_min) / r.nx as f64).max((g.z_max - g.z_min) / r.nz as f64);
         let (sx, sz) = ((8 * r.nx).clamp(64, 512), (8 * r.nz).clamp(64, 512));
+        // The thinnest point of either muscle: (thickness, muscle, x, z).
+        let mut thinnest = (f64::INFINITY, "A", 0.0, 0.0);
         for k in 0..=sz {
             let z = g.z_min + (g.z_max - g.z_min) * k as f64 / sz as f64;
             for i in 0..=sx {
                 let x = g.x_min + (g.x_max - g.x_min) * i as f64 / sx as f64;
                 let (a, b) = (g.y_face_a(x, z) - g.y_a_outer, g.y_b_outer - g.y_face_b(x, z));
-                if a >= h && b >= h {
-                    continue;
+                let here = if a <= b { (a, "A", x, z) } else { (b, "B", x, z) };
+                // `!(<)` also takes a NaN (a surface that overflows), so it is reported
+                if !(here.0 >= thinnest.0) {
+                    thinnest = here;
                 }
-                let (muscle, thick, face) = if a < h { ("A", a, "y_a_outer") } else { ("B", b, "y_b_outer") };
-                return Err(invalid(
-                    self.surface.field_near(&self.block, x, z),
-                    format!(
-                        "puts muscle {muscle} {thick:.4} m thick at (x, z) = ({x:.4}, {z:.4}) m (y_s = {:.4} m), \
-                         less than one element ({h:.4} m): the layer y_s ± g/2 must stay one element inside \
-                         block.{face}",
-                        g.surface.y(x, z)
-                    ),
-                ));
             }
         }
-        Ok(())
+        let (thick, muscle, x, z) = thinnest;
+        let face = if muscle == "A" { "y_a_outer" } else { "y_b_outer" };
+        require(thick >= h, &self.surface.field_near(&self.block, x, z), || {
+            format!(
+                "puts muscle {muscle} {thick:.4} m thick at (x, z) = ({x:.4}, {z:.4}) m (y_s = {:.4} m), less than one \
+                 element ({h:.4} m): the layer y_s ± g/2 must stay one element inside block.{face}",
+                g.surface.y(x, z)
+            )
+        })
     }
 
     /// The link grid's spacings are positive and its 13 × 10 points lie on the block.
