@@ -4,13 +4,14 @@
 //! # Pipeline
 //! 1. [`mesh`]: the two muscles (A: y 0.10 → y_s − g/2, clamped; B: y_s + g/2 → 0.34, on the
 //!    table), 8-node hexahedra conforming to the curved, leaning surface
-//!    `y_s(x, z) = 0.22 + 0.8 (x − 0.5)² + 0.15 (z − 0.32)`; default 12 × 6 × 10 per muscle.
+//!    `y_s(x, z) = 0.22 + 0.8 (x − 0.5)² + 0.15 (z − 0.32)` ([`surface`]); default 12 × 6 × 10 per muscle.
+//!    Any other piece of meat: a [`description`] (TOML, docs/meat-description.md).
 //! 2. [`element`], [`assembly`]: linear elasticity, 2×2×2 Gauss stiffness and consistent mass.
 //! 3. [`reduction`], [`eigen`], [`pipeline`]: `K φ = ω² M φ` (faer: Cholesky of M, self-adjoint
 //!    eigen of L⁻¹KL⁻ᵀ), mass-normalized; B's three in-plane rigid modes (x, y, yaw) deflated
 //!    exactly; three static grasp correction modes on B (residual flexibility of the omitted
 //!    modes, re-diagonalized). Binary `reduce` writes the [`modal_file`] (versioned binary format,
-//!    documented there).
+//!    documented there), recording the description it was made from.
 //! 4. [`model`], [`state`], [`dynamics`]: the plant's constant [`model::MeatModel`], the
 //!    [`state::MeatState`] (modal q, q̇ of A and B, link flags) and [`state::MeatWorkspace`];
 //!    [`dynamics::modal_accelerations`] (modal stiffness/damping, links, friction, grasp wrench),
