@@ -340,3 +340,29 @@ fn the_description_round_trips_through_the_modal_file_and_a_file_without_it_stil
     assert_eq!(back, old);
     assert_eq!(back.link_grid(), meat::links::LinkGrid::default(), "a file without a description has today's grid");
 }
+
+/// The reducer's command line: `--config` with the old flags as overrides, recorded in the file; a bad
+/// description fails naming its field.
+#[test]
+fn the_reducer_reduces_a_config_with_overrides_and_refuses_a_bad_one() {
+    let dir = std::env::temp_dir().join(format!("meat-description-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (out, bad) = (dir.join("stiff.modes"), dir.join("bad.toml"));
+    let config = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/meats/stiff.toml");
+    let [out_arg, bad_arg, config_arg] = [&out, &bad, &config].map(|p| p.to_str().expect("a UTF-8 path").to_owned());
+    let run =
+        |args: &[&str]| std::process::Command::new(env!("CARGO_BIN_EXE_reduce")).args(args).output().expect("runs");
+    let ok = run(&["--config", &config_arg, "--out", &out_arg, "--ny", "1", "--modes-a", "20", "--modes-b", "20"]);
+    assert!(ok.status.success(), "{}", String::from_utf8_lossy(&ok.stderr));
+    let recorded = ModalData::read(&out).expect("reads").description.expect("recorded");
+    let mut expected = example("stiff.toml");
+    (expected.mesh.ny, expected.modes.a, expected.modes.b) = (1, 20, 20);
+    assert_eq!(recorded, expected);
+    std::fs::write(&bad, "[muscle_b]\npoisson_ratio = 0.5\n").expect("write");
+    let refused = run(&["--config", &bad_arg, "--out", &out_arg]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success() && stderr.contains("muscle_b.poisson_ratio = 0.5 must be < 0.5"), "{stderr}");
+    let missing = run(&["--out", &out_arg, "--config"]);
+    assert!(!missing.status.success() && String::from_utf8_lossy(&missing.stderr).contains("--config needs a file"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

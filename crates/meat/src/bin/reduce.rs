@@ -19,8 +19,8 @@ fn parse() -> Result<(PathBuf, MeatDescription), String> {
     let (mut out, mut config) = (None, None);
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--out" => out = args.next().map(PathBuf::from),
-            "--config" => config = args.next().map(PathBuf::from),
+            "--out" => out = Some(args.next().map(PathBuf::from).ok_or("--out needs a file")?),
+            "--config" => config = Some(args.next().map(PathBuf::from).ok_or("--config needs a file")?),
             "--no-corrections" => overrides.push((a, None)),
             _ => overrides.push((a, args.next())),
         }
