@@ -262,7 +262,7 @@ impl MeatDescription {
         }
     }
 
-    /// Checks the description (docs/meat-description.md, "Checks") and makes the pipeline's parameters;
+    /// Checks the description (each field's rule: docs/meat-description.md) and makes the pipeline's parameters;
     /// no FE work is done, so a bad description fails at once.
     pub fn reduce_params(&self) -> Result<ReduceParams, DescriptionError> {
         self.check_finite()?;
