@@ -270,12 +270,12 @@ impl MeatDescription {
         check_material("muscle_a", &self.muscle_a)?;
         check_material("muscle_b", &self.muscle_b)?;
         self.check_scalars()?;
+        let links = self.link_grid();
+        self.check_link_grid(&links)?;
         self.check_mesh()?;
         self.check_modes()?;
         let geometry = self.geometry()?;
         self.check_layer(&geometry)?;
-        let links = self.link_grid();
-        self.check_link_grid(&links)?;
         self.check_patch(&geometry)?;
         let stored = StoredParams {
             damping_ratio: self.modes.damping_ratio,

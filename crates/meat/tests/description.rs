@@ -304,6 +304,7 @@ fn links_patch_boundary_and_table_out_of_range_are_refused() {
     refused("[links]\nx_first = 0.30\n", "links.x_first", "outside the block");
     refused("[links]\nz_step = 0.02\n", "links.z_top", "outside the block");
     refused("[links]\nstiffness = -1.0\n", "links.stiffness", ">= 0");
+    refused("[links]\nx_step = 0.0\n", "links.x_step", "must be > 0");
     refused("[grasp_patch]\ncenter_y = 0.20\n", "grasp_patch.center_y", "outside muscle B");
     refused("[grasp_patch]\ndepth = 0.0\n", "grasp_patch.depth", "> 0");
     refused("[boundary]\na = \"free\"\n", "boundary.a", "clamped_outer_face");
