@@ -367,3 +367,23 @@ fn the_reducer_reduces_a_config_with_overrides_and_refuses_a_bad_one() {
     assert!(!missing.status.success() && String::from_utf8_lossy(&missing.stderr).contains("--config needs a file"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A DESC section that is not a meat description (behind a valid checksum: a wrong writer) is refused,
+/// saying so.
+#[test]
+fn a_desc_section_that_is_not_a_description_is_refused() {
+    let data = coarse(MeatDescription::default()).reduce().expect("reduces");
+    let plain = ModalData { description: None, ..data }.to_bytes();
+    for (body, says) in [(&b"[meat]\nE = 2e5\n"[..], "unknown field `meat`"), (&[0xff, 0xfe][..], "invalid utf-8")] {
+        let mut payload = plain[HEADER_LEN..].to_vec();
+        payload.extend_from_slice(b"DESC");
+        payload.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        payload.extend_from_slice(body);
+        let mut file = plain[..12].to_vec();
+        file.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+        file.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        file.extend_from_slice(&payload);
+        let e = ModalData::from_bytes(&file).expect_err("refused").to_string();
+        assert!(e.contains("DESC section") && e.contains(says), "{e}");
+    }
+}
