@@ -3,7 +3,8 @@
 //!
 //! Outputs are read from the state at the communication point; `meat.energy` and `opening` are computed
 //! on their first read after a step or a state restore. The vision outputs
-//! (`link[k].*`) come from the [`Camera`]'s held frame.
+//! (`link[k].*`) come from the [`Camera`]'s held frame; the ground truth (`truth.link[k].*`, docs/design.md
+//! §2.8) from the cell at the communication point, computed on its first read.
 
 use crate::camera::Camera;
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
@@ -14,14 +15,15 @@ use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable}
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
 use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 /// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
 pub const MODAL_FILE: &str = names::MODAL_FILE;
 /// Number of aponeurosis links the variable table exposes (the cell's grid, 13 × 10).
 pub const LINKS: usize = grid::LINKS;
-/// Modal coordinates the variable table exposes per muscle, A then B: the default reduction's 60 modes and
-/// B's 60 + 3 grasp corrections (docs/design.md §2.3). A modal file with other counts is refused.
+/// Modal coordinates the variable table exposes per muscle, A then B: the shipped meat's 60 modes and B's
+/// 60 + 3 grasp corrections (docs/design.md §2.3). A `meat_file` with fewer reads NaN beyond its count.
 pub const MODES: [usize; 2] = [60, 63];
 
 const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
@@ -48,6 +50,7 @@ enum Slot {
     PullerQ0(usize),
     Param(usize),
     CutTest,
+    MeatFile,
     CutterTau(usize),
     PullerTau(usize),
     CutterQ(usize),
@@ -57,12 +60,14 @@ enum Slot {
     Wrench(usize),
     LinkCoord(usize, usize),
     LinkIntact(usize),
+    TruthCoord(usize, usize),
+    TruthIntact(usize),
     Knife(usize),
     LinksIntact,
     Opening,
     Energy,
-    /// Index into the stacked modal coordinates `q = [q_A; q_B]`.
-    ModalQ(usize),
+    /// Modal coordinate i of muscle A (false) or B (true).
+    ModalQ(bool, usize),
 }
 
 /// Maps an array index to its slot.
@@ -73,11 +78,44 @@ struct Table {
     variables: Vec<ScalarVariable>,
     /// Indexed by value reference.
     slots: Vec<Slot>,
-    /// The value references of the held frame's values in its order (see [`copy_held_run`]): x, y, z of
-    /// link 1, then of link 2, …; and every link's intact flag.
-    coordinate_vrs: Vec<u32>,
-    intact_vrs: Vec<u32>,
+    /// The camera's link outputs.
+    camera: LinkVrs,
+    /// The ground-truth link outputs.
+    truth: LinkVrs,
 }
+
+/// The value references of one set of link outputs in the order of its values (see [`copy_held_run`]):
+/// x, y, z of link 1, then of link 2, …; and every link's intact flag.
+struct LinkVrs {
+    coordinates: Vec<u32>,
+    intact: Vec<u32>,
+}
+
+/// One set of link outputs: the camera's (`link[k].*`) or the ground truth (`truth.link[k].*`).
+struct LinkOutputs {
+    coord: fn(usize, usize) -> String,
+    intact: fn(usize) -> String,
+    coord_slot: fn(usize, usize) -> Slot,
+    intact_slot: SlotOf,
+    /// How the descriptions begin.
+    what: &'static str,
+}
+
+const CAMERA_LINKS: LinkOutputs = LinkOutputs {
+    coord: names::link_coord,
+    intact: names::link_intact,
+    coord_slot: Slot::LinkCoord,
+    intact_slot: Slot::LinkIntact,
+    what: "",
+};
+
+const TRUTH_LINKS: LinkOutputs = LinkOutputs {
+    coord: names::truth_link_coord,
+    intact: names::truth_link_intact,
+    coord_slot: Slot::TruthCoord,
+    intact_slot: Slot::TruthIntact,
+    what: "Ground truth at the communication point (not the camera's: for judging a run, not for control): ",
+};
 
 fn table() -> &'static Table {
     static TABLE: OnceLock<Table> = OnceLock::new();
@@ -121,7 +159,10 @@ impl TableBuilder {
             self.slot(vr, Slot::Param(i));
         }
         let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+        self.t.with_integer_range(vr, Some(0), Some(1));
         self.slot(vr, Slot::CutTest);
+        let vr = self.t.string_parameter(names::MEAT_FILE, "", "The meat's modal file (written by meat's reduce), read at initialization: an absolute path, or a file name under the FMU's resources/; empty: the meat this FMU ships (resources/meat.modes)");
+        self.slot(vr, Slot::MeatFile);
     }
 
     /// The inputs: both robots' joint torques.
@@ -157,24 +198,24 @@ impl TableBuilder {
         }
     }
 
-    /// The camera's link primitives (docs/design.md §2.4); returns the value references of the coordinates
-    /// (x, y, z of link 1, then of link 2, …) and of the intact flags, the held frame's order.
-    fn links(&mut self) -> (Vec<u32>, Vec<u32>) {
-        let (mut coordinate_vrs, mut intact_vrs) = (vec![], vec![]);
+    /// The link primitives (docs/design.md §2.4, §2.8) of the camera or of the ground truth.
+    fn links(&mut self, o: &LinkOutputs) -> LinkVrs {
+        let mut vrs = LinkVrs { coordinates: vec![], intact: vec![] };
         for k in 0..LINKS {
             for (c, axis) in names::AXES.iter().enumerate() {
                 let description = format!(
-                    "Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
+                    "{}Midpoint of aponeurosis link {} (world {axis}); links column-major from low x, top layer first",
+                    o.what,
                     k + 1
                 );
-                let vr = self.t.real_output(&names::link_coord(k, c), "m", &description);
-                coordinate_vrs.push(self.slot(vr, Slot::LinkCoord(k, c)));
+                let vr = self.t.real_output(&(o.coord)(k, c), "m", &description);
+                vrs.coordinates.push(self.slot(vr, (o.coord_slot)(k, c)));
             }
-            let description = format!("Whether aponeurosis link {} is intact (not cut)", k + 1);
-            let vr = self.t.boolean_output(&names::link_intact(k), &description);
-            intact_vrs.push(self.slot(vr, Slot::LinkIntact(k)));
+            let description = format!("{}Whether aponeurosis link {} is intact (not cut)", o.what, k + 1);
+            let vr = self.t.boolean_output(&(o.intact)(k), &description);
+            vrs.intact.push(self.slot(vr, (o.intact_slot)(k)));
         }
-        (coordinate_vrs, intact_vrs)
+        vrs
     }
 
     /// The cell's outputs: the knife tip, the links intact, the layer opening, the meat's energy.
@@ -198,7 +239,6 @@ impl TableBuilder {
     /// The meat's modal coordinates `meat.A.q[i]`, `meat.B.q[i]`: with the modal file in `resources/` they
     /// give the deformed surface (docs/replay.md).
     fn modal_coordinates(&mut self) {
-        let mut stacked = 0;
         for (muscle, n) in names::Muscle::ALL.into_iter().zip(MODES) {
             for i in 0..n {
                 let description = format!(
@@ -207,8 +247,7 @@ impl TableBuilder {
                     muscle.name()
                 );
                 let vr = self.t.real_output(&names::modal_coordinate(muscle, i), "kg^0.5.m", &description);
-                self.slot(vr, Slot::ModalQ(stacked));
-                stacked += 1;
+                self.slot(vr, Slot::ModalQ(muscle == names::Muscle::B, i));
             }
         }
     }
@@ -219,11 +258,12 @@ fn build_table() -> Table {
     b.parameters();
     b.inputs();
     b.robot_outputs();
-    let (coordinate_vrs, intact_vrs) = b.links();
+    let camera = b.links(&CAMERA_LINKS);
     b.cell_outputs();
+    let truth = b.links(&TRUTH_LINKS);
     b.modal_coordinates();
     debug_assert_eq!(b.t.len(), b.slots.len());
-    Table { variables: b.t.build(), slots: b.slots, coordinate_vrs, intact_vrs }
+    Table { variables: b.t.build(), slots: b.slots, camera, truth }
 }
 
 /// The outputs computed from the state, each on its first read at this communication point.
@@ -231,10 +271,18 @@ fn build_table() -> Table {
 struct Outputs {
     opening: Option<f64>,
     energy: Option<f64>,
+    /// The true link midpoints (m, world), link order.
+    truth: Option<Vec<[f64; 3]>>,
 }
 
 /// The FMU instance.
 pub struct PlantFmu {
+    /// The FMU's `resources/` directory.
+    resources: PathBuf,
+    /// The `meat_file` parameter.
+    meat_file: String,
+    /// The `meat_file` that `data` was read from.
+    loaded: String,
     data: ModalData,
     params: CellParams,
     cell: Cell,
@@ -250,6 +298,7 @@ pub struct PlantFmu {
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot {
     params: CellParams,
+    meat_file: String,
     #[serde(with = "seven")]
     cutter_tau: lwr::Vector7,
     #[serde(with = "seven")]
@@ -271,24 +320,39 @@ fn copy_held_run<T: Copy>(vrs: &[u32], order: &[u32], held: &[T], out: &mut [T])
     n
 }
 
-/// Reads and checks the modal file in the resources directory.
-fn load_modal_data(ctx: &Context) -> Result<ModalData, String> {
-    let dir = ctx.require_resources()?;
-    let path = dir.join(MODAL_FILE);
-    let data = ModalData::read(&path).map_err(|e| {
-        format!("{}: {e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)", path.display())
-    })?;
-    let modes = [data.a.n_modes(), data.b.n_modes()];
-    if modes != MODES {
-        return Err(format!("{}: {modes:?} modes (A, B), but this FMU's variables expose {MODES:?}", path.display()));
-    }
+/// Reads and checks a modal file; the message names the file and the fault.
+fn read_modal_file(path: &Path) -> Result<ModalData, String> {
+    let data = ModalData::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
     if data.links.len() != LINKS {
         return Err(format!("{}: {} links, but this FMU's variables expose {LINKS}", path.display(), data.links.len()));
     }
     Ok(data)
 }
 
-/// From a slot of the held camera frame: the frame's values and their value references from that slot on.
+/// The modal file the FMU ships in its resources directory.
+fn load_shipped(resources: &Path) -> Result<ModalData, String> {
+    read_modal_file(&resources.join(MODAL_FILE)).map_err(|e| {
+        format!("{e} (the plant needs the meat modal file written by `cargo run --release -p meat --bin reduce`; `cargo run -p xtask -- pack plant` generates and ships it)")
+    })
+}
+
+/// The modal file `meat_file` names (empty: the shipped one): an absolute path, or a name under `resources`.
+fn load_meat(resources: &Path, meat_file: &str) -> Result<ModalData, String> {
+    if meat_file.is_empty() {
+        return load_shipped(resources);
+    }
+    let path = Path::new(meat_file);
+    let path = if path.is_absolute() { path.to_owned() } else { resources.join(path) };
+    read_modal_file(&path).map_err(|e| {
+        format!(
+            "{} = {meat_file:?}: {e} (write a meat's modal file with `cargo run --release -p meat --bin reduce`)",
+            names::MEAT_FILE
+        )
+    })
+}
+
+/// From a slot of the held camera frame or of the ground truth: its values and their value references from
+/// that slot on.
 type HeldRun<T> = for<'a> fn(&'a mut PlantFmu, Slot) -> Option<(&'a [T], &'static [u32])>;
 
 impl PlantFmu {
@@ -324,20 +388,31 @@ impl PlantFmu {
         Ok(())
     }
 
-    /// The held link coordinates from the one of `slot` on, and their value references.
-    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
-        let Slot::LinkCoord(k, c) = slot else { return None };
-        let first = 3 * k + c;
-        Some((
-            self.camera.frame(&self.cell).midpoints.as_flattened().get(first..)?,
-            table().coordinate_vrs.get(first..)?,
-        ))
+    /// The true link midpoints at the communication point (computed on the first read).
+    fn truth(&mut self) -> &[[f64; 3]] {
+        self.outputs.truth.get_or_insert_with(|| self.cell.link_midpoints())
     }
 
-    /// The held intact flags from the one of `slot` on, and their value references.
+    /// The link coordinates (camera or truth) from the one of `slot` on, and their value references.
+    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
+        let t = table();
+        let (values, vrs, first) = match slot {
+            Slot::LinkCoord(k, c) => (self.camera.frame(&self.cell).midpoints.as_flattened(), &t.camera, 3 * k + c),
+            Slot::TruthCoord(k, c) => (self.truth().as_flattened(), &t.truth, 3 * k + c),
+            _ => return None,
+        };
+        Some((values.get(first..)?, vrs.coordinates.get(first..)?))
+    }
+
+    /// The link intact flags (camera or truth) from the one of `slot` on, and their value references.
     fn held_flags(&mut self, slot: Slot) -> Option<(&[bool], &'static [u32])> {
-        let Slot::LinkIntact(k) = slot else { return None };
-        Some((self.camera.frame(&self.cell).intact.get(k..)?, table().intact_vrs.get(k..)?))
+        let t = table();
+        let (values, vrs, k) = match slot {
+            Slot::LinkIntact(k) => (&self.camera.frame(&self.cell).intact, &t.camera, k),
+            Slot::TruthIntact(k) => (&self.cell.state().meat.intact, &t.truth, k),
+            _ => return None,
+        };
+        Some((values.get(k..)?, vrs.intact.get(k..)?))
     }
 
     /// The value of one Real (the cell is built).
@@ -356,17 +431,26 @@ impl PlantFmu {
             Slot::Wrench(i) => self.cell.sensor_wrench()[i],
             Slot::Knife(i) => self.cell.knife()[i],
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
+            Slot::TruthCoord(k, c) => self.truth().get(k).map_or(f64::NAN, |p| p[c]),
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
             Slot::Energy => *self.outputs.energy.get_or_insert_with(|| self.cell.meat_energy()),
-            Slot::ModalQ(i) => s.meat.q.get(i).copied().unwrap_or(f64::NAN),
+            Slot::ModalQ(b, i) => self.modal_coordinate(b, i),
             _ => return Err(format!("{vr} is not a Real")),
         })
+    }
+
+    /// Modal coordinate `i` of muscle A or B (`b`) in the stacked `q = [q_A; q_B]`; NaN past the meat's count.
+    fn modal_coordinate(&self, b: bool, i: usize) -> f64 {
+        let n_a = self.cell.meat().n_a;
+        let (count, at) = if b { (self.cell.meat().n_b, n_a + i) } else { (n_a, i) };
+        (i < count).then(|| self.cell.state().meat.q.get(at).copied()).flatten().unwrap_or(f64::NAN)
     }
 
     /// The value of one Boolean (the cell is built).
     fn boolean(&mut self, vr: u32, slot: Slot) -> Result<bool, String> {
         match slot {
             Slot::LinkIntact(k) => Ok(self.camera.frame(&self.cell).intact.get(k).copied().unwrap_or(false)),
+            Slot::TruthIntact(k) => Ok(self.cell.state().meat.intact.get(k).copied().unwrap_or(false)),
             _ => Err(format!("{vr} is not a Boolean")),
         }
     }
@@ -375,8 +459,13 @@ impl PlantFmu {
         self.outputs = Outputs::default();
     }
 
-    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters).
+    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters),
+    /// reading the meat's modal file first if `meat_file` names another than the one read.
     fn rebuild(&mut self) -> Result<(), String> {
+        if self.loaded != self.meat_file {
+            self.data = load_meat(&self.resources, &self.meat_file)?;
+            self.loaded.clone_from(&self.meat_file);
+        }
         let (tc, tp) = (self.cell.cutter_tau, self.cell.puller_tau);
         self.cell = Cell::new(self.data.clone(), self.params.clone())?;
         self.cell.cutter_tau = tc;
@@ -415,11 +504,23 @@ impl FmuModel for PlantFmu {
     }
 
     fn instantiate(ctx: &Context) -> Result<Self, String> {
-        let data = load_modal_data(ctx)?;
+        let resources = ctx.require_resources()?.to_owned();
+        let data = load_shipped(&resources)?;
         let params = CellParams::default();
         let cell = Cell::new(data.clone(), params.clone())?;
         let camera = Camera::new(params.camera_period, 0.0, &cell);
-        Ok(Self { data, params, cell, needs_rebuild: false, outputs: Outputs::default(), start_time: 0.0, camera })
+        Ok(Self {
+            resources,
+            meat_file: String::new(),
+            loaded: String::new(),
+            data,
+            params,
+            cell,
+            needs_rebuild: false,
+            outputs: Outputs::default(),
+            start_time: 0.0,
+            camera,
+        })
     }
 
     fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>, _tolerance: Option<f64>) {
@@ -428,7 +529,7 @@ impl FmuModel for PlantFmu {
     }
 
     fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
-        // Parameters are final: the cell starts at rest at q₀ with every link intact.
+        // Parameters are final: the meat is read, and the cell starts at rest at q₀ with every link intact.
         self.rebuild().map_err(ModelError::error)
     }
 
@@ -513,9 +614,28 @@ impl FmuModel for PlantFmu {
         self.boolean(vr, Self::slot(vr)?)
     }
 
+    fn get_string(&mut self, vr: u32) -> Result<String, String> {
+        match Self::slot(vr)? {
+            Slot::MeatFile => Ok(self.meat_file.clone()),
+            _ => Err(format!("{vr} is not a String")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
+        match Self::slot(vr)? {
+            Slot::MeatFile => {
+                value.clone_into(&mut self.meat_file);
+                self.needs_rebuild = true;
+                Ok(())
+            }
+            _ => Err(format!("{vr} is not a settable String")),
+        }
+    }
+
     fn save_state(&self) -> Snapshot {
         Snapshot {
             params: self.params.clone(),
+            meat_file: self.meat_file.clone(),
             cutter_tau: self.cell.cutter_tau,
             puller_tau: self.cell.puller_tau,
             state: self.cell.state().clone(),
@@ -525,9 +645,11 @@ impl FmuModel for PlantFmu {
     }
 
     fn restore_state(&mut self, snap: &Snapshot) {
-        if snap.params != self.params || self.needs_rebuild {
+        if snap.params != self.params || snap.meat_file != self.meat_file || self.needs_rebuild {
             self.params = snap.params.clone();
-            // The parameters were valid when the snapshot was taken (a failure keeps the old cell).
+            self.meat_file.clone_from(&snap.meat_file);
+            // The parameters and the meat file were valid when the snapshot was taken (a failure keeps the
+            // old cell, and the state sizes check below refuses another meat's state).
             let _ = self.rebuild();
         }
         // The sizes are those of this model's modal file (the exporter checked the snapshot's GUID); a
@@ -588,9 +710,11 @@ mod tests {
         let t = table();
         for k in 0..LINKS {
             for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-                assert_eq!(t.coordinate_vrs[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
+                assert_eq!(t.camera.coordinates[3 * k + c], vr(&format!("link[{}].{axis}", k + 1)));
+                assert_eq!(t.truth.coordinates[3 * k + c], vr(&format!("truth.link[{}].{axis}", k + 1)));
             }
-            assert_eq!(t.intact_vrs[k], vr(&format!("link[{}].intact", k + 1)));
+            assert_eq!(t.camera.intact[k], vr(&format!("link[{}].intact", k + 1)));
+            assert_eq!(t.truth.intact[k], vr(&format!("truth.link[{}].intact", k + 1)));
         }
         let held = [1.0, 2.0, 3.0, 4.0];
         let mut out = [0.0; 4];
@@ -600,16 +724,17 @@ mod tests {
         assert_eq!(copy_held_run(&[8], &[7, 8], &held, &mut out), 0);
     }
 
-    /// The batch getters (runs served from the held frame) give exactly the values of one get per
-    /// reference, for the whole table, for runs that start and end inside a link or at its boundaries,
+    /// The batch getters (runs served from the held frame or the truth) give exactly the values of one get
+    /// per reference, for the whole table, for runs that start and end inside a link or at its boundaries,
     /// for references out of order and repeated, and with per-point frames (period 0).
     #[test]
     fn batch_gets_equal_one_get_per_reference() {
-        for period in [0.01, 0.0] {
+        for (period, set) in [(0.01, ""), (0.0, ""), (0.01, "truth.")] {
             let mut p = moved_plant(period);
             let reals = vrs_of(BaseType::Real);
+            let v = |name: &str| vr(&format!("{set}{name}"));
             let (x1, z1, y2, x130, z130) =
-                (vr("link[1].x"), vr("link[1].z"), vr("link[2].y"), vr("link[130].x"), vr("link[130].z"));
+                (v("link[1].x"), v("link[1].z"), v("link[2].y"), v("link[130].x"), v("link[130].z"));
             let coords: Vec<u32> = (0..LINKS as u32).flat_map(|k| [0, 1, 2].map(|c| x1 + 4 * k + c)).collect();
             let lists: Vec<Vec<u32>> = vec![
                 reals.clone(),
@@ -637,11 +762,12 @@ mod tests {
                     "{list:?}"
                 );
             }
-            let frame = p.camera.frame(&p.cell).clone();
+            let frame =
+                if set.is_empty() { p.camera.frame(&p.cell).midpoints.clone() } else { p.cell.link_midpoints() };
             let mut all = vec![0.0; coords.len()];
             p.get_reals(&coords, &mut all).expect("valid");
-            assert_eq!(all, frame.midpoints.as_flattened(), "every coordinate of the held frame, in order");
-            assert!(frame.midpoints.iter().any(|m| m[1] != 0.0));
+            assert_eq!(all, frame.as_flattened(), "every coordinate of the held frame or the truth, in order");
+            assert!(frame.iter().any(|m| m[1] != 0.0));
 
             let intact: Vec<u32> = (0..LINKS as u32).map(|k| x1 + 3 + 4 * k).collect();
             for list in [
@@ -657,6 +783,26 @@ mod tests {
                 assert_eq!(batch, single, "{list:?}");
             }
         }
+    }
+
+    /// The ground truth is the cell at the communication point: between the camera's frames it differs from
+    /// the held frame; at a frame time, and with per-point frames (period 0), the two are the same bits.
+    #[test]
+    fn the_truth_is_the_cell_now_and_the_camera_holds_its_frame() {
+        let coords = |p: &mut PlantFmu, set: &str| -> Vec<u64> {
+            let list: Vec<u32> =
+                (0..LINKS).flat_map(|k| names::AXES.map(|a| vr(&format!("{set}link[{}].{a}", k + 1)))).collect();
+            let mut out = vec![0.0; list.len()];
+            p.get_reals(&list, &mut out).expect("valid references");
+            out.iter().map(|x| x.to_bits()).collect()
+        };
+        // 25 steps of 1 ms: frames at 0, 10, 20 ms with a 10 ms camera; the held one is 5 ms old.
+        let mut p = moved_plant(0.01);
+        assert_ne!(coords(&mut p, ""), coords(&mut p, "truth."));
+        let mut p = moved_plant(0.025);
+        assert_eq!(coords(&mut p, ""), coords(&mut p, "truth."));
+        let mut p = moved_plant(0.0);
+        assert_eq!(coords(&mut p, ""), coords(&mut p, "truth."));
     }
 
     /// A reference that breaks a run is reported at its index with the message of one get, and the
@@ -679,5 +825,15 @@ mod tests {
         let list = [x1 + 3, x1 + 7, x1 + 4, x1 + 11];
         let mut out = [true; 4];
         assert_eq!(p.get_booleans(&list, &mut out), Err((2, format!("{} is not a Boolean", x1 + 4))));
+    }
+
+    /// `cut_test` declares the two values it takes, so that a host knows them and the exporter refuses others.
+    #[test]
+    fn cut_test_declares_its_range() {
+        let v = table().variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
+        assert_eq!(
+            v.kind,
+            fmi2::model_description::VariableKind::Integer { start: Some(0), min: Some(0), max: Some(1) }
+        );
     }
 }

@@ -21,14 +21,14 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// What a replay needs recorded (`--record` patterns): both arms' joints, the meat's modal coordinates, the
-/// links' flags, the knife, the force sensor, the links intact, and the controller's target, guide line,
+/// links' true flags (not the camera's held frames), the knife, the force sensor, the links intact, and the controller's target, guide line,
 /// passage and phase.
 pub fn record() -> Vec<String> {
     let joints = Robot::ALL.map(|r| names::every_joint(r, Joint::Q));
     let plant = joints
         .into_iter()
         .chain(Muscle::ALL.map(names::every_modal_coordinate))
-        .chain([names::every_link(names::INTACT), names::every_wrench(), names::LINKS_INTACT.to_owned()])
+        .chain([names::every_truth_link(names::INTACT), names::every_wrench(), names::LINKS_INTACT.to_owned()])
         .chain(names::KNIFE.map(str::to_owned));
     let controller = names::TARGET.into_iter().chain(names::GUIDE).chain([names::PASSAGE, names::PHASE]);
     plant.map(|n| format!("{PLANT}.{n}")).chain(controller.map(|n| format!("{CONTROLLER}.{n}"))).collect()

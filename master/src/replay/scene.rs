@@ -94,7 +94,7 @@ impl Scene {
         }
         let links = modes.links.len();
         let flags: Vec<Vec<f64>> =
-            (0..links).map(|k| pick(&format!("{PLANT}.{}", names::link_intact(k)))).collect::<Result<_>>()?;
+            (0..links).map(|k| pick(&format!("{PLANT}.{}", names::truth_link_intact(k)))).collect::<Result<_>>()?;
         let intact = (0..frames).flat_map(|f| flags.iter().map(move |c| c[f] != 0.0)).collect();
         let wrench = [0, 1, 2].map(names::wrench);
         let wrench = [0, 1, 2].map(|i| wrench[i].as_str());
