@@ -137,7 +137,7 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     stepped?;
     flushed?;
     if args.replay {
-        write_replay(&system, out)?;
+        write_replay(&system, &settings, out)?;
     }
     let how = match &stopped {
         Some(Stop::Interrupted(signal)) => format!("interrupted by {signal} after "),
@@ -159,13 +159,21 @@ fn record_patterns(args: &RunArgs) -> Vec<String> {
     patterns
 }
 
-/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file.
-fn write_replay(system: &System, out: &Path) -> Result<()> {
-    let plant = system
-        .index(cell_interface::names::PLANT)
-        .and_then(|i| system.components.get(i))
+/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file (its `meat_file`
+/// if set).
+fn write_replay(system: &System, settings: &[Setting], out: &Path) -> Result<()> {
+    use cell_interface::names::{MEAT_FILE, PLANT};
+    let (i, plant) = system
+        .index(PLANT)
+        .and_then(|i| Some((i, system.components.get(i)?)))
         .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?;
-    let w = crate::replay::write(out, &crate::replay::modal_file(&plant.fmu))?;
+    let meat_file = system.find_in(i, MEAT_FILE).ok().and_then(|r| {
+        settings.iter().rev().find(|s| s.target == r).and_then(|s| match &s.value {
+            crate::system::Value::String(v) => Some(v.as_str()),
+            _ => None,
+        })
+    });
+    let w = crate::replay::write(out, &crate::replay::modal_file(&plant.fmu, meat_file))?;
     eprintln!(
         "master: replay: {} and {} ({} frames, written in {:.2} s)",
         w.glb.display(),

@@ -64,7 +64,13 @@ pub fn write(out: &Path, modal_file: &Path) -> Result<Written> {
     Ok(Written { glb, html, frames: scene.frames(), seconds: started.elapsed().as_secs_f64() })
 }
 
-/// The modal file in an FMU's extracted directory.
-pub fn modal_file(fmu: &fmi2::import::Fmu) -> PathBuf {
-    fmu.directory().join("resources").join(names::MODAL_FILE)
+/// The plant's modal file: the one its `meat_file` parameter names (an absolute path, or a name under its
+/// `resources/`), else the one it ships.
+pub fn modal_file(fmu: &fmi2::import::Fmu, meat_file: Option<&str>) -> PathBuf {
+    let resources = fmu.directory().join("resources");
+    match meat_file {
+        // join keeps an absolute path as it is
+        Some(f) if !f.is_empty() => resources.join(f),
+        _ => resources.join(names::MODAL_FILE),
+    }
 }
