@@ -22,11 +22,13 @@ fn other_meat(dir: &Path) -> PathBuf {
         resolution: Resolution { nx: 6, ny: 3, nz: 5 },
         modes_a: 20,
         modes_b: 20,
-        material: Material { density: 2100.0, ..Material::default() },
+        material_a: Material { density: 2100.0, ..Material::default() },
+        material_b: Material { density: 2100.0, ..Material::default() },
         ..Default::default()
     };
+    let (modes_a, modes_b) = (params.modes_a, params.modes_b);
     let red = Reduction::new(params).expect("reduce");
-    let (ma, mb) = red.modes(params.modes_a, params.modes_b, true).expect("modes");
+    let (ma, mb) = red.modes(modes_a, modes_b, true).expect("modes");
     let path = dir.join("dense.modes");
     red.modal_data(&ma, &mb).write(&path).expect("write the modal file");
     path
