@@ -6,7 +6,7 @@
 //! (`link[k].*`) come from the [`Camera`]'s held frame; the ground truth (`truth.link[k].*`, docs/design.md
 //! §2.8) from the cell at the communication point, computed on its first read.
 
-use crate::camera::Camera;
+use crate::camera::{Camera, Vision};
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
 use cell_interface::grid;
 use cell_interface::names::{self, Joint, Robot};
@@ -40,12 +40,20 @@ const REAL_PARAMS: &[RealParam<CellParams>] = fmi2::real_params![CellParams;
     names::CAMERA_PERIOD, "s", "Frame period of the simulated camera: link[k].x/y/z/intact are taken at start + k*period and held (0: at every communication point)", |p| p.camera_period;
 ];
 
+const VISION_PARAMS: &[RealParam<Vision>] = fmi2::real_params![Vision;
+    names::CAMERA_NOISE, "m", "Standard deviation of the camera's Gaussian noise on each link[k].x/y/z (seeded by camera_seed; the intact flags are exact)", |v| v.noise;
+    names::CAMERA_LATENCY, "s", "Camera latency: a frame taken at t is published at t + latency; a multiple of camera_period (0 with camera_period = 0)", |v| v.latency;
+    names::CAMERA_DROPOUT, "1", "Probability that a camera frame is dropped, the previous one held (frame 0 is always published)", |v| v.dropout;
+];
+
 /// What a value reference points at.
 #[derive(Clone, Copy, Debug)]
 enum Slot {
     CutterQ0(usize),
     PullerQ0(usize),
     Param(usize),
+    VisionParam(usize),
+    CameraSeed,
     CutTest,
     MeatFile,
     CutterTau(usize),
@@ -153,6 +161,19 @@ impl TableBuilder {
             self.t.with_range(vr, Some(min), max);
             self.slot(vr, Slot::Param(i));
         }
+        let v = Vision::default();
+        for (i, p) in VISION_PARAMS.iter().enumerate() {
+            let vr = self.t.real_parameter(p.name, (p.get)(&v), p.unit, p.description);
+            let max = (p.name == names::CAMERA_DROPOUT).then_some(1.0);
+            self.t.with_range(vr, Some(0.0), max);
+            self.slot(vr, Slot::VisionParam(i));
+        }
+        let vr = self.t.integer_parameter(
+            names::CAMERA_SEED,
+            v.seed,
+            "Seed of the camera's noise and dropped frames: the same seed gives the same frames on every machine",
+        );
+        self.slot(vr, Slot::CameraSeed);
         let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
         self.slot(vr, Slot::CutTest);
         let vr = self.t.string_parameter(names::MEAT_FILE, "", "The meat's modal file (written by meat's reduce), read at initialization: an absolute path, or a file name under the FMU's resources/; empty: the meat this FMU ships (resources/meat.modes)");
@@ -260,6 +281,8 @@ pub struct PlantFmu {
     loaded: String,
     data: ModalData,
     params: CellParams,
+    /// The camera's imperfections (parameters).
+    vision: Vision,
     cell: Cell,
     /// A parameter changed since the cell was built (rebuilt before the next read, and at initialization).
     needs_rebuild: bool,
@@ -274,6 +297,7 @@ pub struct PlantFmu {
 pub struct Snapshot {
     params: CellParams,
     meat_file: String,
+    vision: Vision,
     #[serde(with = "seven")]
     cutter_tau: lwr::Vector7,
     #[serde(with = "seven")]
@@ -397,6 +421,7 @@ impl PlantFmu {
             Slot::CutterQ0(i) => self.params.cutter_q0[i],
             Slot::PullerQ0(i) => self.params.puller_q0[i],
             Slot::Param(i) => (REAL_PARAMS[i].get)(&self.params),
+            Slot::VisionParam(i) => (VISION_PARAMS[i].get)(&self.vision),
             Slot::CutterTau(i) => self.cell.cutter_tau[i],
             Slot::PullerTau(i) => self.cell.puller_tau[i],
             Slot::CutterQ(i) => s.cutter.q[i],
@@ -438,7 +463,7 @@ impl PlantFmu {
         self.cell.cutter_tau = tc;
         self.cell.puller_tau = tp;
         self.needs_rebuild = false;
-        self.camera = Camera::new(self.params.camera_period, self.start_time, &self.cell);
+        self.camera = Camera::new(self.params.camera_period, self.start_time, &self.vision, &self.cell)?;
         self.stale();
         Ok(())
     }
@@ -475,13 +500,15 @@ impl FmuModel for PlantFmu {
         let data = load_shipped(&resources)?;
         let params = CellParams::default();
         let cell = Cell::new(data.clone(), params.clone())?;
-        let camera = Camera::new(params.camera_period, 0.0, &cell);
+        let vision = Vision::default();
+        let camera = Camera::new(params.camera_period, 0.0, &vision, &cell)?;
         Ok(Self {
             resources,
             meat_file: String::new(),
             loaded: String::new(),
             data,
             params,
+            vision,
             cell,
             needs_rebuild: false,
             outputs: Outputs::default(),
@@ -534,6 +561,7 @@ impl FmuModel for PlantFmu {
             Slot::CutterQ0(i) => self.params.cutter_q0[i] = value,
             Slot::PullerQ0(i) => self.params.puller_q0[i] = value,
             Slot::Param(i) => (REAL_PARAMS[i].set)(&mut self.params, value),
+            Slot::VisionParam(i) => (VISION_PARAMS[i].set)(&mut self.vision, value),
             Slot::CutterTau(i) => {
                 self.cell.cutter_tau[i] = value;
                 return Ok(());
@@ -556,6 +584,7 @@ impl FmuModel for PlantFmu {
                 CutMode::Swept => 0,
                 CutMode::Instantaneous => 1,
             }),
+            Slot::CameraSeed => Ok(self.vision.seed),
             Slot::LinksIntact => Ok(self.cell.links_intact() as i32),
             _ => Err(format!("{vr} is not an Integer")),
         }
@@ -569,6 +598,11 @@ impl FmuModel for PlantFmu {
                     1 => CutMode::Instantaneous,
                     v => return Err(format!("cut_test = {v}: 0 (swept) or 1 (instantaneous)")),
                 };
+                self.needs_rebuild = true;
+                Ok(())
+            }
+            Slot::CameraSeed => {
+                self.vision.seed = value;
                 self.needs_rebuild = true;
                 Ok(())
             }
@@ -603,6 +637,7 @@ impl FmuModel for PlantFmu {
         Snapshot {
             params: self.params.clone(),
             meat_file: self.meat_file.clone(),
+            vision: self.vision.clone(),
             cutter_tau: self.cell.cutter_tau,
             puller_tau: self.cell.puller_tau,
             state: self.cell.state().clone(),
@@ -612,9 +647,14 @@ impl FmuModel for PlantFmu {
     }
 
     fn restore_state(&mut self, snap: &Snapshot) {
-        if snap.params != self.params || snap.meat_file != self.meat_file || self.needs_rebuild {
+        if snap.params != self.params
+            || snap.meat_file != self.meat_file
+            || snap.vision != self.vision
+            || self.needs_rebuild
+        {
             self.params = snap.params.clone();
             self.meat_file.clone_from(&snap.meat_file);
+            self.vision = snap.vision.clone();
             // The parameters and the meat file were valid when the snapshot was taken (a failure keeps the
             // old cell, and the state sizes check below refuses another meat's state).
             let _ = self.rebuild();

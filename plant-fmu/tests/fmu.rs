@@ -16,6 +16,8 @@ struct Plant {
     inst: Instance,
     log: common::Messages,
     vr: std::collections::HashMap<String, u32>,
+    /// Every Real output, in value-reference order.
+    real_outputs: Vec<u32>,
 }
 
 impl Plant {
@@ -34,7 +36,11 @@ impl Plant {
     fn instantiated() -> Self {
         let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
         let (inst, log, vr) = common::instantiate_logged(&fmu);
-        Self { inst, log, vr }
+        let real_outputs = (fmu.model_description().variables.iter())
+            .filter(|v| v.causality == Causality::Output && matches!(v.kind, VariableKind::Real { .. }))
+            .map(|v| v.value_reference)
+            .collect();
+        Self { inst, log, vr, real_outputs }
     }
 
     fn init(&mut self) {
@@ -89,10 +95,7 @@ impl Plant {
 
     /// Every Real output, in value-reference order.
     fn all_outputs(&mut self) -> Vec<f64> {
-        let mut names: Vec<(&String, &u32)> =
-            self.vr.iter().filter(|(n, _)| !n.contains("intact") && !n.contains("q0") && !n.contains("tau")).collect();
-        names.sort_by_key(|(_, v)| **v);
-        let vrs: Vec<u32> = names.iter().map(|(_, v)| **v).filter(|v| *v > 30).collect();
+        let vrs = self.real_outputs.clone();
         self.reals(&vrs)
     }
 }
@@ -216,32 +219,37 @@ fn fixed_parameters_are_accepted_before_initialization_and_refused_after() {
 
 #[test]
 fn an_fmu_state_saved_mid_run_continues_bit_identically() {
-    let mut p = Plant::new();
     let c = cell(CellParams::default());
     let mp = c.puller_model().clone();
     let drive = |p: &mut Plant, from: usize, to: usize| {
+        let mut outputs = vec![];
         for i in from..to {
             let q = p.arm("puller.q");
             p.set_tau("puller", &(gravity(&mp, &q) + Vector7::from_element(0.3)));
             p.set_tau("cutter", &Vector7::from_element(-0.2));
             p.inst.do_step(i as f64 * 1e-3, 1e-3, true).expect("step");
+            outputs.extend(p.all_outputs().iter().map(|x| x.to_bits()));
         }
+        outputs
     };
-    drive(&mut p, 0, 50);
-    let state = p.inst.get_fmu_state().expect("get state");
-    let bytes = p.inst.serialize_fmu_state(&state).expect("serialize");
-    drive(&mut p, 50, 100);
-    let reference: Vec<u64> = p.all_outputs().iter().map(|x| x.to_bits()).collect();
-    // restore in place
-    p.inst.set_fmu_state(&state).expect("set state");
-    drive(&mut p, 50, 100);
-    assert_eq!(reference, p.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
-    // restore from the serialized bytes into a fresh instance
-    let mut q = Plant::new();
-    let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
-    q.inst.set_fmu_state(&s2).expect("set state");
-    drive(&mut q, 50, 100);
-    assert_eq!(reference, q.all_outputs().iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    // The perfect camera, and a noisy one that drops frames and publishes them two frames late (saved with
+    // frames held back and its random streams part-way).
+    let noisy = [("camera_period", 0.01), ("camera_noise", 1e-3), ("camera_dropout", 0.3), ("camera_latency", 0.02)];
+    for params in [&[][..], &noisy[..]] {
+        let mut p = Plant::with(params);
+        drive(&mut p, 0, 55);
+        let state = p.inst.get_fmu_state().expect("get state");
+        let bytes = p.inst.serialize_fmu_state(&state).expect("serialize");
+        let reference = drive(&mut p, 55, 100);
+        // restore in place
+        p.inst.set_fmu_state(&state).expect("set state");
+        assert!(reference == drive(&mut p, 55, 100), "{params:?}: restored in place");
+        // restore from the serialized bytes into a fresh instance (default parameters: the state carries them)
+        let mut q = Plant::new();
+        let s2 = q.inst.deserialize_fmu_state(&bytes).expect("deserialize");
+        q.inst.set_fmu_state(&s2).expect("set state");
+        assert!(reference == drive(&mut q, 55, 100), "{params:?}: restored into a fresh instance");
+    }
 }
 
 /// Saved while the knife is cutting (links already cut, more to come), restored in place and into

@@ -186,6 +186,14 @@ pub const DURATIONS: [&str; 5] =
 pub const DEPTHS: [&str; 5] = ["depth[1]", "depth[2]", "depth[3]", "depth[4]", "depth[5]"];
 /// Plant parameter: the simulated camera's frame period (s).
 pub const CAMERA_PERIOD: &str = "camera_period";
+/// Plant parameter: σ of the camera's Gaussian noise on each link-midpoint coordinate (m).
+pub const CAMERA_NOISE: &str = "camera_noise";
+/// Plant Integer parameter: the seed of the camera's noise and dropped frames.
+pub const CAMERA_SEED: &str = "camera_seed";
+/// Plant parameter: the camera's latency (s), a multiple of its frame period.
+pub const CAMERA_LATENCY: &str = "camera_latency";
+/// Plant parameter: the probability that a camera frame is dropped (the previous one is held).
+pub const CAMERA_DROPOUT: &str = "camera_dropout";
 /// Plant String parameter: the meat's modal file, an absolute path or a name under the FMU's `resources/`
 /// (empty: the meat the FMU ships).
 pub const MEAT_FILE: &str = "meat_file";
