@@ -6,7 +6,7 @@
 //! (`link[k].*`) come from the [`Camera`]'s held frame; the ground truth (`truth.link[k].*`, docs/design.md
 //! §2.8) from the cell at the communication point, computed on its first read.
 
-use crate::camera::{Camera, Vision};
+use crate::camera::{self, Camera, Vision};
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
 use cell_interface::grid;
 use cell_interface::names::{self, Joint, Robot};
@@ -175,6 +175,7 @@ impl TableBuilder {
         );
         self.slot(vr, Slot::CameraSeed);
         let vr = self.t.integer_parameter("cut_test", 0, "Cut test at every internal step: 0 the knife tip's swept segment (default; no link skipped at any step size), 1 the paper's instantaneous test, eqs. (3)-(6)");
+        self.t.with_integer_range(vr, Some(0), Some(1));
         self.slot(vr, Slot::CutTest);
         let vr = self.t.string_parameter(names::MEAT_FILE, "", "The meat's modal file (written by meat's reduce), read at initialization: an absolute path, or a file name under the FMU's resources/; empty: the meat this FMU ships (resources/meat.modes)");
         self.slot(vr, Slot::MeatFile);
@@ -279,6 +280,8 @@ pub struct PlantFmu {
     meat_file: String,
     /// The `meat_file` that `data` was read from.
     loaded: String,
+    /// A `meat_file` that could not be read, and why (reported at initialization).
+    unreadable: Option<(String, String)>,
     data: ModalData,
     params: CellParams,
     /// The camera's imperfections (parameters).
@@ -451,21 +454,50 @@ impl PlantFmu {
         self.outputs = Outputs::default();
     }
 
-    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters),
-    /// reading the meat's modal file first if `meat_file` names another than the one read.
-    fn rebuild(&mut self) -> Result<(), String> {
-        if self.loaded != self.meat_file {
-            self.data = load_meat(&self.resources, &self.meat_file)?;
-            self.loaded.clone_from(&self.meat_file);
+    /// Reads the modal file `meat_file` names if it is not the one read, once per name.
+    fn read_meat(&mut self) -> Result<(), String> {
+        if self.loaded == self.meat_file {
+            return Ok(());
         }
+        if let Some((file, e)) = &self.unreadable {
+            if *file == self.meat_file {
+                return Err(e.clone());
+            }
+        }
+        match load_meat(&self.resources, &self.meat_file) {
+            Ok(data) => {
+                self.data = data;
+                self.loaded.clone_from(&self.meat_file);
+                Ok(())
+            }
+            Err(e) => {
+                self.unreadable = Some((self.meat_file.clone(), e.clone()));
+                Err(e)
+            }
+        }
+    }
+
+    /// Rebuilds the cell from the parameters (before initialization, or on a restore with other parameters),
+    /// with the meat `meat_file` names if it can be read. What initialization refuses ([`Self::initialize`]:
+    /// an unreadable meat, a latency that is not a multiple of the period) does not fail a getter before it:
+    /// the last meat read stands in, and the latency is rounded.
+    fn rebuild(&mut self) -> Result<(), String> {
+        let _ = self.read_meat();
         let (tc, tp) = (self.cell.cutter_tau, self.cell.puller_tau);
         self.cell = Cell::new(self.data.clone(), self.params.clone())?;
         self.cell.cutter_tau = tc;
         self.cell.puller_tau = tp;
         self.needs_rebuild = false;
-        self.camera = Camera::new(self.params.camera_period, self.start_time, &self.vision, &self.cell)?;
+        self.camera = Camera::new(self.params.camera_period, self.start_time, &self.vision, &self.cell);
         self.stale();
         Ok(())
+    }
+
+    /// The parameters are final (docs/design.md §4.2): reads the meat, checks the camera, builds the cell.
+    fn initialize(&mut self) -> Result<(), String> {
+        self.read_meat()?;
+        camera::check(self.params.camera_period, &self.vision)?;
+        self.rebuild()
     }
 
     fn ensure_built(&mut self) -> Result<(), String> {
@@ -501,11 +533,12 @@ impl FmuModel for PlantFmu {
         let params = CellParams::default();
         let cell = Cell::new(data.clone(), params.clone())?;
         let vision = Vision::default();
-        let camera = Camera::new(params.camera_period, 0.0, &vision, &cell)?;
+        let camera = Camera::new(params.camera_period, 0.0, &vision, &cell);
         Ok(Self {
             resources,
             meat_file: String::new(),
             loaded: String::new(),
+            unreadable: None,
             data,
             params,
             vision,
@@ -523,8 +556,8 @@ impl FmuModel for PlantFmu {
     }
 
     fn exit_initialization_mode(&mut self, _log: &Log) -> Result<(), ModelError> {
-        // Parameters are final: the meat is read, and the cell starts at rest at q₀ with every link intact.
-        self.rebuild().map_err(ModelError::error)
+        // The cell starts at rest at q₀ with every link intact.
+        self.initialize().map_err(ModelError::error)
     }
 
     fn check_step(&self, h: f64) -> Result<(), String> {
@@ -832,5 +865,15 @@ mod tests {
         let list = [x1 + 3, x1 + 7, x1 + 4, x1 + 11];
         let mut out = [true; 4];
         assert_eq!(p.get_booleans(&list, &mut out), Err((2, format!("{} is not a Boolean", x1 + 4))));
+    }
+
+    /// `cut_test` declares the two values it takes, so that a host knows them and the exporter refuses others.
+    #[test]
+    fn cut_test_declares_its_range() {
+        let v = table().variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
+        assert_eq!(
+            v.kind,
+            fmi2::model_description::VariableKind::Integer { start: Some(0), min: Some(0), max: Some(1) }
+        );
     }
 }
