@@ -44,13 +44,17 @@ impl Plant {
         Plant { inst, log, vr }
     }
 
-    /// Sets `meat_file` (None: left at its start value) and initializes.
+    /// Sets `meat_file` (None: left at its start value), reads an output in Initialization Mode, and initializes.
     fn init(&mut self, meat_file: Option<&str>) -> Result<(), ImportError> {
         self.inst.setup_experiment(None, 0.0, None)?;
         if let Some(f) = meat_file {
             self.inst.set_string(&[self.vr[MEAT_FILE]], &[f])?;
         }
         self.inst.enter_initialization_mode()?;
+        // Outputs may be read in Initialization Mode: a bad file is refused at its end, not by a getter.
+        let mut knife = [f64::NAN];
+        self.inst.get_real(&[self.vr[names::KNIFE[0]]], &mut knife).expect("a getter in Initialization Mode");
+        assert!(knife[0].is_finite());
         self.inst.exit_initialization_mode()
     }
 
