@@ -12,12 +12,7 @@ mkdir -p target
 # the background steps do not outlive a failure of the foreground ones
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 
-(
-    if [ ! -x .venv/bin/python ]; then
-        python3 -m venv .venv
-    fi
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
-) > target/venv.log 2>&1 &
+scripts/venv.sh > target/venv.log 2>&1 &
 venv=$!
 
 echo "== cargo fmt --check (${SECONDS} s)"

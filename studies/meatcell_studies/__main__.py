@@ -1,0 +1,51 @@
+"""`python -m meatcell_studies run STUDY.toml --out DIR` and `… plot DIR` (scripts/study runs this in .venv)."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import spec
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="scripts/study", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run the points of a study not yet in DIR")
+    run.add_argument("study", help="the study file (TOML, docs/studies.md)")
+    run.add_argument("--out", required=True, help="the results folder (created; points already in it are skipped)")
+    run.add_argument("--scheduler", help="tcp://HOST:PORT of a running Dask scheduler (default: a LocalCluster)")
+    run.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core)")
+    run.add_argument("--max-points", type=int, help="run at most this many of the missing points, then stop")
+    run.add_argument("-q", "--quiet", action="store_true", help="no progress line")
+    plot = sub.add_parser("plot", help="draw the figures of a results folder")
+    plot.add_argument("dir")
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "run":
+            return _run(args)
+        from . import plot as plots
+
+        for path in plots.plot(args.dir):
+            print(path)
+        return 0
+    except spec.StudyError as e:
+        print(f"study: {e}", file=sys.stderr)
+        return 2
+
+
+def _run(args) -> int:
+    from . import run
+
+    study = spec.load(args.study)
+    try:
+        counts = run.run(study, args.out, scheduler=args.scheduler, workers=args.workers,
+                         max_points=args.max_points, show_progress=not args.quiet)
+    except KeyboardInterrupt:
+        print(f"study: interrupted; the finished points are in {args.out} (run again to go on)", file=sys.stderr)
+        return 130
+    print(f"study: {counts['run']} points run ({counts['failed']} failed); results in {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
