@@ -6,10 +6,11 @@ import contextlib
 import logging
 import os
 import pathlib
+import signal
 
 import cloudpickle
 import dask
-from distributed import Client, LocalCluster, as_completed
+from distributed import Client, LocalCluster, WorkerPlugin, as_completed
 
 from . import design, point
 from . import fmus as fmu_info
@@ -21,18 +22,32 @@ from .store import STUDY_COPY, Store
 cloudpickle.register_pickle_by_value(point)
 
 
+LOCAL_SCHEDULER_CONFIG = {"distributed.scheduler.allowed-failures": 1, "distributed.scheduler.worker-saturation": 1.0}
+
+
 @contextlib.contextmanager
 def dask_client(scheduler: str | None, workers: int | None):
     if scheduler:
         with Client(scheduler) as client:
             yield client
         return
-    # a worker process that dies is retried once (the scheduler's count of workers lost with the task), then the
-    # point is recorded as failed
-    with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+    # A point whose worker process dies is retried once (the scheduler counts the workers lost with a task), then
+    # recorded as failed. A worker holds only the task it runs, so its death counts against no other point.
+    with dask.config.set(LOCAL_SCHEDULER_CONFIG):
         with LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                           dashboard_address=":0", silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+            client.register_plugin(_CtrlCToClient())
             yield client
+
+
+class _CtrlCToClient(WorkerPlugin):
+    """A terminal's Ctrl-C reaches the whole process group: the client stops the study and closes its workers,
+    which therefore do not stop on their own (nor print tracebacks); the master runs in them, with the default
+    handler again after exec, end at the step in progress as interrupted."""
+
+    def setup(self, worker):
+        with contextlib.suppress(ValueError):  # not the worker process's main thread
+            signal.signal(signal.SIGINT, lambda *_: None)
 
 
 def command(study: Study, p: design.Point) -> list:
@@ -102,13 +117,15 @@ def _submit_all(client, study, todo, store, counts, progress):
         for f in futures:
             p = pending.pop(f)
             row = _result(f, p)
-            if row["status"] != "interrupted":
-                store.add(row)
+            if queue:
+                submit()
+            if row["status"] == "interrupted":  # by a signal that is not ours: not a result, run again next time
+                progress.update(running=len(pending))
+                continue
+            store.add(row)
             failed = row["status"] not in ("completed", "terminated")
             counts["run"] += 1
             counts["failed"] += failed
-            if queue:
-                submit()
             progress.update(done=not failed, failed=failed, running=len(pending))
     except KeyboardInterrupt:
         client.cancel(list(pending), force=True)

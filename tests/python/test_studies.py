@@ -1,0 +1,255 @@
+"""The study tool (studies/, docs/studies.md): the same table from a LocalCluster and from a Dask cluster of
+separate processes on loopback, resumption that runs only the missing points, a point that fails on purpose, a
+worker that dies, and rows that agree with a direct `master run` of the same point. Runs are shortened (2 s of
+the scenario) so a point takes about a second."""
+import contextlib
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from conftest import fmu_path, run_master
+
+from meatcell_studies import design, spec, store
+from meatcell_studies import run as study_run
+
+STOP = 2.0
+RECORD = ["plant.links_intact", "plant.opening", "plant.knife.*", "plant.puller.wrench[2]"]
+# columns that differ between two runs of the same point
+RUN_DEPENDENT = {"wall_time_s", "real_time_factor", "task_time_s", "worker", "point_dir"}
+
+
+def study_file(tmp_path, master, grid, experiments=("exp1", "exp2"), name="study.toml", extra=""):
+    lines = [
+        f"experiments = {json.dumps(list(experiments))}",
+        f'master = "{master}"',
+        f"stop = {STOP}",
+        "timeout = 120",
+        f"record = {json.dumps(RECORD)}",
+        extra,
+        "[fmus]",
+        f'plant = "{fmu_path("plant")}"',
+        f'controller = "{fmu_path("controller")}"',
+        "[grid]",
+        *(f'"{n}" = {json.dumps(v)}' for n, v in grid.items()),
+    ]
+    path = tmp_path / name
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def counting_master(tmp_path, master_bin, crash_on=None):
+    """A master that logs each call's arguments and execs the real one; with `crash_on`, a call whose arguments
+    contain that text kills its parent, the Dask worker, instead."""
+    log = tmp_path / "calls.log"
+    wrapper = tmp_path / "master"
+    crash = f'case "$*" in *"{crash_on}"*) kill -9 $PPID; sleep 5; exit 9;; esac\n' if crash_on else ""
+    wrapper.write_text(f'#!/bin/sh\necho "$*" >> "{log}"\n{crash}exec "{master_bin}" "$@"\n')
+    wrapper.chmod(0o755)
+    return wrapper, log
+
+
+def calls(log):
+    return log.read_text().splitlines() if log.exists() else []
+
+
+def comparable(table):
+    """The table's rows by key, without the columns that depend on the run (times, worker)."""
+    rows = table.to_pylist()
+    return {r["key"]: {k: v for k, v in r.items() if k not in RUN_DEPENDENT} for r in rows}
+
+
+def dask_tool():
+    path = pathlib.Path(sys.executable).parent / "dask"
+    if not path.exists():
+        if os.environ.get("REQUIRE_ALL") == "1":
+            pytest.fail(f"{path} is missing (tests/python/requirements.txt installs distributed)")
+        pytest.skip(f"{path} is missing: install tests/python/requirements.txt")
+    return str(path)
+
+
+@contextlib.contextmanager
+def loopback_cluster(tmp_path, workers=2):
+    """`dask scheduler` on a free port of 127.0.0.1 and `workers` single-threaded `dask worker` processes."""
+    from distributed import Client
+
+    tool = dask_tool()
+    scheduler_file = tmp_path / "scheduler.json"
+    log = open(tmp_path / "cluster.log", "w")
+    procs = [subprocess.Popen([tool, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+                               "--scheduler-file", str(scheduler_file)], stdout=log, stderr=log)]
+    try:
+        deadline = time.monotonic() + 60
+        while not scheduler_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        address = json.loads(scheduler_file.read_text())["address"]
+        for _ in range(workers):
+            procs.append(subprocess.Popen([tool, "worker", address, "--host", "127.0.0.1", "--nthreads", "1",
+                                           "--nworkers", "1", "--no-dashboard"], stdout=log, stderr=log))
+        with Client(address) as client:
+            client.wait_for_workers(workers, timeout=60)
+        yield address
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def stiffness_study(master_bin, tmp_path_factory):
+    """3 link stiffnesses × both experiments on a 2-worker LocalCluster."""
+    tmp = tmp_path_factory.mktemp("stiffness")
+    path = study_file(tmp, master_bin, {"plant.link_stiffness": [200.0, 400.0, 600.0]})
+    study_run.run(spec.load(path), tmp / "local", workers=2, show_progress=False)
+    return path, tmp, store.read_table(tmp / "local")
+
+
+def test_local_cluster_runs_every_point(stiffness_study):
+    _, _, table = stiffness_study
+    rows = table.to_pylist()
+    assert len(rows) == 6
+    assert {(r["experiment"], r["plant.link_stiffness"]) for r in rows} == {
+        (e, k) for e in ("exp1", "exp2") for k in (200.0, 400.0, 600.0)}
+    for r in rows:
+        assert r["status"] == "completed", r
+        assert r["final_time"] == pytest.approx(STOP)
+        assert r["final.plant.links_intact"] == 130  # nothing is cut in the first 2 s
+        assert r["worker"].startswith("tcp://")
+    # the stiffness reaches the plant: the opening the pull makes on the links shrinks as they stiffen
+    for e in ("exp1", "exp2"):
+        opening = [r["final.plant.opening"] for r in sorted(rows, key=lambda r: r["plant.link_stiffness"])
+                   if r["experiment"] == e]
+        assert opening[0] > opening[1] > opening[2] > 0
+
+
+def test_dask_cluster_gives_the_same_table(stiffness_study, tmp_path):
+    path, _, local = stiffness_study
+    with loopback_cluster(tmp_path) as address:
+        study_run.run(spec.load(path), tmp_path / "remote", scheduler=address, show_progress=False)
+    remote = store.read_table(tmp_path / "remote")
+    assert comparable(remote) == comparable(local)
+    assert len({r["worker"] for r in remote.to_pylist()}) == 2, "both workers ran points"
+
+
+def test_rows_agree_with_a_direct_master_run(stiffness_study, master_bin, tmp_path):
+    _, _, table = stiffness_study
+    row = next(r for r in table.to_pylist() if r["experiment"] == "exp2" and r["plant.link_stiffness"] == 600.0)
+    out = tmp_path / "direct"
+    run_master(master_bin, "--plant", fmu_path("plant"), "--controller", fmu_path("controller"),
+               "--experiment", "exp2", "--stop", STOP, "--no-plots", *sum((["--record", r] for r in RECORD), []),
+               "--set", "plant.link_stiffness=600.0", "--out", out)
+    summary = json.loads((out / "summary.json").read_text())
+    assert row["status"] == summary["status"]
+    assert row["final_time"] == summary["final_time"]
+    for name, var in summary["variables"].items():
+        assert row[f"final.{name}"] == var["final"], name
+    for column in row:
+        if column.startswith("scenario."):
+            assert row[column] == _at(summary, column), column
+
+
+def _at(summary, column):
+    """The value of summary.json at a flattened column name (`scenario.cut.pull_force.mean_n`, `…passages[2]…`)."""
+    value = summary
+    for part in column.replace("[", ".[").split("."):
+        value = value[int(part[1:-1]) - 1] if part.startswith("[") else value[part]
+    return value
+
+
+def test_a_resumed_study_runs_only_the_missing_points(master_bin, tmp_path):
+    wrapper, log = counting_master(tmp_path, master_bin)
+    path = study_file(tmp_path, wrapper, {"plant.link_stiffness": [250.0, 350.0, 450.0]})
+    out = tmp_path / "out"
+    study_run.run(spec.load(path), out, workers=2, max_points=2, show_progress=False)
+    assert len(calls(log)) == 2
+    assert len(store.read_table(out)) == 2
+    log.unlink()
+    counts = study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    assert counts == {"points": 6, "run": 4, "failed": 0}
+    assert len(calls(log)) == 4, "only the points not in the results ran"
+    table = store.read_table(out).to_pylist()
+    assert len(table) == 6 and all(r["status"] == "completed" for r in table)
+    log.unlink()
+    study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    assert calls(log) == []
+
+
+def test_ctrl_c_keeps_the_finished_points_and_the_rerun_completes_the_study(master_bin, tmp_path):
+    """SIGINT to the process group, as a terminal's Ctrl-C: the tool exits with 130, keeps the finished rows, and
+    the next run computes exactly the others."""
+    wrapper, log = counting_master(tmp_path, master_bin)
+    path = study_file(tmp_path, wrapper, {"plant.link_stiffness": [200.0 + 50 * i for i in range(4)]})
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "meatcell_studies", "run", str(path), "--out", str(out), "--workers", "2", "-q"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    journal = out / store.JOURNAL
+    deadline = time.monotonic() + 90
+    while time.monotonic() < deadline and len(store.read_journal(journal)) < 2:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    output, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 130, output
+    assert "Traceback" not in output, output
+    kept = store.read_journal(journal)
+    assert 2 <= len(kept) < 8
+    assert all(r["status"] == "completed" for r in kept.values())
+    log.unlink()
+    study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    assert len(calls(log)) == 8 - len(kept)
+    assert len(store.read_table(out)) == 8
+
+
+def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path):
+    # internal_step is declared within [1e-6, 0.01] s: the plant refuses 1 s
+    path = study_file(tmp_path, master_bin, {"plant.internal_step": [0.001, 1.0]}, experiments=["exp1"])
+    counts = study_run.run(spec.load(path), tmp_path / "out", workers=2, show_progress=False)
+    assert counts == {"points": 2, "run": 2, "failed": 1}
+    rows = {r["plant.internal_step"]: r for r in store.read_table(tmp_path / "out").to_pylist()}
+    assert rows[0.001]["status"] == "completed"
+    assert rows[1.0]["status"] == "failed"
+    assert rows[1.0]["exit_code"] == 1
+    assert "internal_step" in rows[1.0]["error"]
+
+
+def test_a_worker_that_dies_loses_only_its_point_retried_once(master_bin, tmp_path):
+    wrapper, log = counting_master(tmp_path, master_bin, crash_on="link_stiffness=333.0")
+    path = study_file(tmp_path, wrapper, {"plant.link_stiffness": [333.0, 400.0]}, experiments=["exp1"])
+    study_run.run(spec.load(path), tmp_path / "out", workers=2, show_progress=False)
+    rows = {r["plant.link_stiffness"]: r for r in store.read_table(tmp_path / "out").to_pylist()}
+    assert rows[400.0]["status"] == "completed"
+    assert rows[333.0]["status"] == "failed"
+    assert "KilledWorker" in rows[333.0]["error"]
+    assert sum("333.0" in c for c in calls(log)) == 2, "run, then retried once"
+    assert not store.is_done(rows[333.0]), "a point lost with its worker runs again next time"
+
+
+def test_samples_are_reproducible_and_monte_carlo_extends(tmp_path):
+    def sampling(method, n):
+        doc = {"sample": {"method": method, "n": n, "seed": 7, "parameters": {
+            "plant.table_friction": {"dist": "uniform", "low": 0.1, "high": 0.6},
+            "plant.link_stiffness": {"dist": "lognormal", "mu": 6.0, "sigma": 0.3}}}}
+        return spec.parse(doc, base=tmp_path).sampling
+
+    mc5, mc10 = design.draw(sampling("monte-carlo", 5)), design.draw(sampling("monte-carlo", 10))
+    assert mc10[:5] == mc5, "more samples keep the first ones"
+    lhs = design.draw(sampling("lhs", 8))
+    assert lhs == design.draw(sampling("lhs", 8))
+    strata = sorted(int((s["plant.table_friction"] - 0.1) / 0.5 * 8) for s in lhs)
+    assert strata == list(range(8)), "a Latin hypercube puts one sample in each of the n intervals"
+    assert all(s["plant.link_stiffness"] > 0 for s in lhs)
+
+
+def test_a_misspelt_parameter_is_refused_before_anything_runs(master_bin, tmp_path):
+    path = study_file(tmp_path, master_bin, {"plant.link_stifness": [1.0]})
+    with pytest.raises(spec.StudyError, match="link_stifness"):
+        study_run.run(spec.load(path), tmp_path / "out", show_progress=False)
