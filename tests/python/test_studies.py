@@ -15,7 +15,7 @@ import time
 import pytest
 from conftest import fmu_path, run_master
 
-from meatcell_studies import design, spec, store
+from meatcell_studies import design, plot, spec, store
 from meatcell_studies import run as study_run
 
 STOP = 2.0
@@ -253,3 +253,23 @@ def test_a_misspelt_parameter_is_refused_before_anything_runs(master_bin, tmp_pa
     path = study_file(tmp_path, master_bin, {"plant.link_stifness": [1.0]})
     with pytest.raises(spec.StudyError, match="link_stifness"):
         study_run.run(spec.load(path), tmp_path / "out", show_progress=False)
+
+
+def test_plots_of_a_sweep(stiffness_study):
+    _, tmp, _ = stiffness_study
+    written = plot.plot(tmp / "local")
+    names = {pathlib.Path(p).name for p in written}
+    assert {"sweep-plant_link_stiffness-1.svg", "sweep-plant_link_stiffness-1.png", "success.svg"} <= names
+    assert all(pathlib.Path(p).stat().st_size > 1000 for p in written)
+
+
+def test_success_and_its_wilson_interval():
+    row = {"status": "completed", "scenario.links_intact_final": 0, "scenario.cut.pull_force.max_deviation_pct": 4.0}
+    conditions = {"scenario.links_intact_final": {"equals": 0}, "scenario.cut.pull_force.max_deviation_pct": {"max": 5}}
+    assert plot.succeeded(row, conditions)
+    assert not plot.succeeded({**row, "scenario.cut.pull_force.max_deviation_pct": 6.0}, conditions)
+    assert not plot.succeeded({**row, "scenario.links_intact_final": None}, conditions)
+    assert not plot.succeeded({**row, "status": "failed"}, {})
+    # Wilson's 95 % interval for 5 of 10 and for 0 of 10, as tabulated for the score interval
+    assert plot.wilson(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
+    assert plot.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
