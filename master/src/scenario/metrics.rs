@@ -1,6 +1,7 @@
 //! The scenario metrics of docs/design.md §6, from the recorded `results.csv`.
 //!
-//! The guide line is measured independently of the controller, from the plant's link midpoints: the
+//! The guide line is measured independently of the controller, from the plant's ground-truth link midpoints
+//! and flags (`truth.link[k].*`, not what the camera saw): the
 //! deformed aponeurosis surface y(x, z) is interpolated on the 13 × 10 grid of all link midpoints
 //! (piecewise linear in x along each layer using the midpoints' recorded x and y, linear in z between the
 //! two layers bracketing the knife; the layers' nominal depths are used for z, as the midpoints move less
@@ -40,10 +41,12 @@ pub struct Data {
     pub opening: Vec<f64>,
     /// Puller joint positions, 7 per row.
     pub puller_q: Vec<[f64; 7]>,
-    /// Link midpoints, `LINKS` per row (k = column·10 + layer).
+    /// True link midpoints and flags, `LINKS` per row (k = column·10 + layer).
     pub link_x: Vec<f64>,
     pub link_y: Vec<f64>,
     pub link_intact: Vec<bool>,
+    /// The controller's `plan_feasible` per row; empty when the results do not have it.
+    pub plan_feasible: Vec<bool>,
 }
 
 impl Data {
@@ -91,9 +94,10 @@ impl Data {
         let c_op = plant(names::OPENING)?;
         let c_q: Vec<usize> =
             (0..names::JOINTS).map(|i| plant(&names::joint(Robot::Puller, Joint::Q, i))).collect::<Result<_>>()?;
-        let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 0))).collect::<Result<_>>()?;
-        let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_coord(k, 1))).collect::<Result<_>>()?;
-        let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::link_intact(k))).collect::<Result<_>>()?;
+        let c_lx: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 0))).collect::<Result<_>>()?;
+        let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 1))).collect::<Result<_>>()?;
+        let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_intact(k))).collect::<Result<_>>()?;
+        let c_pf = controller(names::PLAN_FEASIBLE).ok();
         let mut d = Data::default();
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
@@ -133,6 +137,7 @@ impl Data {
             d.link_x.extend(c_lx.iter().map(|&c| fields[c]));
             d.link_y.extend(c_ly.iter().map(|&c| fields[c]));
             d.link_intact.extend(c_li.iter().map(|&c| fields[c] != 0.0));
+            d.plan_feasible.extend(c_pf.map(|c| fields[c] != 0.0));
         }
         Ok(d)
     }
@@ -343,6 +348,8 @@ pub struct Metrics {
     pub within_open_layer: bool,
     pub puller_y_initial: f64,
     pub puller_y_final: f64,
+    /// Whether the controller found every passage's plan feasible (docs/design.md §3.9); None when not recorded.
+    pub plan_feasible: Option<bool>,
 }
 
 /// Computes the metrics from the recorded data.
@@ -357,6 +364,7 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
         wall_time: wall,
         real_time_factor: final_time / wall.max(1e-9),
         open_layer_margin: f64::NEG_INFINITY,
+        plan_feasible: (!d.plan_feasible.is_empty()).then(|| d.plan_feasible.iter().all(|f| *f)),
         ..Default::default()
     };
     for p in 1..=seq.passages {
@@ -492,6 +500,9 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
                 .join(" → "),
             (m.puller_y_final - m.puller_y_initial) * 1e3
         )
+    });
+    row("controller's plan feasible (docs/design.md §3.9)", &|m| {
+        m.plan_feasible.map_or("not recorded".to_owned(), |f| if f { "yes" } else { "no" }.to_owned())
     });
     row("simulated / wall time (s), real-time factor", &|m| {
         format!("{:.1} / {:.1}, {:.2}", m.final_time, m.wall_time, m.real_time_factor)
