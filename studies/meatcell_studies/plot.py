@@ -16,6 +16,9 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 from . import spec, store  # noqa: E402
 
 METRICS_PER_FIGURE = 6
+# scenario columns that the set-up fixes, not the run
+SET_UP = {"scenario.cut.layer_half_width_mm", "scenario.links_intact_initial", "scenario.puller_y_initial_m",
+          "scenario.stop"}
 Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile: a 95 % two-sided interval
 
 
@@ -28,15 +31,16 @@ def plot(folder) -> list:
     out = folder / "plots"
     out.mkdir(exist_ok=True)
     swept = [name for name, values in study.grid.items() if len(values) > 1]
+    metrics = metric_columns(rows, study.plot)
     written = []
     for name in swept:
-        written += sweep_figures(rows, name, study.experiments, metric_columns(rows), out, line=len(swept) == 1)
+        written += sweep_figures(rows, name, study.experiments, metrics, out, line=len(swept) == 1)
     if len(swept) == 2:
         written += save(success_map(rows, swept, study.experiments), out / "map")
     if study.sampling:
-        written += save(histograms(rows, metric_columns(rows), study.experiments), out / "histograms")
+        written += save(histograms(rows, metrics, study.experiments), out / "histograms")
         for name in sorted(study.sampling.parameters):
-            written += sweep_figures(rows, name, study.experiments, metric_columns(rows), out, line=False)
+            written += sweep_figures(rows, name, study.experiments, metrics, out, line=False)
     written += save(success_rates(rows, study.experiments), out / "success")
     return written
 
@@ -68,11 +72,14 @@ def wilson(successes: int, n: int, z: float = Z95) -> tuple:
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def metric_columns(rows: list) -> list:
-    """The numeric results worth a panel: the scenario's metrics over all cuts (per passage ones left out: see the
-    table) and the final values of the recorded variables."""
+def metric_columns(rows: list, chosen=()) -> list:
+    """The study file's `plot` columns, or the numeric results worth a panel: the scenario's metrics over all cuts
+    (the per-passage ones, sample counts and set-up constants are in the table) and the recorded final values."""
     names = {n for row in rows for n, v in row.items() if _number(v)}
-    return sorted(n for n in names if (n.startswith("scenario.") and "passages[" not in n) or n.startswith("final."))
+    if chosen:
+        return [n for n in chosen if n in names]
+    return sorted(n for n in names if n.startswith("final.") or (
+        n.startswith("scenario.") and "[" not in n and not n.endswith(".samples") and n not in SET_UP))
 
 
 def sweep_figures(rows, name, experiments, metrics, out, line: bool) -> list:
@@ -80,7 +87,7 @@ def sweep_figures(rows, name, experiments, metrics, out, line: bool) -> list:
     for page, start in enumerate(range(0, len(metrics), METRICS_PER_FIGURE), start=1):
         chunk = metrics[start:start + METRICS_PER_FIGURE]
         fig, axes = plt.subplots(len(chunk), len(experiments), squeeze=False, sharex=True, sharey="row",
-                                 figsize=(4.5 * len(experiments), 2.2 * len(chunk)), layout="constrained")
+                                 figsize=(4.5 * len(experiments), 2.2 * len(chunk)))
         for col, experiment in enumerate(experiments):
             mine = [r for r in rows if r["experiment"] == experiment and _number(r.get(name))]
             for i, metric in enumerate(chunk):
@@ -126,7 +133,7 @@ def success_map(rows, names, experiments):
 def histograms(rows, metrics, experiments):
     cols = 3
     nrows = max(1, math.ceil(len(metrics) / cols))
-    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4 * cols, 2.4 * nrows), layout="constrained")
+    fig, axes = plt.subplots(nrows, cols, squeeze=False, figsize=(4 * cols, 2.4 * nrows))
     for ax, metric in zip(axes.flat, metrics):
         for experiment in experiments:
             values = [r[metric] for r in rows if r["experiment"] == experiment and r["status"] == "completed"
@@ -141,7 +148,7 @@ def histograms(rows, metrics, experiments):
 
 
 def success_rates(rows, experiments):
-    fig, ax = plt.subplots(figsize=(1.8 * len(experiments) + 2, 3.5), layout="constrained")
+    fig, ax = plt.subplots(figsize=(1.8 * len(experiments) + 2, 3.5))
     for i, experiment in enumerate(experiments):
         outcomes = [r["success"] for r in rows if r["experiment"] == experiment]
         k, n = sum(outcomes), len(outcomes)
@@ -157,6 +164,9 @@ def success_rates(rows, experiments):
 
 
 def save(fig, stem: pathlib.Path) -> list:
+    """SVG and PNG; the layout is computed once (a layout engine would redo it for every format)."""
+    if fig.get_layout_engine() is None:
+        fig.tight_layout()
     paths = [stem.with_suffix(".svg"), stem.with_suffix(".png")]
     for path in paths:
         fig.savefig(path, dpi=120)

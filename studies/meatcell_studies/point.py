@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import tempfile
@@ -13,14 +14,15 @@ import time
 
 # summary.json keys copied to the row as they are
 RUN_FIELDS = ("status", "error", "final_time", "wall_time_s", "real_time_factor")
-# under "scenario": text and set-up, not results
-SCENARIO_SKIP = {"definitions", "figures", "experiment", "sequence"}
+# under "scenario": text and set-up, not results, and the run's own times (already in the row)
+SCENARIO_SKIP = {"definitions", "figures", "experiment", "sequence", "wall_time_s", "real_time_factor"}
 STDERR_TAIL = 2000
 
 
-def run_point(command: list, timeout: float, keep_dir: bool, finals: bool) -> dict:
-    """Runs `command` (the master's, without --out) and returns the row; a run that fails is a row with its status
-    and error, never an exception (an exception is the tool's own failure, which Dask retries once)."""
+def run_point(command: list, timeout: float, keep_dir: bool, finals: list) -> dict:
+    """Runs `command` (the master's, without --out) and returns the row, with the final value of each recorded
+    variable that matches a pattern of `finals`; a run that fails is a row with its status and error, never an
+    exception (an exception is the tool's own failure, which Dask retries once)."""
     workdir = pathlib.Path(tempfile.mkdtemp(prefix="meatcell-point-"))
     out = workdir / "out"
     started = time.monotonic()
@@ -55,7 +57,7 @@ def _run(command: list, cwd: pathlib.Path, timeout: float):
             return None, stderr
 
 
-def _row(summary_path: pathlib.Path, code, stderr: str, timeout: float, finals: bool) -> dict:
+def _row(summary_path: pathlib.Path, code, stderr: str, timeout: float, finals: list) -> dict:
     try:
         summary = json.loads(summary_path.read_text())
     except (OSError, ValueError):
@@ -72,11 +74,17 @@ def _row(summary_path: pathlib.Path, code, stderr: str, timeout: float, finals: 
         row["status"] = "failed"
         row["error"] = stderr[-STDERR_TAIL:].strip() or f"exit code {code}"
     _flatten(summary.get("scenario") or {}, "scenario", row, skip=SCENARIO_SKIP)
-    if finals:
-        for name, var in (summary.get("variables") or {}).items():
-            if isinstance(var.get("final"), (int, float)):
-                row[f"final.{name}"] = var["final"]
+    wanted = _matcher(finals)
+    for name, var in (summary.get("variables") or {}).items():
+        if wanted.fullmatch(name) and isinstance(var.get("final"), (int, float)):
+            row[f"final.{name}"] = var["final"]
     return row
+
+
+def _matcher(patterns: list) -> re.Pattern:
+    """The master's --record patterns: `*` any text, `?` one character, everything else itself (`[2]` too)."""
+    parts = [re.escape(p).replace(r"\*", ".*").replace(r"\?", ".") for p in patterns]
+    return re.compile("|".join(f"(?:{p})" for p in parts) or "(?!)")
 
 
 def _flatten(value, prefix: str, row: dict, skip=frozenset()):

@@ -106,7 +106,7 @@ def _submit_all(client, study, todo, store, counts, progress):
 
     def submit():
         p = queue.pop()
-        f = client.submit(point.run_point, command(study, p), study.timeout, study.keep_dirs, bool(study.record),
+        f = client.submit(point.run_point, command(study, p), study.timeout, study.keep_dirs, list(study.record),
                           key=f"point-{p.key}", retries=1, pure=False)
         pending[f] = p
         futures.add(f)

@@ -11,6 +11,9 @@ SAMPLING_METHODS = ("monte-carlo", "lhs")
 DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"), "lognormal": ("mu", "sigma")}
 RANGE_KEYS = {"start", "stop", "num", "step"}
 CONDITION_KEYS = {"min", "max", "equals"}
+# The master adds the columns the scenario's metrics need to any --record list; without one it would record every
+# output (≈ 16 MB of results.csv per simulated second).
+DEFAULT_RECORD = ["plant.links_intact"]
 
 
 class StudyError(ValueError):
@@ -45,6 +48,7 @@ class Study:
     timeout: float
     keep_dirs: bool
     success: dict  # column → {"min"|"max"|"equals": value}
+    plot: tuple  # the columns `study plot` draws (empty: its default choice)
     source: str  # the file's text, copied into the results folder
 
 
@@ -65,7 +69,7 @@ def load(path) -> Study:
 
 def parse(doc: dict, base: pathlib.Path, source: str = "") -> Study:
     known = {"experiments", "master", "fmus", "grid", "sample", "stop", "step", "record", "record_every",
-             "timeout", "keep_dirs", "success", "name", "description"}
+             "timeout", "keep_dirs", "success", "plot", "name", "description"}
     unknown = set(doc) - known
     if unknown:
         raise StudyError(f"unknown key(s) {sorted(unknown)}; known: {sorted(known)}")
@@ -87,11 +91,12 @@ def parse(doc: dict, base: pathlib.Path, source: str = "") -> Study:
         sampling=sampling,
         stop=_number(doc, "stop"),
         step=_number(doc, "step"),
-        record=tuple(_list(doc, "record", [])),
+        record=tuple(_list(doc, "record", DEFAULT_RECORD)),
         record_every=int(doc["record_every"]) if "record_every" in doc else None,
         timeout=_number(doc, "timeout") or 600.0,
         keep_dirs=bool(doc.get("keep_dirs", False)),
         success=_success(doc.get("success", {})),
+        plot=tuple(_list(doc, "plot", [])),
         source=source,
     )
 

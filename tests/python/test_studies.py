@@ -1,7 +1,7 @@
 """The study tool (studies/, docs/studies.md): the same table from a LocalCluster and from a Dask cluster of
 separate processes on loopback, resumption that runs only the missing points, a point that fails on purpose, a
-worker that dies, and rows that agree with a direct `master run` of the same point. Runs are shortened (2 s of
-the scenario) so a point takes about a second."""
+worker that dies, and rows that agree with a direct `master run` of the same point. Runs are shortened (3 s of
+the scenario: the approach and half a second of the first cut) so a point takes about a second."""
 import contextlib
 import json
 import os
@@ -18,7 +18,7 @@ from conftest import fmu_path, run_master
 from meatcell_studies import design, plot, spec, store
 from meatcell_studies import run as study_run
 
-STOP = 2.0
+STOP = 3.0
 RECORD = ["plant.links_intact", "plant.opening", "plant.knife.*", "plant.puller.wrench[2]"]
 # columns that differ between two runs of the same point
 RUN_DEPENDENT = {"wall_time_s", "real_time_factor", "task_time_s", "worker", "point_dir"}
@@ -106,10 +106,19 @@ def loopback_cluster(tmp_path, workers=2):
 
 
 @pytest.fixture(scope="module")
+def shared_cluster():
+    """The tool's own LocalCluster (2 workers), kept for the tests that need no fresh one: a cluster takes seconds
+    to start."""
+    with study_run.dask_client(None, 2) as client:
+        yield client.scheduler.address
+
+
+@pytest.fixture(scope="module")
 def stiffness_study(master_bin, tmp_path_factory):
     """3 link stiffnesses × both experiments on a 2-worker LocalCluster."""
     tmp = tmp_path_factory.mktemp("stiffness")
-    path = study_file(tmp, master_bin, {"plant.link_stiffness": [200.0, 400.0, 600.0]})
+    path = study_file(tmp, master_bin, {"plant.link_stiffness": [200.0, 400.0, 600.0]},
+                      extra='plot = ["scenario.cut.pull_force.max_deviation_pct", "final.plant.opening"]')
     study_run.run(spec.load(path), tmp / "local", workers=2, show_progress=False)
     return path, tmp, store.read_table(tmp / "local")
 
@@ -123,8 +132,12 @@ def test_local_cluster_runs_every_point(stiffness_study):
     for r in rows:
         assert r["status"] == "completed", r
         assert r["final_time"] == pytest.approx(STOP)
-        assert r["final.plant.links_intact"] == 130  # nothing is cut in the first 2 s
+        assert r["final.plant.links_intact"] == 130  # the knife reaches the first column of links after 3 s
         assert r["worker"].startswith("tcp://")
+        # the scenario's metrics (docs/design.md §6) over the first half second of the first cut
+        assert r["scenario.links_intact_final"] == 130
+        assert r["scenario.passages[1].cut_samples"] > 0
+        assert abs(r["scenario.cut.pull_force.mean_n"] - 100) < 5
     # the stiffness reaches the plant: the opening the pull makes on the links shrinks as they stiffen
     for e in ("exp1", "exp2"):
         opening = [r["final.plant.opening"] for r in sorted(rows, key=lambda r: r["plant.link_stiffness"])
@@ -151,11 +164,14 @@ def test_rows_agree_with_a_direct_master_run(stiffness_study, master_bin, tmp_pa
     summary = json.loads((out / "summary.json").read_text())
     assert row["status"] == summary["status"]
     assert row["final_time"] == summary["final_time"]
-    for name, var in summary["variables"].items():
-        assert row[f"final.{name}"] == var["final"], name
-    for column in row:
-        if column.startswith("scenario."):
-            assert row[column] == _at(summary, column), column
+    finals = [c for c in row if c.startswith("final.")]
+    assert {"final.plant.links_intact", "final.plant.knife.x", "final.plant.puller.wrench[2]"} <= set(finals)
+    for column in finals:
+        assert row[column] == summary["variables"][column.removeprefix("final.")]["final"], column
+    metrics = [c for c in row if c.startswith("scenario.")]
+    assert len(metrics) > 50
+    for column in metrics:
+        assert row[column] == _at(summary, column), column
 
 
 def _at(summary, column):
@@ -166,25 +182,25 @@ def _at(summary, column):
     return value
 
 
-def test_a_resumed_study_runs_only_the_missing_points(master_bin, tmp_path):
+def test_a_resumed_study_runs_only_the_missing_points(master_bin, tmp_path, shared_cluster):
     wrapper, log = counting_master(tmp_path, master_bin)
     path = study_file(tmp_path, wrapper, {"plant.link_stiffness": [250.0, 350.0, 450.0]})
     out = tmp_path / "out"
-    study_run.run(spec.load(path), out, workers=2, max_points=2, show_progress=False)
+    study_run.run(spec.load(path), out, scheduler=shared_cluster, max_points=2, show_progress=False)
     assert len(calls(log)) == 2
     assert len(store.read_table(out)) == 2
     log.unlink()
-    counts = study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    counts = study_run.run(spec.load(path), out, scheduler=shared_cluster, show_progress=False)
     assert counts == {"points": 6, "run": 4, "failed": 0}
     assert len(calls(log)) == 4, "only the points not in the results ran"
     table = store.read_table(out).to_pylist()
     assert len(table) == 6 and all(r["status"] == "completed" for r in table)
     log.unlink()
-    study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    study_run.run(spec.load(path), out, scheduler=shared_cluster, show_progress=False)
     assert calls(log) == []
 
 
-def test_ctrl_c_keeps_the_finished_points_and_the_rerun_completes_the_study(master_bin, tmp_path):
+def test_ctrl_c_keeps_the_finished_points_and_the_rerun_completes_the_study(master_bin, tmp_path, shared_cluster):
     """SIGINT to the process group, as a terminal's Ctrl-C: the tool exits with 130, keeps the finished rows, and
     the next run computes exactly the others."""
     wrapper, log = counting_master(tmp_path, master_bin)
@@ -204,15 +220,15 @@ def test_ctrl_c_keeps_the_finished_points_and_the_rerun_completes_the_study(mast
     assert 2 <= len(kept) < 8
     assert all(r["status"] == "completed" for r in kept.values())
     log.unlink()
-    study_run.run(spec.load(path), out, workers=2, show_progress=False)
+    study_run.run(spec.load(path), out, scheduler=shared_cluster, show_progress=False)
     assert len(calls(log)) == 8 - len(kept)
     assert len(store.read_table(out)) == 8
 
 
-def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path):
+def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path, shared_cluster):
     # internal_step is declared within [1e-6, 0.01] s: the plant refuses 1 s
     path = study_file(tmp_path, master_bin, {"plant.internal_step": [0.001, 1.0]}, experiments=["exp1"])
-    counts = study_run.run(spec.load(path), tmp_path / "out", workers=2, show_progress=False)
+    counts = study_run.run(spec.load(path), tmp_path / "out", scheduler=shared_cluster, show_progress=False)
     assert counts == {"points": 2, "run": 2, "failed": 1}
     rows = {r["plant.internal_step"]: r for r in store.read_table(tmp_path / "out").to_pylist()}
     assert rows[0.001]["status"] == "completed"
@@ -221,10 +237,10 @@ def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path):
     assert "internal_step" in rows[1.0]["error"]
 
 
-def test_a_worker_that_dies_loses_only_its_point_retried_once(master_bin, tmp_path):
+def test_a_worker_that_dies_loses_only_its_point_retried_once(master_bin, tmp_path, shared_cluster):
     wrapper, log = counting_master(tmp_path, master_bin, crash_on="link_stiffness=333.0")
     path = study_file(tmp_path, wrapper, {"plant.link_stiffness": [333.0, 400.0]}, experiments=["exp1"])
-    study_run.run(spec.load(path), tmp_path / "out", workers=2, show_progress=False)
+    study_run.run(spec.load(path), tmp_path / "out", scheduler=shared_cluster, show_progress=False)
     rows = {r["plant.link_stiffness"]: r for r in store.read_table(tmp_path / "out").to_pylist()}
     assert rows[400.0]["status"] == "completed"
     assert rows[333.0]["status"] == "failed"
@@ -256,10 +272,13 @@ def test_a_misspelt_parameter_is_refused_before_anything_runs(master_bin, tmp_pa
 
 
 def test_plots_of_a_sweep(stiffness_study):
-    _, tmp, _ = stiffness_study
-    written = plot.plot(tmp / "local")
+    _, tmp, table = stiffness_study
+    default = plot.metric_columns(table.to_pylist())
+    assert "scenario.cut.pull_force.max_deviation_pct" in default and "final.plant.opening" in default
+    assert not [c for c in default if "passages[" in c or c.endswith(".samples")]
+    written = plot.plot(tmp / "local")  # the study file names two columns to plot: one page
     names = {pathlib.Path(p).name for p in written}
-    assert {"sweep-plant_link_stiffness-1.svg", "sweep-plant_link_stiffness-1.png", "success.svg"} <= names
+    assert names == {f"{stem}.{ext}" for stem in ("sweep-plant_link_stiffness-1", "success") for ext in ("svg", "png")}
     assert all(pathlib.Path(p).stat().st_size > 1000 for p in written)
 
 
