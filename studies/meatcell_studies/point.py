@@ -28,7 +28,9 @@ def run_point(command: list, timeout: float, keep_dir: bool, finals: list) -> di
     started = time.monotonic()
     try:
         code, stderr = _run([*command, "--out", str(out)], workdir, timeout)
+        master_s = time.monotonic() - started
         row = _row(out / "summary.json", code, stderr, timeout, finals)
+        row["master_process_s"] = master_s
     finally:
         if not keep_dir:
             shutil.rmtree(workdir, ignore_errors=True)

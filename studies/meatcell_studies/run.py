@@ -7,6 +7,7 @@ import logging
 import os
 import pathlib
 import signal
+import time
 
 import cloudpickle
 import dask
@@ -76,7 +77,8 @@ def prepare(study: Study, out) -> tuple:
 
 
 def run(study: Study, out, scheduler=None, workers=None, max_points=None, show_progress=True, log=print) -> dict:
-    """Runs the missing points; returns counts. Ctrl-C stops submitting, cancels what is pending and keeps every
+    """Runs the missing points; returns the counts of points and the time from the first submission to the last
+    result (the cluster's start left out). Ctrl-C stops submitting, cancels what is pending and keeps every
     finished row (then KeyboardInterrupt propagates)."""
     pts, store = prepare(study, out)
     done = store.done_keys()
@@ -84,7 +86,7 @@ def run(study: Study, out, scheduler=None, workers=None, max_points=None, show_p
     log(f"study: {len(pts)} points, {len(pts) - len(todo)} already in {out}, {len(todo)} to run")
     if max_points is not None:
         todo = todo[:max_points]
-    counts = {"points": len(pts), "run": 0, "failed": 0}
+    counts = {"points": len(pts), "run": 0, "failed": 0, "elapsed_s": 0.0}
     try:
         if todo:
             with dask_client(scheduler, workers) as client:
@@ -111,6 +113,7 @@ def _submit_all(client, study, todo, store, counts, progress):
         pending[f] = p
         futures.add(f)
 
+    started = time.monotonic()
     try:
         while queue and len(pending) < window:
             submit()
@@ -131,6 +134,7 @@ def _submit_all(client, study, todo, store, counts, progress):
         client.cancel(list(pending), force=True)
         raise
     finally:
+        counts["elapsed_s"] = time.monotonic() - started
         progress.finish()
 
 

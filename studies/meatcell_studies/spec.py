@@ -14,6 +14,9 @@ CONDITION_KEYS = {"min", "max", "equals"}
 # The master adds the columns the scenario's metrics need to any --record list; without one it would record every
 # output (≈ 16 MB of results.csv per simulated second).
 DEFAULT_RECORD = ["plant.links_intact"]
+# The paper's scenario records every 10th communication point (docs/design.md §5.6); its metrics are judged on those
+# rows, so a study point matches the no-argument run's numbers.
+DEFAULT_RECORD_EVERY = 10
 
 
 class StudyError(ValueError):
@@ -44,7 +47,7 @@ class Study:
     stop: float | None
     step: float | None
     record: tuple
-    record_every: int | None
+    record_every: int
     timeout: float
     keep_dirs: bool
     success: dict  # column → {"min"|"max"|"equals": value}
@@ -92,7 +95,7 @@ def parse(doc: dict, base: pathlib.Path, source: str = "") -> Study:
         stop=_number(doc, "stop"),
         step=_number(doc, "step"),
         record=tuple(_list(doc, "record", DEFAULT_RECORD)),
-        record_every=int(doc["record_every"]) if "record_every" in doc else None,
+        record_every=int(doc.get("record_every", DEFAULT_RECORD_EVERY)),
         timeout=_number(doc, "timeout") or 600.0,
         keep_dirs=bool(doc.get("keep_dirs", False)),
         success=_success(doc.get("success", {})),

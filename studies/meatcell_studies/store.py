@@ -18,7 +18,8 @@ CSV = "results.csv"
 STUDY_COPY = "study.toml"
 # the columns that lead the table, in this order; parameters follow, then every metric by name
 LEADING = ("key", "experiment", "sample", "seed")
-OUTCOME = ("status", "error", "exit_code", "final_time", "wall_time_s", "real_time_factor", "task_time_s", "worker")
+OUTCOME = ("status", "error", "exit_code", "final_time", "wall_time_s", "real_time_factor", "master_process_s",
+           "task_time_s", "worker")
 # a point with one of these outcomes is done; any other (a worker lost twice, an error of the tool) runs again
 FINAL_STATUSES = ("completed", "terminated", "failed", "timeout")
 

@@ -21,7 +21,7 @@ from meatcell_studies import run as study_run
 STOP = 3.0
 RECORD = ["plant.links_intact", "plant.opening", "plant.knife.*", "plant.puller.wrench[2]"]
 # columns that differ between two runs of the same point
-RUN_DEPENDENT = {"wall_time_s", "real_time_factor", "task_time_s", "worker", "point_dir"}
+RUN_DEPENDENT = {"wall_time_s", "real_time_factor", "master_process_s", "task_time_s", "worker", "point_dir"}
 
 
 def study_file(tmp_path, master, grid, experiments=("exp1", "exp2"), name="study.toml", extra=""):
@@ -159,7 +159,8 @@ def test_rows_agree_with_a_direct_master_run(stiffness_study, master_bin, tmp_pa
     row = next(r for r in table.to_pylist() if r["experiment"] == "exp2" and r["plant.link_stiffness"] == 600.0)
     out = tmp_path / "direct"
     run_master(master_bin, "--plant", fmu_path("plant"), "--controller", fmu_path("controller"),
-               "--experiment", "exp2", "--stop", STOP, "--no-plots", *sum((["--record", r] for r in RECORD), []),
+               "--experiment", "exp2", "--stop", STOP, "--record-every", 10, "--no-plots",
+               *sum((["--record", r] for r in RECORD), []),
                "--set", "plant.link_stiffness=600.0", "--out", out)
     summary = json.loads((out / "summary.json").read_text())
     assert row["status"] == summary["status"]
@@ -191,7 +192,7 @@ def test_a_resumed_study_runs_only_the_missing_points(master_bin, tmp_path, shar
     assert len(store.read_table(out)) == 2
     log.unlink()
     counts = study_run.run(spec.load(path), out, scheduler=shared_cluster, show_progress=False)
-    assert counts == {"points": 6, "run": 4, "failed": 0}
+    assert {k: counts[k] for k in ("points", "run", "failed")} == {"points": 6, "run": 4, "failed": 0}
     assert len(calls(log)) == 4, "only the points not in the results ran"
     table = store.read_table(out).to_pylist()
     assert len(table) == 6 and all(r["status"] == "completed" for r in table)
@@ -229,7 +230,7 @@ def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path, sha
     # internal_step is declared within [1e-6, 0.01] s: the plant refuses 1 s
     path = study_file(tmp_path, master_bin, {"plant.internal_step": [0.001, 1.0]}, experiments=["exp1"])
     counts = study_run.run(spec.load(path), tmp_path / "out", scheduler=shared_cluster, show_progress=False)
-    assert counts == {"points": 2, "run": 2, "failed": 1}
+    assert {k: counts[k] for k in ("points", "run", "failed")} == {"points": 2, "run": 2, "failed": 1}
     rows = {r["plant.internal_step"]: r for r in store.read_table(tmp_path / "out").to_pylist()}
     assert rows[0.001]["status"] == "completed"
     assert rows[1.0]["status"] == "failed"
@@ -292,3 +293,14 @@ def test_success_and_its_wilson_interval():
     # Wilson's 95 % interval for 5 of 10 and for 0 of 10, as tabulated for the score interval
     assert plot.wilson(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
     assert plot.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+
+
+@pytest.mark.parametrize("name", ["stiffness.toml", "monte-carlo.toml"])
+def test_the_example_studies_name_real_parameters(name):
+    from meatcell_studies import fmus
+
+    study = spec.load(pathlib.Path(__file__).parents[2] / "studies" / "examples" / name)
+    points = design.points(study, {n: fmus.read(fmu_path(n)) for n in ("plant", "controller")})
+    assert len(points) == len({p.key for p in points}) >= 60
+    for column in study.success:
+        assert column.startswith("scenario."), column
