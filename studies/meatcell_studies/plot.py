@@ -24,6 +24,8 @@ Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile: a 95 % two-sid
 
 def plot(folder) -> list:
     folder = pathlib.Path(folder)
+    if not (folder / store.PARQUET).exists():
+        raise spec.StudyError(f"{folder}: no {store.PARQUET} (run the study first)")
     study = spec.load(folder / store.STUDY_COPY)
     rows = store.read_table(folder).to_pylist()
     for row in rows:

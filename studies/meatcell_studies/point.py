@@ -30,6 +30,8 @@ def run_point(command: list, timeout: float, keep_dir: bool, finals: list) -> di
         code, stderr = _run([*command, "--out", str(out)], workdir, timeout)
         master_s = time.monotonic() - started
         row = _row(out / "summary.json", code, stderr, timeout, finals)
+        if row["status"] == "failed":
+            row["error"] = _with_fmu_errors(row["error"], out / "fmu.log")
         row["master_process_s"] = master_s
     finally:
         if not keep_dir:
@@ -87,6 +89,16 @@ def _matcher(patterns: list) -> re.Pattern:
     """The master's --record patterns: `*` any text, `?` one character, everything else itself (`[2]` too)."""
     parts = [re.escape(p).replace(r"\*", ".*").replace(r"\?", ".") for p in patterns]
     return re.compile("|".join(f"(?:{p})" for p in parts) or "(?!)")
+
+
+def _with_fmu_errors(error: str, log: pathlib.Path, keep: int = 3) -> str:
+    """The master's error names the call that failed; the FMU's own error messages (fmu.log) say why."""
+    try:
+        lines = log.read_text(errors="replace").splitlines()
+    except OSError:
+        return error
+    why = [line for line in lines if "[fmi2Error]" in line or "[fmi2Fatal]" in line][-keep:]
+    return " | ".join([error, *why]) if why else error
 
 
 def _flatten(value, prefix: str, row: dict, skip=frozenset()):

@@ -6,7 +6,6 @@ import contextlib
 import json
 import os
 import pathlib
-import shutil
 import signal
 import subprocess
 import sys
@@ -236,6 +235,7 @@ def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path, sha
     assert rows[1.0]["status"] == "failed"
     assert rows[1.0]["exit_code"] == 1
     assert "internal_step" in rows[1.0]["error"]
+    assert "[fmi2Error]" in rows[1.0]["error"], "the plant's own message says why"
 
 
 def test_a_worker_that_dies_loses_only_its_point_retried_once(master_bin, tmp_path, shared_cluster):
