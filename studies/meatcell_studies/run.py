@@ -42,9 +42,9 @@ def dask_client(scheduler: str | None, workers: int | None):
 
 
 class _CtrlCToClient(WorkerPlugin):
-    """A terminal's Ctrl-C reaches the whole process group: the client stops the study and closes its workers,
-    which therefore do not stop on their own (nor print tracebacks); the master runs in them, with the default
-    handler again after exec, end at the step in progress as interrupted."""
+    """A terminal's Ctrl-C reaches the whole process group. The client stops the study and closes the local
+    workers, so they ignore it (and print no tracebacks); the masters they run get the default handler back at
+    exec and end at the step in progress."""
 
     def setup(self, worker):
         with contextlib.suppress(ValueError):  # not the worker process's main thread
@@ -101,7 +101,8 @@ def run(study: Study, out, scheduler=None, workers=None, max_points=None, show_p
 
 def _submit_all(client, study, todo, store, counts, progress):
     """Keeps about two tasks per worker thread in flight, so no worker waits and Ctrl-C has little to cancel."""
-    window = 2 * max(1, sum(client.nthreads().values()))
+    threads = max(1, sum(client.nthreads().values()))
+    window = 2 * threads
     queue = list(reversed(todo))
     futures = as_completed()
     pending = {}
@@ -123,13 +124,13 @@ def _submit_all(client, study, todo, store, counts, progress):
             if queue:
                 submit()
             if row["status"] == "interrupted":  # by a signal that is not ours: not a result, run again next time
-                progress.update(running=len(pending))
+                progress.update(running=min(len(pending), threads))
                 continue
             store.add(row)
             failed = row["status"] not in ("completed", "terminated")
             counts["run"] += 1
             counts["failed"] += failed
-            progress.update(done=not failed, failed=failed, running=len(pending))
+            progress.update(done=not failed, failed=failed, running=min(len(pending), threads))
     except KeyboardInterrupt:
         client.cancel(list(pending), force=True)
         raise
@@ -149,7 +150,8 @@ def _result(future, p: design.Point) -> dict:
 
 
 def _dashboard(client) -> str | None:
-    """The dashboard's address, when the scheduler serves one (it needs bokeh, which this package does not pull)."""
+    """The dashboard's address, when the scheduler serves one (its pages need bokeh, which this package does not
+    pull in)."""
     if "dashboard" not in client.scheduler_info().get("services", {}):
         return None
     return client.dashboard_link

@@ -23,12 +23,12 @@ RECORD = ["plant.links_intact", "plant.opening", "plant.knife.*", "plant.puller.
 RUN_DEPENDENT = {"wall_time_s", "real_time_factor", "master_process_s", "task_time_s", "worker", "point_dir"}
 
 
-def study_file(tmp_path, master, grid, experiments=("exp1", "exp2"), name="study.toml", extra=""):
+def study_file(tmp_path, master, grid, experiments=("exp1", "exp2"), extra="", stop=STOP, timeout=120):
     lines = [
         f"experiments = {json.dumps(list(experiments))}",
         f'master = "{master}"',
-        f"stop = {STOP}",
-        "timeout = 120",
+        f"stop = {stop}",
+        f"timeout = {timeout}",
         f"record = {json.dumps(RECORD)}",
         extra,
         "[fmus]",
@@ -37,7 +37,7 @@ def study_file(tmp_path, master, grid, experiments=("exp1", "exp2"), name="study
         "[grid]",
         *(f'"{n}" = {json.dumps(v)}' for n, v in grid.items()),
     ]
-    path = tmp_path / name
+    path = tmp_path / "study.toml"
     path.write_text("\n".join(lines) + "\n")
     return path
 
@@ -236,6 +236,17 @@ def test_a_point_that_fails_is_recorded_with_its_error(master_bin, tmp_path, sha
     assert rows[1.0]["exit_code"] == 1
     assert "internal_step" in rows[1.0]["error"]
     assert "[fmi2Error]" in rows[1.0]["error"], "the plant's own message says why"
+
+
+def test_a_point_past_its_timeout_is_stopped_and_recorded(master_bin, tmp_path, shared_cluster):
+    path = study_file(tmp_path, master_bin, {"plant.link_stiffness": [400.0]}, experiments=["exp1"], stop=46.0,
+                      timeout=0.5)
+    study_run.run(spec.load(path), tmp_path / "out", scheduler=shared_cluster, show_progress=False)
+    [row] = store.read_table(tmp_path / "out").to_pylist()
+    assert row["status"] == "timeout"
+    assert row["exit_code"] is None
+    assert "timeout of 0.5 s" in row["error"]
+    assert row["task_time_s"] < 30, "the master was stopped, not waited for"
 
 
 def test_a_worker_that_dies_loses_only_its_point_retried_once(master_bin, tmp_path, shared_cluster):
