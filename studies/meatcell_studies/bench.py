@@ -4,6 +4,7 @@ judging the scenario), and the part of it spent in the task around the master (t
 clean-up)."""
 from __future__ import annotations
 
+import os
 import pathlib
 import statistics
 import tempfile
@@ -20,7 +21,7 @@ def bench(points: int, workers: list, stop: float | None, experiment: str, paths
             counts = run.run(study, tmp, workers=n, show_progress=False, log=lambda _: None)
             rows = list(store.read_journal(pathlib.Path(tmp) / store.JOURNAL).values())
         results.append(_measure(n, counts, rows))
-        log(_line(results[-1], results[0]))
+        log(_line(results[-1], results[0]) + f" [load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores]")
     return results
 
 
