@@ -157,13 +157,19 @@ def _grid_values(name: str, spec) -> list:
         num = int(spec["num"])
         if num < 1:
             raise StudyError(f"grid.{name}: num must be at least 1")
-        return [start + (stop - start) * i / (num - 1) for i in range(num)] if num > 1 else [start]
+        return [_tidy(start + (stop - start) * i / (num - 1)) for i in range(num)] if num > 1 else [start]
     step = float(spec["step"])
     if step <= 0 or stop < start:
         raise StudyError(f"grid.{name}: need step > 0 and stop ≥ start")
     # the stop is included when the range lands on it (within rounding)
     count = int((stop - start) / step + 1e-9) + 1
-    return [start + i * step for i in range(count)]
+    return [_tidy(start + i * step) for i in range(count)]
+
+
+def _tidy(value: float) -> float:
+    """12 significant digits: 0.1 + 2 × 0.1 is the 0.3 the user meant (in the table and the point's key), not
+    0.30000000000000004."""
+    return float(f"{value:.12g}")
 
 
 def _sampling(table) -> Sampling:

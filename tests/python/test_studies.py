@@ -315,3 +315,22 @@ def test_the_example_studies_name_real_parameters(name):
     assert len(points) == len({p.key for p in points}) >= 60
     for column in study.success:
         assert column.startswith("scenario."), column
+
+
+def test_the_grid_is_the_full_factorial_and_keys_follow_the_fmus(tmp_path):
+    from meatcell_studies.fmus import Fmu
+
+    doc = {"experiments": ["exp1", "exp2"], "grid": {
+        "plant": {"table_friction": {"start": 0.1, "stop": 0.6, "step": 0.1}, "link_stiffness": [200, 400]},
+        "controller.pull_force": {"start": 80, "stop": 120, "num": 3}}}
+    study = spec.parse(doc, base=tmp_path)
+    assert study.grid["plant.table_friction"] == [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    assert study.grid["controller.pull_force"] == [80.0, 100.0, 120.0]
+    fmus = {"plant": Fmu("p", "{guid-1}", {"table_friction": float, "link_stiffness": float}),
+            "controller": Fmu("c", "{guid-2}", {"pull_force": float})}
+    points = design.points(study, fmus)
+    assert len(points) == 2 * 6 * 2 * 3 == len({p.key for p in points})
+    assert all(isinstance(p.parameters["plant.link_stiffness"], float) for p in points), "integers typed as Reals"
+    assert [p.key for p in design.points(study, fmus)] == [p.key for p in points]
+    rebuilt = {**fmus, "plant": Fmu("p", "{guid-3}", fmus["plant"].parameters)}
+    assert not {p.key for p in design.points(study, rebuilt)} & {p.key for p in points}, "another plant, other points"
