@@ -37,7 +37,7 @@ def main(argv=None) -> int:
         for path in plots.plot(args.dir):
             print(path)
         return 0
-    except spec.StudyError as e:
+    except (spec.StudyError, OSError) as e:
         print(f"study: {e}", file=sys.stderr)
         return 2
 
