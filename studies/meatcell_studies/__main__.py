@@ -46,6 +46,8 @@ def _run(args) -> int:
     from . import run
 
     study = spec.load(args.study)
+    if args.scheduler and args.workers:
+        print("study: --workers is for the local cluster; the cluster at --scheduler has its own", file=sys.stderr)
     try:
         counts = run.run(study, args.out, scheduler=args.scheduler, workers=args.workers,
                          max_points=args.max_points, show_progress=not args.quiet)
