@@ -123,7 +123,14 @@ def test_fmpy_simulate_ssp_matches_the_master_bit_for_bit(master_bin, cell, fmpy
     assert list(theirs["time"]) == [k * EXACT_STEP for k in range(n)], "fmpy labels a row with its step's start"
     assert ours["time"][1:] == [(k + 1) * EXACT_STEP for k in range(n)]
     columns = [k for k in ours if k != "time"]
-    assert len(columns) == 560 + 520 + 23, "every output of the plant (its 520 truth.link[k].* among them) and the controller"
+    from fmpy import read_model_description
+
+    outputs = sum(
+        sum(v.causality == "output" for v in read_model_description(fmu_path(name)).modelVariables)
+        for name in COMPONENTS
+    )
+    assert outputs > 1100, "the plant's 1080 outputs (its 520 truth.link[k].* among them) and the controller's"
+    assert len(columns) == outputs, "every output of the plant and the controller"
     differ = [k for k in columns if ours[k][1:] != [float(x) for x in theirs[k]]]
     assert not differ, f"{len(differ)} outputs differ, e.g. {differ[:5]}"
     for k in MOVING:
