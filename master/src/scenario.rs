@@ -200,13 +200,14 @@ pub fn run_experiment(s: &Scenario) -> Result<Outcome> {
     args.flush_every = 100;
     args.no_plots = true;
     args.quiet = s.quiet;
-    run_and_judge(&args, &s.experiment, seq)
+    run_and_judge(&args, &s.experiment, seq, true)
 }
 
 /// `master run --experiment expN …` (docs/design.md §5.6): the run as asked, every option and `--set` kept,
 /// with the columns the metrics need added to a `--record` list and, without `--stop`, the sequence's duration
 /// (its parameters' `--set` values applied) plus [`STOP_MARGIN`]; then the scenario's metrics and figures, as
-/// the no-argument run writes them. A run that fails writes its summary with the status and error, as any run.
+/// the no-argument run writes them (the figures not with `--no-plots`). A run that fails writes its summary with
+/// the status and error, as any run.
 pub fn run_cli(args: &RunArgs) -> Result<Outcome> {
     let experiment = args.experiment.clone().unwrap_or_default();
     let controller = args
@@ -220,12 +221,14 @@ pub fn run_cli(args: &RunArgs) -> Result<Outcome> {
     if !args.record.is_empty() {
         args.record.extend(record());
     }
-    run_and_judge(&args, &experiment, seq)
+    let figures = !args.no_plots;
+    run_and_judge(&args, &experiment, seq, figures)
 }
 
-/// Runs `args`, then computes the metrics and figures of the experiment from its `results.csv` and adds
-/// `"scenario"` to its summary. Stopped by a signal, it keeps the run's results without them.
-fn run_and_judge(args: &RunArgs, experiment: &str, seq: Sequence) -> Result<Outcome> {
+/// Runs `args`, then computes the metrics (and with `figures` the figures) of the experiment from its
+/// `results.csv` and adds `"scenario"` to its summary. Stopped by a signal, it keeps the run's results without
+/// them.
+fn run_and_judge(args: &RunArgs, experiment: &str, seq: Sequence, figures: bool) -> Result<Outcome> {
     let report = run(args)?;
     if let Some(Stop::Interrupted(signal)) = report.stopped {
         return Err(Error::Interrupted(signal));
@@ -234,7 +237,7 @@ fn run_and_judge(args: &RunArgs, experiment: &str, seq: Sequence) -> Result<Outc
     let csv = out.join("results.csv");
     let data = metrics::Data::read(&csv)?;
     let m = metrics::compute(&data, &seq, report.wall, report.final_time);
-    let files = figures::experiment(&out, experiment, &data, &m)?;
+    let files = if figures { figures::experiment(&out, experiment, &data, &m)? } else { Vec::new() };
     let summary = ScenarioSummary {
         metrics: MetricsSummary::from(&m),
         experiment: experiment.to_owned(),

@@ -55,6 +55,7 @@ fn a_hand_run_of_an_experiment_carries_the_scenarios_metrics_with_its_overrides(
     assert_eq!(scenario["sequence"]["passages"], 1, "the --set of passages is the sequence's");
     assert_eq!(judged(scenario), judged(&reference), "the same metrics as the scenario's run of the point");
     assert_eq!(scenario["plan_feasible"], true, "the paper's plan fits the paper's meat");
+    assert_eq!(scenario["figures"], serde_json::json!([]), "--no-plots: no figures");
     // the override is applied: a default-stiffness run of the same passage opens the layer differently
     let (_, default) = hand_run("exp2", &[], &dir.path().join("default"));
     let opening = |v: &Value| v["scenario"]["final_opening_mm"].as_f64().expect("opening");
