@@ -22,6 +22,8 @@ struct LogInner {
     bar: Option<ProgressBar>,
     /// Messages per status (OK, Warning, Discard, Error, Fatal, Pending).
     counts: [u64; 6],
+    /// The latest fmi2Error or fmi2Fatal message, as written to fmu.log.
+    last_failure: Option<String>,
     quiet: bool,
 }
 
@@ -32,7 +34,7 @@ impl LogHub {
             Some(p) => Some(BufWriter::new(File::create(p).map_err(|e| Error::io(p, e))?)),
             None => None,
         };
-        Ok(Arc::new(LogHub { inner: Mutex::new(LogInner { file, bar: None, counts: [0; 6], quiet }) }))
+        Ok(Arc::new(LogHub { inner: Mutex::new(LogInner { file, quiet, ..LogInner::default() }) }))
     }
 
     /// Shows stderr messages above this bar.
@@ -63,6 +65,9 @@ impl LogHub {
             let _ = writeln!(f, "{line}");
             let _ = f.flush();
         }
+        if matches!(r.status, fmi2Status::fmi2Error | fmi2Status::fmi2Fatal) {
+            inner.last_failure = Some(line.clone());
+        }
         if inner.quiet && r.status == fmi2Status::fmi2OK {
             return;
         }
@@ -70,6 +75,12 @@ impl LogHub {
             Some(bar) => bar.suspend(|| eprintln!("{line}")),
             None => eprintln!("{line}"),
         }
+    }
+
+    /// The latest fmi2Error or fmi2Fatal message of any FMU (`instance: [status] category: message`): why a
+    /// call that failed failed, in the FMU's words.
+    pub fn last_failure(&self) -> Option<String> {
+        self.inner.lock().unwrap_or_else(PoisonError::into_inner).last_failure.clone()
     }
 
     /// Messages counted per status: OK, Warning, Discard, Error, Fatal, Pending.

@@ -22,6 +22,7 @@ use crate::system::{parse_setting, Setting, System, VarRef};
 use fmi2::model_description::{BaseType, Causality};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// What a finished run reports.
@@ -75,11 +76,18 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
     std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
     let started = Instant::now();
     let mut summary = Summary::new(&out);
-    let result = run_into(args, &out, &mut summary, started);
+    let logs = LogHub::new(Some(&out.join("fmu.log")), args.quiet)?;
+    let result = run_into(args, &out, &mut summary, &logs, started);
     summary.wall_time_s = started.elapsed().as_secs_f64();
     match &result {
         Ok(r) => summary.status = Stop::status(r.stopped.as_ref()),
-        Err(e) => summary.error = Some(e.to_string()),
+        // the master's message names the call; the FMU's own says why
+        Err(e) => {
+            summary.error = Some(match logs.last_failure() {
+                Some(why) => format!("{e} (the FMU logged: {why})"),
+                None => e.to_string(),
+            })
+        }
     }
     let written = summary::write(&out.join("summary.json"), &summary);
     let s = result?;
@@ -96,8 +104,13 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
 }
 
 /// The run, filling `summary` as far as it gets.
-fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant) -> Result<Stepped> {
-    let logs = LogHub::new(Some(&out.join("fmu.log")), args.quiet)?;
+fn run_into(
+    args: &RunArgs,
+    out: &Path,
+    summary: &mut Summary,
+    logs: &Arc<LogHub>,
+    started: Instant,
+) -> Result<Stepped> {
     let (system, file, notes) = load_system(&args.system)?;
     for n in &notes {
         eprintln!("master: warning: {n}");
@@ -112,7 +125,7 @@ fn run_into(args: &RunArgs, out: &Path, summary: &mut Summary, started: Instant)
     announce(&system, &experiment);
     summary.experiment = Some(experiment);
     let record = recorded(&system, &args.record)?;
-    let mut sim = Simulation::new(&system, &connections, &record, sim_options(args, schedule), &logs)?;
+    let mut sim = Simulation::new(&system, &connections, &record, sim_options(args, schedule), logs)?;
     let mut rows = Rows::create(out, &system, &sim, &record, args)?;
     let mut bar = Progress::new(schedule.steps, schedule.start, schedule.stop, progress::wanted(args.quiet));
     logs.set_bar(bar.bar.clone());

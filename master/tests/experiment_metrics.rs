@@ -81,5 +81,7 @@ fn a_failing_experiment_run_writes_its_status_and_error() {
     assert_eq!(summary["status"], "failed");
     let error = summary["error"].as_str().expect("an error message");
     assert!(error.contains("internal_step"), "{error}");
+    // the FMU's own words on why, after the master's on what
+    assert!(error.contains("the FMU logged") && error.contains("is outside"), "{error}");
     assert!(summary.get("scenario").is_none(), "no metrics for a run that did not happen");
 }
