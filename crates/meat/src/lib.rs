@@ -4,13 +4,14 @@
 //! # Pipeline
 //! 1. [`mesh`]: the two muscles (A: y 0.10 → y_s − g/2, clamped; B: y_s + g/2 → 0.34, on the
 //!    table), 8-node hexahedra conforming to the curved, leaning surface
-//!    `y_s(x, z) = 0.22 + 0.8 (x − 0.5)² + 0.15 (z − 0.32)`; default 12 × 6 × 10 per muscle.
+//!    `y_s(x, z) = 0.22 + 0.8 (x − 0.5)² + 0.15 (z − 0.32)` ([`surface`]); default 12 × 6 × 10 per muscle.
+//!    Any other piece of meat: a [`description`] (TOML, docs/meat-description.md).
 //! 2. [`element`], [`assembly`]: linear elasticity, 2×2×2 Gauss stiffness and consistent mass.
 //! 3. [`reduction`], [`eigen`], [`pipeline`]: `K φ = ω² M φ` (faer: Cholesky of M, self-adjoint
 //!    eigen of L⁻¹KL⁻ᵀ), mass-normalized; B's three in-plane rigid modes (x, y, yaw) deflated
 //!    exactly; three static grasp correction modes on B (residual flexibility of the omitted
 //!    modes, re-diagonalized). Binary `reduce` writes the [`modal_file`] (versioned binary format,
-//!    documented there).
+//!    documented there), recording the description it was made from.
 //! 4. [`model`], [`state`], [`dynamics`]: the plant's constant [`model::MeatModel`], the
 //!    [`state::MeatState`] (modal q, q̇ of A and B, link flags) and [`state::MeatWorkspace`];
 //!    [`dynamics::modal_accelerations`] (modal stiffness/damping, links, friction, grasp wrench),
@@ -57,6 +58,7 @@
 
 pub mod assembly;
 pub mod cutting;
+pub mod description;
 pub mod dynamics;
 pub mod eigen;
 pub mod element;
@@ -76,13 +78,15 @@ pub mod pipeline;
 pub mod reduction;
 pub mod state;
 pub mod statics;
+pub mod surface;
 
 pub use cutting::{cut, CutParams, CutTest};
+pub use description::MeatDescription;
 pub use dynamics::{
     energy, grasp_patch_motion, integrate_verlet, link_forces, link_midpoints, mean_opening, modal_accelerations,
     GraspMotion,
 };
-pub use error::{MeatError, ModalFileError};
+pub use error::{DescriptionError, MeatError, ModalFileError};
 pub use implicit::implicit_velocity_increment;
 pub use model::{MeatModel, MeatParams};
 pub use state::{LinkOperators, MeatState, MeatWorkspace};
