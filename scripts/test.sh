@@ -13,10 +13,7 @@ mkdir -p target
 trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
 
 (
-    if [ ! -x .venv/bin/python ]; then
-        python3 -m venv .venv
-    fi
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+    scripts/venv.sh
     # the replay's tests (tests/python/test_replay.py): the pinned JavaScript (three.js, gltf-validator) and a browser
     (cd tests/browser && npm ci --no-audit --no-fund --silent)
     if ! command -v chromium > /dev/null; then

@@ -55,6 +55,7 @@ fn a_hand_run_of_an_experiment_carries_the_scenarios_metrics_with_its_overrides(
     assert_eq!(scenario["sequence"]["passages"], 1, "the --set of passages is the sequence's");
     assert_eq!(judged(scenario), judged(&reference), "the same metrics as the scenario's run of the point");
     assert_eq!(scenario["plan_feasible"], true, "the paper's plan fits the paper's meat");
+    assert_eq!(scenario["figures"], serde_json::json!([]), "--no-plots: no figures");
     // the override is applied: a default-stiffness run of the same passage opens the layer differently
     let (_, default) = hand_run("exp2", &[], &dir.path().join("default"));
     let opening = |v: &Value| v["scenario"]["final_opening_mm"].as_f64().expect("opening");
@@ -80,5 +81,7 @@ fn a_failing_experiment_run_writes_its_status_and_error() {
     assert_eq!(summary["status"], "failed");
     let error = summary["error"].as_str().expect("an error message");
     assert!(error.contains("internal_step"), "{error}");
+    // the FMU's own words on why, after the master's on what
+    assert!(error.contains("the FMU logged") && error.contains("is outside"), "{error}");
     assert!(summary.get("scenario").is_none(), "no metrics for a run that did not happen");
 }

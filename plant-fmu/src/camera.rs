@@ -21,7 +21,7 @@
 //! seed and the frame index only: not on when or whether the frames are read.
 
 use crate::cell::Cell;
-use rand::{Rng, SeedableRng};
+use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -82,9 +82,9 @@ pub struct Camera {
 
 impl Camera {
     /// A camera with the given period (s, ≥ 0) and imperfections whose first frame is taken from `cell` at
-    /// `start`; refuses a latency that is not a multiple of the period.
-    pub fn new(period: f64, start: f64, vision: &Vision, cell: &Cell) -> Result<Self, String> {
-        let delay = latency_frames(period, vision)?;
+    /// `start`. The latency is rounded to whole frames: [`check`] refuses one that is not a multiple.
+    pub fn new(period: f64, start: f64, vision: &Vision, cell: &Cell) -> Self {
+        let delay = if period > 0.0 { (vision.latency / period).round().clamp(0.0, u32::MAX as f64) as u64 } else { 0 };
         let empty = Frame { midpoints: Vec::new(), intact: Vec::new() };
         let mut c = Self {
             period,
@@ -98,7 +98,7 @@ impl Camera {
             frame: empty,
         };
         c.take(0, cell);
-        Ok(c)
+        c
     }
 
     /// Period 0 without dropped frames: a frame is taken only when read (its noise depends on its index only).
@@ -124,7 +124,7 @@ impl Camera {
         let v = &self.vision;
         let mut rng = ChaCha8Rng::seed_from_u64(u64::from(v.seed as u32));
         rng.set_stream(k);
-        if k > 0 && v.dropout > 0.0 && rng.random::<f64>() < v.dropout {
+        if k > 0 && v.dropout > 0.0 && uniform(&mut rng) < v.dropout {
             return;
         }
         self.frame.clone_from(source);
@@ -172,8 +172,8 @@ impl Camera {
     }
 }
 
-/// The latency in frames; the message names the parameters when it is not a multiple of the period.
-fn latency_frames(period: f64, v: &Vision) -> Result<u64, String> {
+/// Checks the imperfections against the period; the message names the parameters.
+pub fn check(period: f64, v: &Vision) -> Result<(), String> {
     use cell_interface::names::{CAMERA_DROPOUT, CAMERA_LATENCY, CAMERA_NOISE, CAMERA_PERIOD};
     if !(v.noise >= 0.0 && v.noise.is_finite()) {
         return Err(format!("{CAMERA_NOISE} = {} m must be finite and >= 0", v.noise));
@@ -186,7 +186,7 @@ fn latency_frames(period: f64, v: &Vision) -> Result<u64, String> {
     }
     if period == 0.0 {
         return match v.latency {
-            0.0 => Ok(0),
+            0.0 => Ok(()),
             l => Err(format!("{CAMERA_LATENCY} = {l} s: with {CAMERA_PERIOD} = 0 (a frame at every communication point) the latency must be 0")),
         };
     }
@@ -197,15 +197,20 @@ fn latency_frames(period: f64, v: &Vision) -> Result<u64, String> {
             v.latency
         ));
     }
-    Ok(frames as u64)
+    Ok(())
+}
+
+/// A uniform number in [0, 1): the top 53 bits of the next word, exactly (as `rand`'s `StandardUniform`).
+fn uniform(rng: &mut ChaCha8Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// Two independent N(0, 1) numbers (Box–Muller) from two uniforms of `rng`, with libm's ln, sin and cos so that
 /// a seed gives the same bits on every platform.
 fn standard_normal_pair(rng: &mut ChaCha8Rng) -> [f64; 2] {
     // u1 in (0, 1], so the logarithm is finite
-    let u1 = 1.0 - rng.random::<f64>();
-    let u2 = rng.random::<f64>();
+    let u1 = 1.0 - uniform(rng);
+    let u2 = uniform(rng);
     let r = libm::sqrt(-2.0 * libm::log(u1));
     let (s, c) = libm::sincos(std::f64::consts::TAU * u2);
     [r * c, r * s]
