@@ -3,18 +3,14 @@
 //! point is one such run), and a run that fails still writes its summary with the status and the error.
 //! Passage 1 only, on the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
+mod common;
+
 use cell_interface::names::{CONTROLLER, PASSAGES, PLANT};
+use common::packed;
 use master::scenario::{run_experiment, Scenario};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
-
-fn packed(id: &str) -> PathBuf {
-    let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
-    let path = xtask::fmu_path(f);
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` before `cargo test`", path.display());
-    path
-}
 
 /// `master run --experiment …` with one passage and `extra` settings; its exit status and summary.json.
 fn hand_run(experiment: &str, extra: &[String], out: &Path) -> (bool, Value) {

@@ -2,14 +2,14 @@
 //! initialization. A copy of the shipped meat gives the default run byte for byte; a damaged copy fails the
 //! run at initialization with the plant's reason. On the packed plant of target/fmu (scripts/test.sh packs it).
 
+mod common;
+
 use cell_interface::names::{MEAT_FILE, PLANT};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn packed_plant() -> PathBuf {
-    let path = xtask::fmu_path(xtask::find(PLANT).expect("the plant crate"));
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` before `cargo test`", path.display());
-    path
+    common::packed(PLANT)
 }
 
 /// The plant alone for 50 ms, with `--set` values.

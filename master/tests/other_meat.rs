@@ -4,19 +4,15 @@
 //! and every link, where experiment 1, following the curve fitted at each passage's start, misses links.
 //! On the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
+mod common;
+
 use cell_interface::names::PLANT;
+use common::packed;
 use meat::description::MeatDescription;
 use meat::mesh::Resolution;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-fn packed(id: &str) -> PathBuf {
-    let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
-    let path = xtask::fmu_path(f);
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` before `cargo test`", path.display());
-    path
-}
 
 /// The tilted valley on a 12 × 3 × 10 mesh (the link grid's resolution in x and z), 30 modes per muscle.
 fn tilted_valley(dir: &Path) -> PathBuf {

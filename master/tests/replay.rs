@@ -4,18 +4,14 @@
 //! what a replay needs gets an error that names it. The Khronos validator and the browser check the files
 //! (tests/python/test_replay.py).
 
+mod common;
+
 use cell_interface::names::{self, Muscle, PLANT};
+use common::packed;
 use master::args::{RunArgs, SystemArgs};
 use master::replay::{self, columns::Columns, scene::Scene, scene::FPS};
 use meat::modal_file::ModalData;
 use std::path::{Path, PathBuf};
-
-fn packed(id: &str) -> PathBuf {
-    let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
-    let path = xtask::fmu_path(f);
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` (scripts/test.sh does)", path.display());
-    path
-}
 
 fn modal_file() -> PathBuf {
     xtask::plant_resources().expect("the modal file").join(names::MODAL_FILE)

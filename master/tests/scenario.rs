@@ -2,20 +2,11 @@
 //! (scripts/test.sh packs them before `cargo test`): experiment 2 with passage 1 only (the controller's
 //! `passages` = 1, 9 s + the margin), and both experiments in full.
 
+mod common;
+
+use common::packed;
 use master::scenario::metrics::LAYER_HALF_WIDTH;
 use master::scenario::{run_experiment, Scenario};
-use std::path::PathBuf;
-
-fn packed(id: &str) -> PathBuf {
-    let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
-    let path = xtask::fmu_path(f);
-    assert!(
-        path.is_file(),
-        "{} is missing: run `cargo run -p xtask -- pack` (scripts/test.sh does) before `cargo test`",
-        path.display()
-    );
-    path
-}
 
 #[test]
 fn passage_one_cuts_the_top_two_layers_holds_the_pull_and_tracks_the_surface() {

@@ -3,17 +3,13 @@
 //! plant's default parameters and the same `--record`. Passage 1 only (10 s), on the packed FMUs of
 //! target/fmu (scripts/test.sh packs them before `cargo test`).
 
-use cell_interface::names::{CONTROLLER, PASSAGES};
-use master::scenario::{record, run_experiment, Scenario, Sequence, STOP_MARGIN};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn packed(id: &str) -> PathBuf {
-    let f = xtask::find(id).unwrap_or_else(|e| panic!("no FMU crate `{id}`: {e}"));
-    let path = xtask::fmu_path(f);
-    assert!(path.is_file(), "{} is missing: run `cargo run -p xtask -- pack` before `cargo test`", path.display());
-    path
-}
+use cell_interface::names::{CONTROLLER, PASSAGES};
+use common::packed;
+use master::scenario::{record, run_experiment, Scenario, Sequence, STOP_MARGIN};
+use std::path::Path;
+use std::process::Command;
 
 /// `master run` as a user types it, with the scenario's recording and one passage.
 fn hand_run(plant: &Path, controller: &Path, experiment: &str, stop: f64, out: &Path) {
