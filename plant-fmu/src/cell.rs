@@ -229,8 +229,8 @@ struct GraspRest {
     rotation: Matrix3,
 }
 
-/// The most internal steps one [`Cell::advance`] takes: 100 s of simulated time at the default 1 ms step, a
-/// few seconds of computing. A longer communication step is refused rather than left to run unbounded.
+/// The most internal steps one [`Cell::advance`] takes (100 s of simulated time at the default 1 ms step), so
+/// that every step returns in bounded time: a longer communication step is refused rather than walked through.
 pub const MAX_INTERNAL_STEPS: u64 = 100_000;
 
 /// A failed step: the state was restored to the start of the step.
