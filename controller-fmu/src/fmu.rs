@@ -10,10 +10,10 @@ use crate::controller::{Controller, Inputs, Message, Outputs, Params, LINKS};
 use cell_interface::names::{self, Joint, Robot};
 use cell_interface::Phase;
 use fmi2::export::variables::RealParam;
-use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
+use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, Shared, VariableTable};
 use fmi2::model_description::{Causality, DefaultExperiment, ScalarVariable, Variability, VariableKind};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use std::sync::Arc;
 
 const REAL_PARAMS: &[RealParam<Params>] = fmi2::real_params![Params;
     "cutter.kp", "1/s2", "Cutting robot: proportional gain K_p of eq. (15), every Cartesian axis", |p| p.cutting.kp;
@@ -77,12 +77,16 @@ enum Slot {
     PlanFeasible,
 }
 
-fn table() -> &'static (Vec<ScalarVariable>, Vec<Slot>) {
-    static TABLE: OnceLock<(Vec<ScalarVariable>, Vec<Slot>)> = OnceLock::new();
-    TABLE.get_or_init(build_table)
+/// The variables and, indexed by value reference, their slots.
+type Table = (Vec<ScalarVariable>, Vec<Slot>);
+
+/// The table, shared by the live instances (freed with the last: see [`Shared`]).
+fn table() -> Arc<Table> {
+    static TABLE: Shared<Table> = Shared::new();
+    TABLE.get_or_build(build_table)
 }
 
-fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
+fn build_table() -> Table {
     let mut t = VariableTable::new();
     let mut slots = vec![];
     let defaults = Params::default();
@@ -196,6 +200,7 @@ fn no_variable(vr: u32) -> String {
 
 /// The FMU instance.
 pub struct ControllerFmu {
+    table: Arc<Table>,
     controller: Controller,
     inputs: Inputs,
     passages: i32,
@@ -220,8 +225,8 @@ pub struct Snapshot {
 }
 
 impl ControllerFmu {
-    fn slot(vr: u32) -> Result<Slot, String> {
-        table().1.get(vr as usize).copied().ok_or_else(|| no_variable(vr))
+    fn slot(&self, vr: u32) -> Result<Slot, String> {
+        self.table.1.get(vr as usize).copied().ok_or_else(|| no_variable(vr))
     }
 
     fn outputs(&mut self) -> &Outputs {
@@ -272,6 +277,7 @@ impl FmuModel for ControllerFmu {
 
     fn instantiate(_ctx: &Context) -> Result<Self, String> {
         Ok(Self {
+            table: table(),
             controller: Controller::new(Params::default()),
             inputs: Inputs::default(),
             passages: 5,
@@ -332,7 +338,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        Ok(match Self::slot(vr)? {
+        Ok(match self.slot(vr)? {
             Slot::Param(i) => (REAL_PARAMS[i].get)(&self.controller.params),
             Slot::CutterQ(i) => self.inputs.cutter_q[i],
             Slot::CutterQd(i) => self.inputs.cutter_qd[i],
@@ -350,7 +356,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let slot = Self::slot(vr)?;
+        let slot = self.slot(vr)?;
         if !value.is_finite() {
             return Err("value must be finite".to_owned());
         }
@@ -377,7 +383,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::Passages => Ok(self.passages),
             Slot::Passage => Ok(self.outputs().passage),
             Slot::Phase => Ok(self.outputs().phase),
@@ -386,7 +392,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::Passages => {
                 self.passages = value;
                 Ok(())
@@ -396,7 +402,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::LocalUpdate => Ok(self.controller.params.local_update),
             Slot::LinkIntact(k) => Ok(self.inputs.links.get(k).map(|l| l.intact).unwrap_or(false)),
             Slot::PlanFeasible => Ok(self.outputs().plan_feasible),
@@ -405,7 +411,7 @@ impl FmuModel for ControllerFmu {
     }
 
     fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::LocalUpdate => self.controller.params.local_update = value,
             Slot::LinkIntact(k) => {
                 if let Some(l) = self.inputs.links.get_mut(k) {
@@ -455,7 +461,8 @@ mod tests {
     /// value-by-value reads give (outputs computed on demand), and the index and message of a failure.
     #[test]
     fn batches_equal_value_by_value() {
-        let (vars, _) = table();
+        let table = table();
+        let vars = &table.0;
         let vr = |name: &str| vars.iter().find(|v| v.name == name).map(|v| v.value_reference).expect(name);
         let inputs = ["cutter.q[2]", "puller.qd[7]", "puller.wrench[2]", "link[3].z", "link[130].x", "cutter.q[1]"];
         let vrs: Vec<u32> = inputs.iter().map(|n| vr(n)).collect();
@@ -490,7 +497,8 @@ mod tests {
 
     #[test]
     fn table_and_slots_agree() {
-        let (vars, slots) = table();
+        let table = table();
+        let (vars, slots) = &*table;
         assert_eq!(vars.len(), slots.len());
         assert!(vars.iter().any(|v| v.name == "link[130].intact"));
         assert!(vars.iter().any(|v| v.name == "puller.wrench[6]"));

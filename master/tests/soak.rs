@@ -15,9 +15,10 @@ const WARM_UP: usize = 2;
 /// Long enough for every kind of call of a run (100 steps, 10 recorded rows and camera frames).
 const STOP: f64 = 0.1;
 /// Growth of resident memory allowed over the runs after the warm-up, in kB: the allocator keeps freed
-/// memory, so the figure moves by a few MB between identical runs; a run that kept its FMUs (a library
-/// copy and two instances, ≥ 10 MB each) would grow it by far more over 18 runs.
-const BOUND_KB: i64 = 16 * 1024;
+/// memory, so the figure moves between identical runs; a run that kept its FMUs (a library copy and two
+/// instances, ≥ 10 MB each) would grow it by far more, and so would libraries that kept what they build
+/// at instantiation in statics (their model description and variable table, ≈ 1.2 MB a load).
+const BOUND_KB: i64 = 8 * 1024;
 
 fn rss_kb() -> i64 {
     let status = std::fs::read_to_string("/proc/self/status").expect("/proc/self/status");
@@ -45,12 +46,10 @@ fn run(k: usize, root: &std::path::Path) {
     assert!((report.final_time - STOP).abs() < 1e-9, "run {k} ended at {}", report.final_time);
 }
 
-/// Fails: every run loads fresh copies of the two libraries (each `Fmu::load` unzips into a new folder), and
-/// what a library builds once into its statics at the first instantiation (the exporter's model description,
-/// the FMU's variable table: about 700 kB for the plant, 550 kB for the controller) is never freed when the
-/// library is unloaded, so resident memory grows by about 1.2 MB a run.
+/// Every run loads fresh copies of the two libraries (each `Fmu::load` unzips into a new folder): what a
+/// library builds for its instances must go with the last of them (`fmi2::export::Shared`), not stay in a
+/// static of a library that is unloaded.
 #[test]
-#[ignore = "each run leaks the statics of the FMU libraries it loads, about 1.2 MB (issue 15)"]
 fn twenty_runs_in_one_process_do_not_grow() {
     let (plant, controller) = (xtask::find("plant").expect("plant"), xtask::find("controller").expect("controller"));
     if !(xtask::fmu_path(plant).is_file() && xtask::fmu_path(controller).is_file()) {

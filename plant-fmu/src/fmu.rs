@@ -11,12 +11,12 @@ use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
 use cell_interface::grid;
 use cell_interface::names::{self, Joint, Robot};
 use fmi2::export::variables::RealParam;
-use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, VariableTable};
+use fmi2::export::{Context, FmuModel, Log, ModelError, ModelInfo, Shared, VariableTable};
 use fmi2::model_description::{DefaultExperiment, ScalarVariable};
 use meat::modal_file::ModalData;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
+use std::sync::Arc;
 
 /// File name of the modal data in the FMU's `resources/` (written by `meat`'s `reduce`).
 pub const MODAL_FILE: &str = names::MODAL_FILE;
@@ -125,9 +125,10 @@ const TRUTH_LINKS: LinkOutputs = LinkOutputs {
     what: "Ground truth at the communication point (not the camera's: for judging a run, not for control): ",
 };
 
-fn table() -> &'static Table {
-    static TABLE: OnceLock<Table> = OnceLock::new();
-    TABLE.get_or_init(build_table)
+/// The table, shared by the live instances (freed with the last: see [`Shared`]).
+fn table() -> Arc<Table> {
+    static TABLE: Shared<Table> = Shared::new();
+    TABLE.get_or_build(build_table)
 }
 
 /// The table in the making: the variables and, in the same order, their slots.
@@ -298,6 +299,7 @@ struct Outputs {
 
 /// The FMU instance.
 pub struct PlantFmu {
+    table: Arc<Table>,
     /// The FMU's `resources/` directory.
     resources: PathBuf,
     /// The `meat_file` parameter.
@@ -379,11 +381,11 @@ fn load_meat(resources: &Path, meat_file: &str) -> Result<ModalData, String> {
 
 /// From a slot of the held camera frame or of the ground truth: its values and their value references from
 /// that slot on.
-type HeldRun<T> = for<'a> fn(&'a mut PlantFmu, Slot) -> Option<(&'a [T], &'static [u32])>;
+type HeldRun<T> = for<'a> fn(&'a mut PlantFmu, Slot) -> Option<(&'a [T], &'a [u32])>;
 
 impl PlantFmu {
-    fn slot(vr: u32) -> Result<Slot, String> {
-        table().slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
+    fn slot(&self, vr: u32) -> Result<Slot, String> {
+        self.table.slots.get(vr as usize).copied().ok_or_else(|| format!("no variable with value reference {vr}"))
     }
 
     /// `out[i]` = `value(vrs[i])`, with the rebuild check once per call. A slot that starts a run of the held
@@ -400,7 +402,7 @@ impl PlantFmu {
         let mut i = 0;
         while let (Some(rest), Some(dst)) = (vrs.get(i..), out.get_mut(i..)) {
             let Some(&vr) = rest.first() else { break };
-            let slot = Self::slot(vr).map_err(|e| (i, e))?;
+            let slot = self.slot(vr).map_err(|e| (i, e))?;
             let copied = held(self, slot).map_or(0, |(values, order)| copy_held_run(rest, order, values, dst));
             if copied > 0 {
                 i += copied;
@@ -415,24 +417,26 @@ impl PlantFmu {
     }
 
     /// The true link midpoints at the communication point (computed on the first read).
-    fn truth(&mut self) -> &[[f64; 3]] {
-        self.outputs.truth.get_or_insert_with(|| self.cell.link_midpoints())
+    fn truth<'a>(held: &'a mut Option<Vec<[f64; 3]>>, cell: &Cell) -> &'a [[f64; 3]] {
+        held.get_or_insert_with(|| cell.link_midpoints())
     }
 
     /// The link coordinates (camera or truth) from the one of `slot` on, and their value references.
-    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &'static [u32])> {
-        let t = table();
+    fn held_coordinates(&mut self, slot: Slot) -> Option<(&[f64], &[u32])> {
+        let t = &*self.table;
         let (values, vrs, first) = match slot {
             Slot::LinkCoord(k, c) => (self.camera.frame(&self.cell).midpoints.as_flattened(), &t.camera, 3 * k + c),
-            Slot::TruthCoord(k, c) => (self.truth().as_flattened(), &t.truth, 3 * k + c),
+            Slot::TruthCoord(k, c) => {
+                (Self::truth(&mut self.outputs.truth, &self.cell).as_flattened(), &t.truth, 3 * k + c)
+            }
             _ => return None,
         };
         Some((values.get(first..)?, vrs.coordinates.get(first..)?))
     }
 
     /// The link intact flags (camera or truth) from the one of `slot` on, and their value references.
-    fn held_flags(&mut self, slot: Slot) -> Option<(&[bool], &'static [u32])> {
-        let t = table();
+    fn held_flags(&mut self, slot: Slot) -> Option<(&[bool], &[u32])> {
+        let t = &*self.table;
         let (values, vrs, k) = match slot {
             Slot::LinkIntact(k) => (&self.camera.frame(&self.cell).intact, &t.camera, k),
             Slot::TruthIntact(k) => (&self.cell.state().meat.intact, &t.truth, k),
@@ -458,7 +462,9 @@ impl PlantFmu {
             Slot::Wrench(i) => self.cell.sensor_wrench()[i],
             Slot::Knife(i) => self.cell.knife()[i],
             Slot::LinkCoord(k, c) => self.camera.frame(&self.cell).midpoints.get(k).map_or(f64::NAN, |p| p[c]),
-            Slot::TruthCoord(k, c) => self.truth().get(k).map_or(f64::NAN, |p| p[c]),
+            Slot::TruthCoord(k, c) => {
+                Self::truth(&mut self.outputs.truth, &self.cell).get(k).map_or(f64::NAN, |p| p[c])
+            }
             Slot::Opening => *self.outputs.opening.get_or_insert_with(|| self.cell.opening()),
             Slot::Energy => *self.outputs.energy.get_or_insert_with(|| self.cell.meat_energy()),
             Slot::ModalQ(b, i) => self.modal_coordinate(b, i),
@@ -567,6 +573,7 @@ impl FmuModel for PlantFmu {
         let vision = Vision::default();
         let camera = Camera::new(params.camera_period, 0.0, &vision, &cell);
         Ok(Self {
+            table: table(),
             resources,
             meat_file: String::new(),
             loaded: String::new(),
@@ -605,7 +612,7 @@ impl FmuModel for PlantFmu {
 
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
         self.ensure_built()?;
-        self.real(vr, Self::slot(vr)?)
+        self.real(vr, self.slot(vr)?)
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), (usize, String)> {
@@ -617,9 +624,9 @@ impl FmuModel for PlantFmu {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let slot = Self::slot(vr)?;
+        let slot = self.slot(vr)?;
         if !value.is_finite() {
-            let name = table().variables.get(vr as usize).map_or("?", |v| v.name.as_str());
+            let name = self.table.variables.get(vr as usize).map_or("?", |v| v.name.as_str());
             return Err(format!("{name} must be finite, got {value}"));
         }
         match slot {
@@ -644,7 +651,7 @@ impl FmuModel for PlantFmu {
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
         self.ensure_built()?;
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::CutTest => Ok(match self.params.cut_test {
                 CutMode::Swept => 0,
                 CutMode::Instantaneous => 1,
@@ -656,7 +663,7 @@ impl FmuModel for PlantFmu {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::CutTest => {
                 self.params.cut_test = match value {
                     0 => CutMode::Swept,
@@ -677,18 +684,18 @@ impl FmuModel for PlantFmu {
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
         self.ensure_built()?;
-        self.boolean(vr, Self::slot(vr)?)
+        self.boolean(vr, self.slot(vr)?)
     }
 
     fn get_string(&mut self, vr: u32) -> Result<String, String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::MeatFile => Ok(self.meat_file.clone()),
             _ => Err(format!("{vr} is not a String")),
         }
     }
 
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String> {
-        match Self::slot(vr)? {
+        match self.slot(vr)? {
             Slot::MeatFile => {
                 value.clone_into(&mut self.meat_file);
                 self.needs_rebuild = true;
@@ -902,7 +909,8 @@ mod tests {
     /// `cut_test` declares the two values it takes, so that a host knows them and the exporter refuses others.
     #[test]
     fn cut_test_declares_its_range() {
-        let v = table().variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
+        let t = table();
+        let v = t.variables.iter().find(|v| v.name == "cut_test").expect("cut_test");
         assert_eq!(
             v.kind,
             fmi2::model_description::VariableKind::Integer { start: Some(0), min: Some(0), max: Some(1) }

@@ -4,7 +4,7 @@
 fn checked_in_model_description_is_up_to_date() {
     let desc = arm::model_description().expect("the variable table is valid");
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/arm.xml");
-    if let Err(e) = fmi2::export::check_checked_in(desc, &path) {
+    if let Err(e) = fmi2::export::check_checked_in(&desc, &path) {
         panic!("{e}");
     }
 }

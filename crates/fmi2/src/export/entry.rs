@@ -16,6 +16,7 @@ use crate::sys::*;
 use std::any::Any;
 use std::ffi::{c_char, c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
 /// Builds the description of `M` (called once per process by the macro's `model_description()`).
 pub fn describe<M: FmuModel>() -> Result<Described, String> {
@@ -113,7 +114,7 @@ pub unsafe fn with_instance<M: FmuModel>(
 /// Every pointer must be NULL or valid as the standard describes.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: FmuModel>(
-    described: Result<&'static Described, String>,
+    described: Result<Arc<Described>, String>,
     instance_name: fmi2String,
     fmu_type: c_int,
     guid: fmi2String,
@@ -620,12 +621,15 @@ macro_rules! __export_fmu_functions {
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 VERSION.as_ptr()
             }
-            /// Not an FMI function: the generated modelDescription.xml, read by the packer.
+            /// Not an FMI function: the generated modelDescription.xml, read by the packer. The text must
+            /// outlive the call, so this one copy is kept for the process (only the packer calls it).
             #[no_mangle]
             pub extern "C" fn fmi2rsModelDescription() -> *const c_char {
-                match $describe() {
-                    Ok(d) => d.xml.as_ptr(),
-                    Err(_) => ::std::ptr::null(),
+                static PINNED: ::std::sync::OnceLock<Option<::std::sync::Arc<$crate::export::Described>>> =
+                    ::std::sync::OnceLock::new();
+                match PINNED.get_or_init(|| $describe().ok()) {
+                    Some(d) => d.xml.as_ptr(),
+                    None => ::std::ptr::null(),
                 }
             }
             #[no_mangle]

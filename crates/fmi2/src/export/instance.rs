@@ -15,6 +15,7 @@ use crate::sys::fmi2Status::{self, *};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::ffi::CString;
+use std::sync::Arc;
 
 /// The instance states of FMI 2.0 Co-Simulation (§4.2.4), one bit each. An FMU state snapshot stores the
 /// state it was taken in (serialized as the variant's index; never Error or Fatal).
@@ -65,7 +66,7 @@ fn is_close(a: f64, b: f64) -> bool {
 }
 
 pub struct Instance<M: FmuModel> {
-    pub(crate) desc: &'static Described,
+    pub(crate) desc: Arc<Described>,
     pub(crate) logger: Logger,
     ctx: Context,
     phase: Phase,
@@ -87,7 +88,7 @@ pub struct Instance<M: FmuModel> {
 const CHECKED_GET_LISTS: usize = 4;
 
 impl<M: FmuModel> Instance<M> {
-    pub fn new(desc: &'static Described, logger: Logger, ctx: Context, model: M) -> Self {
+    pub fn new(desc: Arc<Described>, logger: Logger, ctx: Context, model: M) -> Self {
         logger.event(&format!("fmi2Instantiate: instance `{}` created", ctx.instance_name));
         Self {
             desc,
@@ -267,9 +268,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The variable behind a slot.
-    fn var(&self, s: Slot) -> &'static ScalarVariable {
-        let desc: &'static Described = self.desc;
-        &desc.md.variables[s.index as usize]
+    fn var(&self, s: Slot) -> &ScalarVariable {
+        &self.desc.md.variables[s.index as usize]
     }
 
     /// Checks that every reference in `vrs` is a variable of type `ty`. A master reads the same few lists
@@ -320,24 +320,36 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
         for (&vr, &x) in vrs.iter().zip(values) {
-            let v = match self.settable("fmi2SetReal", vr, BaseType::Real) {
-                Ok(s) => self.var(s),
-                Err(s) => return s,
+            let s = match self.settable("fmi2SetReal", vr, BaseType::Real) {
+                Ok(s) => s,
+                Err(status) => return status,
             };
             // NaN is never a meaningful value to set: refused here, once for every model.
-            if x.is_nan() {
-                return self.error(&format!("fmi2SetReal: `{}` = NaN is refused", v.name));
-            }
-            if let VariableKind::Real { min, max, .. } = &v.kind {
-                if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                    return self.error(&format!("fmi2SetReal: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+            if x.is_nan() || s.bounded {
+                if let Some(why) = self.real_refused(s, x) {
+                    return self.error(&format!("fmi2SetReal: {why}"));
                 }
             }
             if let Err(e) = self.model.set_real(vr, x) {
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", v.name));
+                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.var(s).name));
             }
         }
         fmi2OK
+    }
+
+    /// Why `x` cannot be set to the Real of `s` (NaN, or outside its declared bounds), if it cannot.
+    #[inline(never)]
+    fn real_refused(&self, s: Slot, x: f64) -> Option<String> {
+        let v = self.var(s);
+        if x.is_nan() {
+            return Some(format!("`{}` = NaN is refused", v.name));
+        }
+        match &v.kind {
+            VariableKind::Real { min, max, .. } if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) => {
+                Some(format!("`{}` = {x} is outside [{min:?}, {max:?}]", v.name))
+            }
+            _ => None,
+        }
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
@@ -347,18 +359,21 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        for (vr, &x) in vrs.iter().zip(values) {
-            let v = match self.settable("fmi2SetInteger", *vr, BaseType::Integer) {
-                Ok(s) => self.var(s),
-                Err(s) => return s,
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let s = match self.settable("fmi2SetInteger", vr, BaseType::Integer) {
+                Ok(s) => s,
+                Err(status) => return status,
             };
-            if let VariableKind::Integer { min, max, .. } = &v.kind {
-                if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                    return self.error(&format!("fmi2SetInteger: `{}` = {x} is outside [{min:?}, {max:?}]", v.name));
+            if s.bounded {
+                if let VariableKind::Integer { min, max, .. } = &self.var(s).kind {
+                    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                        let name = &self.var(s).name;
+                        return self.error(&format!("fmi2SetInteger: `{name}` = {x} is outside [{min:?}, {max:?}]"));
+                    }
                 }
             }
-            if let Err(e) = self.model.set_integer(*vr, x) {
-                return self.error(&format!("fmi2SetInteger: `{}` = {x}: {e}", v.name));
+            if let Err(e) = self.model.set_integer(vr, x) {
+                return self.error(&format!("fmi2SetInteger: `{}` = {x}: {e}", self.var(s).name));
             }
         }
         fmi2OK
@@ -417,12 +432,12 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> fmi2Status {
         for (vr, x) in vrs.iter().zip(values) {
-            let v = match self.settable("fmi2SetString", *vr, BaseType::String) {
-                Ok(s) => self.var(s),
-                Err(s) => return s,
+            let s = match self.settable("fmi2SetString", *vr, BaseType::String) {
+                Ok(s) => s,
+                Err(status) => return status,
             };
             if let Err(e) = self.model.set_string(*vr, x) {
-                return self.error(&format!("fmi2SetString: `{}` = {x:?}: {e}", v.name));
+                return self.error(&format!("fmi2SetString: `{}` = {x:?}: {e}", self.var(s).name));
             }
         }
         fmi2OK
@@ -625,7 +640,7 @@ mod tests {
 
     /// An initialized instance (StepComplete) and the messages it logs.
     fn probe() -> (Instance<Probe>, Arc<Mutex<Vec<String>>>) {
-        let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
+        let desc = Arc::new(Described::new::<Probe>().expect("a valid table"));
         let messages = Arc::new(Mutex::new(Vec::new()));
         let logger = Logger::capture("probe", messages.clone());
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
@@ -748,7 +763,7 @@ mod tests {
     /// parameter cannot be set.
     #[test]
     fn a_list_set_before_initialization_is_refused_after_it() {
-        let desc: &'static Described = Box::leak(Box::new(Described::new::<Probe>().expect("a valid table")));
+        let desc = Arc::new(Described::new::<Probe>().expect("a valid table"));
         let log = Arc::new(Mutex::new(Vec::new()));
         let ctx = Context { instance_name: "probe".to_owned(), resource_dir: None, visible: false };
         let mut inst = Instance::new(desc, Logger::capture("probe", log.clone()), ctx, Probe { set: Vec::new() });

@@ -12,11 +12,12 @@ pub mod entry;
 pub mod instance;
 pub mod logger;
 pub mod resource;
+pub mod shared;
 pub mod snapshot;
 pub mod variables;
 
 use crate::model_description::{
-    BaseType, CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SetPhase,
+    BaseType, CoSimulation, DefaultExperiment, ModelDescription, ModelStructure, ScalarVariable, SetPhase, VariableKind,
 };
 use crate::sys::fmi2Status;
 use std::collections::HashMap;
@@ -24,6 +25,7 @@ use std::ffi::CString;
 use std::path::PathBuf;
 
 pub use logger::Log;
+pub use shared::Shared;
 pub use variables::VariableTable;
 
 /// Static facts about a model, written into its modelDescription.xml.
@@ -200,13 +202,15 @@ pub struct Described {
     by_vr: VrIndex,
 }
 
-/// What the entry points check per value, packed small: the variable's index, base type and the phases in
-/// which it may be set (bit per [`SetPhase`]).
+/// What the entry points check per value, packed small: the variable's index, base type, the phases in
+/// which it may be set (bit per [`SetPhase`]) and whether it declares a `min` or `max` (only then do the
+/// setters read the variable itself).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Slot {
     pub index: u32,
     pub base: BaseType,
     settable: u8,
+    bounded: bool,
 }
 
 impl Slot {
@@ -273,6 +277,11 @@ impl Described {
             index: i as u32,
             base: v.kind.base_type(),
             settable: phases.iter().filter(|p| v.settable_in(**p)).map(|p| phase_bit(*p)).sum(),
+            bounded: match &v.kind {
+                VariableKind::Real { min, max, .. } => min.is_some() || max.is_some(),
+                VariableKind::Integer { min, max, .. } => min.is_some() || max.is_some(),
+                _ => false,
+            },
         };
         let max_vr = md.variables.iter().map(|v| v.value_reference as usize).max().unwrap_or(0);
         let by_vr = if max_vr < 4 * md.variables.len() + 1024 {
@@ -315,17 +324,17 @@ impl Described {
 
 /// Exports every FMI 2.0 Co-Simulation function for the model type `$model`, which implements
 /// [`FmuModel`]. Call it once, at the root of a `cdylib` crate. It also defines
-/// `pub fn model_description() -> Result<&'static Described, String>` in the calling crate, so that the
+/// `pub fn model_description() -> Result<Arc<Described>, String>` in the calling crate, so that the
 /// crate's tests can compare the generated XML with the checked-in copy.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        /// The generated description of this FMU (built once per process).
-        pub fn model_description() -> ::std::result::Result<&'static $crate::export::Described, ::std::string::String> {
-            static DESCRIBED: ::std::sync::OnceLock<
-                ::std::result::Result<$crate::export::Described, ::std::string::String>,
-            > = ::std::sync::OnceLock::new();
-            DESCRIBED.get_or_init(|| $crate::export::entry::describe::<$model>()).as_ref().map_err(|e| e.clone())
+        /// The generated description of this FMU, shared by the live instances ([`Shared`](
+        /// $crate::export::Shared): freed with the last one).
+        pub fn model_description(
+        ) -> ::std::result::Result<::std::sync::Arc<$crate::export::Described>, ::std::string::String> {
+            static DESCRIBED: $crate::export::Shared<$crate::export::Described> = $crate::export::Shared::new();
+            DESCRIBED.get_or_try_build($crate::export::entry::describe::<$model>)
         }
         $crate::__export_fmu_functions!($model, model_description);
     };
