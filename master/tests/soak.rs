@@ -1,7 +1,7 @@
 //! Soak of the master's library path (issue 15): 20 runs of the paper's pair back to back in one process,
 //! each set up as the zero-argument run sets up an experiment (the packed plant and controller, the paper's
 //! recorded variables, a camera frame at every recorded point, exp1 and exp2 in turn) but stopped after
-//! [`STOP`] s, with no growth in resident memory (`VmRSS` of /proc/self/status) from the end of the first
+//! [`STOP`] s (`SOAK_STOP=46` for runs of the zero-argument run's length), with no growth in resident memory (`VmRSS` of /proc/self/status) from the end of the first
 //! two runs to the end. Each run loads both FMUs afresh (unzipped into a new folder, the libraries opened
 //! and closed), instantiates, steps, records, frees. One test function, so that nothing else runs in the
 //! process while it measures. The packed FMUs are built by `FMU_PROFILE=dev cargo run -p xtask -- pack`.
@@ -14,6 +14,11 @@ const RUNS: usize = 20;
 const WARM_UP: usize = 2;
 /// Long enough for every kind of call of a run (100 steps, 10 recorded rows and camera frames).
 const STOP: f64 = 0.1;
+
+/// The runs' stop time: [`STOP`], or `SOAK_STOP` s.
+fn stop() -> f64 {
+    std::env::var("SOAK_STOP").ok().and_then(|s| s.parse().ok()).unwrap_or(STOP)
+}
 /// Growth of resident memory allowed over the runs after the warm-up, in kB: the allocator keeps freed
 /// memory, so the figure moves between identical runs; a run that kept its FMUs (a library copy and two
 /// instances, ≥ 10 MB each) would grow it by far more, and so would libraries that kept what they build
@@ -37,13 +42,13 @@ fn run(k: usize, root: &std::path::Path) {
     };
     let mut args = RunArgs::new(system, root.join(format!("run{k}")));
     args.experiment = Some(["exp1", "exp2"][k % 2].to_owned());
-    args.stop = Some(STOP);
+    args.stop = Some(stop());
     args.step = Some(1e-3);
     args.record = master::scenario::record();
     args.record_every = 10;
     args.no_plots = true;
     let report = master::run::run(&args).expect("a run");
-    assert!((report.final_time - STOP).abs() < 1e-9, "run {k} ended at {}", report.final_time);
+    assert!((report.final_time - stop()).abs() < 1e-9, "run {k} ended at {}", report.final_time);
 }
 
 /// Every run loads fresh copies of the two libraries (each `Fmu::load` unzips into a new folder): what a
@@ -69,7 +74,8 @@ fn twenty_runs_in_one_process_do_not_grow() {
     }
     let after = rss_kb();
     eprintln!(
-        "master: {RUNS} runs of {STOP} s in {:.1} s; resident {before} kB after {WARM_UP}, {after} kB after {RUNS}",
+        "master: {RUNS} runs of {} s in {:.1} s; resident {before} kB after {WARM_UP}, {after} kB after {RUNS}",
+        stop(),
         started.elapsed().as_secs_f64()
     );
     assert!(after - before < BOUND_KB, "resident memory grew by {} kB over {} runs", after - before, RUNS - WARM_UP);
