@@ -3,7 +3,10 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+// milliseconds since navigation start at each stage of opening, for tests and tools (window.replay.opening)
+const opening = { script: performance.now() };
 const D = JSON.parse(document.getElementById('replay-data').textContent);
+opening.parsed = performance.now();
 
 function bytes(b64) {
   const s = atob(b64);
@@ -196,8 +199,10 @@ function tick(now) {
   controls.update();
   renderer.render(scene, camera);
   stats.rendered++;
+  opening.firstFrame ??= performance.now();
   requestAnimationFrame(tick);
 }
+opening.built = performance.now();
 show(0);
 requestAnimationFrame(tick);
 
@@ -214,5 +219,6 @@ window.replay = {
   project(p) { const v = new THREE.Vector3(...p).project(camera); return [(v.x + 1) / 2, (1 - v.y) / 2]; },
   play() { playing = true; playButton.textContent = 'pause'; last = null; },
   renderRate() { const r = stats.rendered / ((performance.now() - stats.since) / 1000); stats.rendered = 0; stats.since = performance.now(); return r; },
+  opening,
   ready: true,
 };

@@ -1,11 +1,13 @@
 """The replay of a shortened experiment 1 (`master run --replay`, 4 s; docs/replay.md):
 
 - `replay.glb` passes the Khronos glTF validator (npm gltf-validator, pinned in tests/browser/) with no error;
-- the vendored three.js files are those of the pinned npm package (npm ci checks its integrity hash);
+- the vendored three.js files are the pinned npm package's minified by the pinned esbuild (npm ci checks both
+  integrity hashes; tests/browser/vendor_three.mjs writes them);
 - `replay.html` in headless Chromium (its DevTools protocol): loads offline without a console error, draws a
   non-blank canvas, two frames differ where the knife and the meat moved and not at the table's far corner, and
   the deformed surface the page holds at a frame equals rest + shapes · q rebuilt here from the FMU's modal file
-  and the recorded modal coordinates.
+  and the recorded modal coordinates; the page's opening times (navigation start to the first frame drawn,
+  window.replay.opening) are printed.
 
 Without node/npm or chromium these tests skip, and fail under REQUIRE_ALL=1 (scripts/test.sh installs both)."""
 import json
@@ -37,7 +39,7 @@ def need(ok, what):
 
 def node_modules():
     need(shutil.which("node") and shutil.which("npm"), "node and npm are not installed")
-    if not (BROWSER_DIR / "node_modules" / "gltf-validator").is_dir():
+    if not all((BROWSER_DIR / "node_modules" / p).is_dir() for p in ("gltf-validator", "three", "esbuild")):
         subprocess.run(["npm", "ci", "--no-audit", "--no-fund"], cwd=BROWSER_DIR, check=True, capture_output=True)
     return BROWSER_DIR / "node_modules"
 
@@ -64,15 +66,20 @@ def test_the_glb_passes_the_khronos_validator(run_dir):
     assert report["info"]["hasMorphTargets"] and report["info"]["animationCount"] == 1
 
 
-def test_the_vendored_three_js_is_the_pinned_npm_package():
+def test_the_vendored_three_js_is_the_pinned_npm_package_minified_by_the_pinned_esbuild(tmp_path):
     modules = node_modules()
-    lock = json.loads((BROWSER_DIR / "package-lock.json").read_text())["packages"]["node_modules/three"]
+    packages = json.loads((BROWSER_DIR / "package-lock.json").read_text())["packages"]
+    lock = packages["node_modules/three"]
     assert lock["version"] == (VENDORED / "VERSION").read_text().strip() and lock["integrity"].startswith("sha512-")
-    three = modules / "three"
-    assert json.loads((three / "package.json").read_text())["version"] == lock["version"]
-    for vendored, original in [("three.core.js", "build/three.core.js"), ("three.module.js", "build/three.module.js"),
-                               ("OrbitControls.js", "examples/jsm/controls/OrbitControls.js"), ("LICENSE", "LICENSE")]:
-        assert (VENDORED / vendored).read_bytes() == (three / original).read_bytes(), vendored
+    assert json.loads((modules / "three" / "package.json").read_text())["version"] == lock["version"]
+    esbuild = json.loads((modules / "esbuild" / "package.json").read_text())["version"]
+    assert esbuild == packages["node_modules/esbuild"]["version"]
+    subprocess.run(["node", str(BROWSER_DIR / "vendor_three.mjs"), str(tmp_path)], check=True, capture_output=True)
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert written == sorted(p.name for p in VENDORED.iterdir())
+    for name in written:
+        assert (VENDORED / name).read_bytes() == (tmp_path / name).read_bytes(), f"{name}: vendor_three.mjs writes it"
+    assert (modules / "three" / "LICENSE").read_bytes() == (VENDORED / "LICENSE").read_bytes()
 
 
 @pytest.fixture(scope="module")
@@ -86,12 +93,14 @@ def browser():
 
 @pytest.fixture(scope="module")
 def page(browser, run_dir):
-    start = time.time()
     browser.open(run_dir / "replay.html")
-    browser.wait_for("window.replay && window.replay.ready === true")
-    opened = time.time() - start
+    browser.wait_for("window.replay && window.replay.opening.firstFrame !== undefined")
+    opening = browser.evaluate("window.replay.opening")
     size = (run_dir / "replay.html").stat().st_size
-    print(f"\nreplay.html of {STOP} s: {size / 1e6:.1f} MB, ready in {opened:.2f} s")
+    stages = ", ".join(f"{k} {v / 1000:.2f} s" for k, v in opening.items())
+    print(f"\nreplay.html of {STOP} s: {size / 1e6:.1f} MB; since navigation start in a fresh browser: {stages}")
+    # a loose bound against a page that hangs at opening, not the issue's 3 s (docs/replay.md, measurements)
+    assert opening["firstFrame"] < 30_000
     return browser
 
 

@@ -1,7 +1,7 @@
-//! `replay.html`: one self-contained page. three.js (vendored from its npm package into `master/assets/three/`,
-//! checked against it by `tests/python/test_replay.py`) is embedded as `data:` modules behind an import map, so
-//! the page needs no server and no network; the scene's numbers are little-endian Float32 (indices Uint32,
-//! flags Uint8) in base64, in a JSON block that `master/assets/replay.js` reads.
+//! `replay.html`: one self-contained page. three.js (its npm package minified into `master/assets/three/` by
+//! `tests/browser/vendor_three.mjs`, checked by `tests/python/test_replay.py`) is embedded as `data:` modules
+//! behind an import map, so the page needs no server and no network; the scene's numbers are little-endian
+//! Float32 (indices Uint32, flags Uint8) in base64, in a JSON block that `master/assets/replay.js` reads.
 
 use super::scene::{Scene, Solid, FPS};
 use base64::engine::general_purpose::STANDARD;
@@ -11,14 +11,14 @@ use serde::Serialize;
 
 const TEMPLATE: &str = include_str!("../../assets/replay.html");
 const SCRIPT: &str = include_str!("../../assets/replay.js");
-const THREE_CORE: &str = include_str!("../../assets/three/three.core.js");
-const THREE_MODULE: &str = include_str!("../../assets/three/three.module.js");
-const ORBIT_CONTROLS: &str = include_str!("../../assets/three/OrbitControls.js");
+const THREE_CORE: &str = include_str!("../../assets/three/three.core.min.js");
+const THREE_MODULE: &str = include_str!("../../assets/three/three.module.min.js");
+const ORBIT_CONTROLS: &str = include_str!("../../assets/three/OrbitControls.min.js");
 const THREE_LICENSE: &str = include_str!("../../assets/three/LICENSE");
 const THREE_VERSION: &str = include_str!("../../assets/three/VERSION");
-/// How three.module.js imports the core; a `data:` module has no base to resolve it against, so it is
+/// How three.module.min.js imports the core; a `data:` module has no base to resolve it against, so it is
 /// renamed to a specifier of the import map.
-const CORE_IMPORT: &str = "from './three.core.js'";
+const CORE_IMPORT: &str = "from\"./three.core.js\"";
 const CORE_SPECIFIER: &str = "three/core";
 /// The x range of the drawn guide line (m): the cut's, docs/design.md §2.2.
 const GUIDE_X: [f64; 2] = [0.36, 0.64];
@@ -207,7 +207,7 @@ mod tests {
             assert!(TEMPLATE.contains(&format!("{{{{{token}}}}}")), "{token}");
         }
         assert!(THREE_MODULE.contains(CORE_IMPORT));
-        let renamed = THREE_MODULE.replace(CORE_IMPORT, "from 'three/core'");
-        assert!(!renamed.contains("three.core.js'"), "three.module.js imports the core only as {CORE_IMPORT}");
+        let renamed = THREE_MODULE.replace(CORE_IMPORT, "from'three/core'");
+        assert!(!renamed.contains("three.core.js"), "three.module.min.js imports the core only as {CORE_IMPORT}");
     }
 }
