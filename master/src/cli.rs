@@ -1,5 +1,6 @@
 //! The command line. `master run …` simulates; `master info FMU` describes an FMU; `master validate`
 //! checks FMUs (and their connections) without a full run; `master bench` measures the per-step overhead;
+//! `master replay DIR` writes the replay of a run written earlier;
 //! `master` alone runs the default experiments ([`crate::demo`]).
 //!
 //! Exit codes: 0 success; 1 the run or a check failed (the results written so far are kept, and
@@ -45,6 +46,18 @@ pub enum Command {
         #[arg(long)]
         wide: Option<PathBuf>,
     },
+    /// Write replay.glb and replay.html (docs/replay.md) into a results directory from its results.csv.
+    Replay {
+        /// The run's results directory.
+        dir: PathBuf,
+        /// The plant FMU whose modal file draws the meat (default: the one the directory's summary.json names).
+        #[arg(long)]
+        plant: Option<PathBuf>,
+        /// The plant's modal file, as its `meat_file` parameter takes it (default: the run's setting, else the
+        /// FMU's own).
+        #[arg(long)]
+        meat_file: Option<String>,
+    },
 }
 
 /// Runs the parsed command line; the exit code.
@@ -61,6 +74,10 @@ pub fn main_with(cli: Cli) -> i32 {
         Some(Command::Info { fmu, json }) => crate::info::info(&fmu, json),
         Some(Command::Validate(args)) => crate::info::validate(&args),
         Some(Command::Bench { steps, wide }) => crate::bench::run(steps, wide.as_deref()),
+        Some(Command::Replay { dir, plant, meat_file }) => {
+            crate::replay::later::write(&dir, plant.as_deref(), meat_file.as_deref())
+                .map(|w| eprintln!("master: replay: {w}"))
+        }
     };
     let code = match outcome {
         Ok(()) => 0,

@@ -187,13 +187,7 @@ fn write_replay(system: &System, settings: &[Setting], out: &Path) -> Result<()>
         })
     });
     let w = crate::replay::write(out, &crate::replay::modal_file(&plant.fmu, meat_file))?;
-    eprintln!(
-        "master: replay: {} and {} ({} frames, written in {:.2} s)",
-        w.glb.display(),
-        w.html.display(),
-        w.frames,
-        w.seconds
-    );
+    eprintln!("master: replay: {w}");
     Ok(())
 }
 

@@ -1,8 +1,8 @@
 //! The replay (docs/replay.md) of a short run of experiment 1 on the packed FMUs of target/fmu: its scene carries
 //! the plant's own numbers (the knife tip by `lwr`'s forward kinematics equals the plant's `knife.*` output, the
 //! glTF's animated morph weights are the recorded modal coordinates), and a results directory recorded without
-//! what a replay needs gets an error that names it. The Khronos validator and the browser check the files
-//! (tests/python/test_replay.py).
+//! what a replay needs gets an error that names it; `master replay DIR` writes the same files later from the
+//! directory alone. The Khronos validator, the browser and Blender check the files (tests/python/test_replay.py).
 
 mod common;
 
@@ -12,6 +12,7 @@ use master::args::{RunArgs, SystemArgs};
 use master::replay::{self, columns::Columns, scene::Scene, scene::FPS};
 use meat::modal_file::ModalData;
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 fn modal_file() -> PathBuf {
     xtask::plant_resources().expect("the modal file").join(names::MODAL_FILE)
@@ -19,8 +20,16 @@ fn modal_file() -> PathBuf {
 
 /// Two seconds of experiment 1 with `--replay`, recording only `opening` besides what the replay adds.
 fn short_run(out: &Path) {
-    let system =
-        SystemArgs { plant: Some(packed("plant")), controller: Some(packed("controller")), ..Default::default() };
+    master::run::run(&short_run_args(out, &[])).expect("the run");
+}
+
+fn short_run_args(out: &Path, set: &[String]) -> RunArgs {
+    let system = SystemArgs {
+        plant: Some(packed("plant")),
+        controller: Some(packed("controller")),
+        set: set.to_vec(),
+        ..Default::default()
+    };
     let mut args = RunArgs::new(system, out.to_owned());
     args.experiment = Some("exp1".into());
     args.stop = Some(2.0);
@@ -28,7 +37,7 @@ fn short_run(out: &Path) {
     args.record = vec![format!("{PLANT}.{}", names::OPENING)];
     args.no_plots = true;
     args.replay = true;
-    master::run::run(&args).expect("the run");
+    args
 }
 
 #[test]
@@ -87,4 +96,47 @@ fn a_results_directory_without_the_replay_columns_names_what_to_record() {
     std::fs::write(out.path().join("results.csv"), "time,plant.knife.x\n").expect("csv");
     let e = replay::write(out.path(), &modal_file()).expect_err("a header only").to_string();
     assert!(e.contains("no rows to replay"), "{e}");
+}
+
+fn master_replay(args: &[&std::ffi::OsStr]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_master")).arg("replay").args(args).output().expect("the master runs")
+}
+
+#[test]
+fn master_replay_writes_from_a_results_directory_what_the_run_wrote_with_its_meat_file() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let meat = dir.path().join("copy.modes");
+    std::fs::copy(modal_file(), &meat).expect("a copy of the shipped meat");
+    let out = dir.path().join("run");
+    let args = short_run_args(&out, &[format!("{PLANT}.{}={}", names::MEAT_FILE, meat.display())]);
+    master::run::run(&args).expect("the run");
+    let written = ["replay.glb", "replay.html"].map(|f| std::fs::read(out.join(f)).expect("written by --replay"));
+    for f in ["replay.glb", "replay.html"] {
+        std::fs::remove_file(out.join(f)).expect("remove");
+    }
+    let p = master_replay(&[out.as_os_str()]);
+    assert!(p.status.success(), "{}", String::from_utf8_lossy(&p.stderr));
+    for (f, bytes) in ["replay.glb", "replay.html"].iter().zip(&written) {
+        assert!(std::fs::read(out.join(f)).expect("written by master replay") == *bytes, "{f} as --replay wrote it");
+    }
+    // the run's meat_file setting is read from its summary.json
+    std::fs::remove_file(&meat).expect("remove");
+    let p = master_replay(&[out.as_os_str()]);
+    let e = String::from_utf8_lossy(&p.stderr);
+    assert!(!p.status.success() && e.contains(&meat.display().to_string()), "{e}");
+}
+
+#[test]
+fn master_replay_names_what_to_record_and_the_missing_plant() {
+    let out = tempfile::tempdir().expect("tempdir");
+    std::fs::write(out.path().join("results.csv"), "time,plant.knife.x\n0,0.36\n0.04,0.37\n").expect("csv");
+    let p = master_replay(&[out.path().as_os_str()]);
+    let e = String::from_utf8_lossy(&p.stderr);
+    assert!(p.status.code() == Some(1) && e.contains("summary.json") && e.contains("--plant"), "{e}");
+    let plant = packed("plant");
+    let p = master_replay(&[out.path().as_os_str(), "--plant".as_ref(), plant.as_os_str()]);
+    let e = String::from_utf8_lossy(&p.stderr);
+    for needed in ["no column `plant.", "plant.meat.A.q[*]", "plant.cutter.q[*]", "controller.guide.a0", "--replay"] {
+        assert!(p.status.code() == Some(1) && e.contains(needed), "{needed} in: {e}");
+    }
 }

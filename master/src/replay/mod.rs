@@ -7,10 +7,12 @@
 //! - [`scene`]: everything drawn, frame by frame (arms by `lwr`'s forward kinematics).
 //! - [`gltf`]: the `.glb` writer.
 //! - [`html`]: the page writer.
+//! - [`later`]: `master replay DIR`, the replay of a run written earlier.
 
 pub mod columns;
 pub mod gltf;
 pub mod html;
+pub mod later;
 pub mod scene;
 pub mod surface;
 
@@ -42,6 +44,13 @@ pub struct Written {
     pub frames: usize,
     /// Wall time to read the rows and write both files (s).
     pub seconds: f64,
+}
+
+impl std::fmt::Display for Written {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (glb, html) = (self.glb.display(), self.html.display());
+        write!(f, "{glb} and {html} ({} frames, written in {:.2} s)", self.frames, self.seconds)
+    }
 }
 
 /// Writes `out/replay.glb` and `out/replay.html` from `out/results.csv` and the modal file at `modal_file`.
