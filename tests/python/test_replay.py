@@ -12,7 +12,7 @@
 Without node/npm or chromium these tests skip, and fail under REQUIRE_ALL=1 (scripts/test.sh installs both)."""
 import json
 import os
-import pathlib
+import re
 import shutil
 import subprocess
 import time
@@ -168,3 +168,54 @@ def test_playback_advances_and_its_rate_is_measured(page):
     frame = page.evaluate("window.replay.frame()")
     print(f"\nplayback in headless chromium: {rate:.1f} frames rendered per second, at frame {frame} after 2 s")
     assert frame > 0 and rate > 0
+
+
+def blender_report(run_dir, tmp_path, frames):
+    """scripts/check-blender.py's report of replay.glb imported into Blender at `frames`."""
+    blender = shutil.which("blender")
+    if not blender:
+        # optional, like a viewer: not installed by scripts/test.sh, so this skip holds under REQUIRE_ALL=1 too
+        pytest.skip("Blender is not installed (optional: apt-get install blender python3-numpy)")
+    out = tmp_path / "blender.json"
+    p = subprocess.run([blender, "--background", "--factory-startup", "--python", str(ROOT / "scripts" /
+                        "check-blender.py"), "--", str(run_dir / "replay.glb"), str(out), *map(str, frames)],
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0 and out.is_file(), p.stdout[-2000:] + p.stderr[-2000:]
+    return json.loads(out.read_text())
+
+
+def test_blender_imports_the_glb_as_animated_arms_shape_keyed_meat_and_vanishing_links(run_dir, tmp_path):
+    last = int(round(STOP * 25))
+    frames = (0, 50, last)
+    report = blender_report(run_dir, tmp_path, frames)
+    assert report["frame_range"] == [0, last], "the animation spans the run's frames at 25 per second"
+    objects, rows = report["objects"], read_csv(run_dir / "results.csv")
+    times = np.array(rows["time"])
+    row = {f: int(np.argmin(np.abs(times - f / 25))) for f in frames}
+    for robot in ("cutter", "puller"):
+        assert {f"{robot}.link{b}" for b in range(1, 8)} <= objects.keys(), sorted(objects)
+    # the knife is rigid on the cutter's body 7: its distance to the body's origin holds while both move
+    origin = {f: np.array(objects["cutter.link7"][str(f)]["translation"]) for f in frames}
+    knife = {f: np.array([rows[f"plant.knife.{c}"][row[f]] for c in "xyz"]) for f in frames}
+    offsets = [np.linalg.norm(origin[f] - knife[f]) for f in frames]
+    assert np.ptp(offsets) < 1e-5 and np.linalg.norm(origin[last] - origin[0]) > 0.005, (offsets, origin)
+    modes = modal_file.from_fmu(fmu_path("plant"))
+    for muscle in "AB":
+        keys = report["shape_keys"][f"muscle {muscle}"]
+        n = modes[muscle]["shapes"].shape[2]
+        assert keys["count"] == n and keys["animated"], "one animated shape key per mode"
+        f = frames[1]
+        q = np.array([rows[f"plant.meat.{muscle}.q[{i}]"][row[f]] for i in range(1, n + 1)])
+        drawn = keys["frames"][str(f)]
+        # weights the importer does not clamp (glTF-Blender-IO#1364): the run's coordinates mapped onto [0, 1]
+        assert min(drawn["values"]) >= 0 and max(drawn["values"]) <= 1
+        # each vertex Blender deforms is the modal file's rest + shapes · q at one of the kept nodes
+        reference = modal_file.deformed(modes[muscle], q)
+        vertices = np.array(drawn["vertices"])
+        nearest = np.sqrt(((vertices[:, None, :] - reference[None, :, :]) ** 2).sum(-1)).min(axis=1)
+        assert len(vertices) > 400 and nearest.max() < 1e-5, nearest.max()
+    flags = re.compile(r"plant\.truth\.link\[(\d+)\]\.intact")
+    cut = {int(m[1]) for name, v in rows.items() if (m := flags.fullmatch(name)) and v[row[last]] == 0}
+    vanished = {int(re.match(r"link\[(\d+)\]", name)[1]) for name, o in objects.items()
+                if name.startswith("link[") and max(o[str(last)]["scale"]) == 0}
+    assert cut and vanished == cut, (cut, vanished)

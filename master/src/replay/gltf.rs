@@ -2,9 +2,10 @@
 //!
 //! - Each arm body is a node with translation and rotation keys at every frame (LINEAR); its solids are child
 //!   nodes holding a unit cube.
-//! - Each muscle is a mesh whose morph targets are its modes restricted to the surface and whose animated
-//!   weights are the recorded modal coordinates: the glTF morph sum rest + Σ wᵢ targetᵢ is exactly the linear
-//!   modal superposition of docs/design.md §2.3.
+//! - Each muscle is a mesh whose morph targets are its modes restricted to the surface, each scaled by the
+//!   range its recorded modal coordinate spans, and whose animated weights are the coordinates mapped onto
+//!   [0, 1] ([`Morphs`]): the glTF morph sum base + Σ wᵢ targetᵢ is exactly the linear modal superposition
+//!   rest + Σ qᵢ shapeᵢ of docs/design.md §2.3.
 //! - Each link is a small cube at its rest midpoint whose scale steps to 0 when it is cut.
 //! - A root node turns the cell's z-up world into glTF's y-up.
 
@@ -47,8 +48,9 @@ pub fn glb(scene: &Scene) -> Result<Vec<u8>, String> {
     }
     nodes.extend(scene.fixed.iter().map(|s| b.solid(s)));
     for (m, surface) in scene.surfaces.iter().enumerate() {
-        let node = b.muscle(surface, ["muscle A", "muscle B"][m]);
-        channels.push(b.track(node, Property::MorphTargetWeights, times, &scene.q[m]));
+        let morphs = Morphs::new(surface, &scene.q[m]);
+        let node = b.muscle(surface, &morphs, ["muscle A", "muscle B"][m]);
+        channels.push(b.track(node, Property::MorphTargetWeights, times, &morphs.weights));
         nodes.push(node);
     }
     nodes.extend(b.links(scene, &mut channels));
@@ -64,6 +66,45 @@ pub fn glb(scene: &Scene) -> Result<Vec<u8>, String> {
 /// Flattens rows of numbers into f64s.
 fn flat<const N: usize>(rows: impl Iterator<Item = [f64; N]>) -> Vec<f64> {
     rows.flatten().collect()
+}
+
+/// A muscle as morph targets whose weights stay in [0, 1], the range Blender's glTF importer gives a shape key
+/// (it widens the range only by a weight's first key, KhronosGroup/glTF-Blender-IO#1364, and clamps the rest):
+/// with qᵢ ∈ [loᵢ, loᵢ + spanᵢ] over the run, base = rest + Σ loᵢ shapeᵢ, targetᵢ = spanᵢ shapeᵢ and
+/// wᵢ = (qᵢ − loᵢ) / spanᵢ.
+struct Morphs {
+    /// `[v · 3 + c]` (m).
+    base: Vec<f64>,
+    /// Mode-major, as [`super::surface::Surface::shapes`] (m).
+    targets: Vec<f64>,
+    /// `[frame · modes + i]`.
+    weights: Vec<f64>,
+}
+
+impl Morphs {
+    /// The morphs of `s` for the coordinates `q[frame · modes + i]`.
+    fn new(s: &super::surface::Surface, q: &[f64]) -> Morphs {
+        let n = s.n_modes.max(1);
+        let (lo, span): (Vec<f64>, Vec<f64>) = (0..s.n_modes)
+            .map(|i| {
+                let qi = || q.iter().skip(i).step_by(n).copied();
+                let (lo, hi) = (qi().fold(f64::INFINITY, f64::min), qi().fold(f64::NEG_INFINITY, f64::max));
+                let lo = if lo.is_finite() { lo } else { 0.0 };
+                // a coordinate that never moves keeps its unit target, at weight 0
+                (lo, if hi > lo { hi - lo } else { 1.0 })
+            })
+            .unzip();
+        let mut base = flat(s.rest.iter().copied());
+        let mut targets = Vec::with_capacity(s.shapes.len());
+        for i in 0..s.n_modes {
+            for (b, d) in base.iter_mut().zip(s.mode(i)) {
+                *b += lo[i] * d;
+            }
+            targets.extend(s.mode(i).iter().map(|d| span[i] * d));
+        }
+        let weights = q.iter().enumerate().map(|(k, &qi)| (qi - lo[k % n]) / span[k % n]).collect();
+        Morphs { base, targets, weights }
+    }
 }
 
 /// A channel and its sampler, before they are put into one animation.
@@ -208,15 +249,16 @@ impl Builder {
     }
 
     /// The muscle's surface with one morph target per mode.
-    fn muscle(&mut self, s: &super::surface::Surface, name: &str) -> Index<json::Node> {
+    fn muscle(&mut self, s: &super::surface::Surface, morphs: &Morphs, name: &str) -> Index<json::Node> {
         let vertex = Some(json::buffer::Target::ArrayBuffer);
-        let rest = self.accessor(&flat(s.rest.iter().copied()), Type::Vec3, true, vertex);
+        let base = self.accessor(&morphs.base, Type::Vec3, true, vertex);
         let tris = self.indices(&s.triangles.concat());
         let material = self.material([0.55, 0.08, 0.1], name);
-        let mut primitive = self.primitive(rest, tris, material);
+        let mut primitive = self.primitive(base, tris, material);
+        let per_mode = 3 * s.vertices();
         let targets = (0..s.n_modes)
             .map(|i| json::mesh::MorphTarget {
-                positions: Some(self.accessor(s.mode(i), Type::Vec3, true, vertex)),
+                positions: Some(self.accessor(&morphs.targets[i * per_mode..][..per_mode], Type::Vec3, true, vertex)),
                 normals: None,
                 tangents: None,
             })
@@ -347,4 +389,32 @@ fn container(mut text: Vec<u8>, mut bin: Vec<u8>) -> Vec<u8> {
         out.extend_from_slice(chunk);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::replay::surface::Surface;
+
+    #[test]
+    fn the_morphs_weights_stay_in_the_unit_range_and_sum_to_the_modal_superposition() {
+        let s = Surface {
+            kept: vec![0, 1],
+            rest: vec![[0.0, 0.1, 0.2], [1.0, 1.1, 1.2]],
+            triangles: vec![],
+            n_modes: 3,
+            shapes: vec![1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.5, 0.5, 0.5, -1.0, 0.0, 3.0, 0.0, 0.0, 1.0, 2.0, -2.0, 0.0],
+        };
+        // three frames; mode 1 negative throughout, mode 2 constant
+        let q = [0.2, -0.3, 0.7, -0.1, -0.01, 0.7, 0.05, -0.2, 0.7];
+        let m = Morphs::new(&s, &q);
+        assert!(m.weights.iter().all(|w| (0.0..=1.0).contains(w)), "{:?}", m.weights);
+        for f in 0..3 {
+            for v in 0..6 {
+                let modal = flat(s.rest.iter().copied())[v] + (0..3).map(|i| q[3 * f + i] * s.mode(i)[v]).sum::<f64>();
+                let morphed = m.base[v] + (0..3).map(|i| m.weights[3 * f + i] * m.targets[6 * i + v]).sum::<f64>();
+                assert!((modal - morphed).abs() < 1e-15, "frame {f}, component {v}: {modal} vs {morphed}");
+            }
+        }
+    }
 }
