@@ -7,9 +7,12 @@
   non-blank canvas, two frames differ where the knife and the meat moved and not at the table's far corner, and
   the deformed surface the page holds at a frame equals rest + shapes · q rebuilt here from the FMU's modal file
   and the recorded modal coordinates; the page's opening times (navigation start to the first frame drawn,
-  window.replay.opening) are printed.
+  window.replay.opening) are printed;
+- `replay.glb` imported into Blender (scripts/check-blender.py): the arms animated, the meat's shape keys
+  deforming it as rest + shapes · q, the cut links scaled to 0, the frame range the run's.
 
-Without node/npm or chromium these tests skip, and fail under REQUIRE_ALL=1 (scripts/test.sh installs both)."""
+Without node/npm or chromium these tests skip, and fail under REQUIRE_ALL=1 (scripts/test.sh installs both).
+Blender is optional (not installed by scripts/test.sh): without it its test skips, also under REQUIRE_ALL=1."""
 import json
 import os
 import re
