@@ -166,10 +166,14 @@ def test_the_pages_surface_is_rest_plus_shapes_times_the_recorded_coordinates(pa
 
 def test_playback_advances_and_its_rate_is_measured(page):
     page.evaluate("window.replay.seek(0); window.replay.play(); window.replay.renderRate()")
+    start = time.time()
     time.sleep(2.0)
+    # on a loaded machine SwiftShader may draw less than a frame a second: wait for one past the start
+    page.wait_for("window.replay.frame() > 0")
     rate = page.evaluate("window.replay.renderRate()")
     frame = page.evaluate("window.replay.frame()")
-    print(f"\nplayback in headless chromium: {rate:.1f} frames rendered per second, at frame {frame} after 2 s")
+    elapsed = time.time() - start
+    print(f"\nplayback in headless chromium: {rate:.1f} frames drawn per second, frame {frame} after {elapsed:.1f} s")
     assert frame > 0 and rate > 0
 
 

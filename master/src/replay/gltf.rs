@@ -264,7 +264,9 @@ impl Builder {
             })
             .collect();
         primitive.targets = Some(targets);
-        let mesh = self.mesh(primitive, Some(vec![0.0; s.n_modes]));
+        // without the animation a viewer shows the first frame
+        let first = morphs.weights.iter().take(s.n_modes).map(|&w| w as f32).collect();
+        let mesh = self.mesh(primitive, Some(first));
         self.node(json::Node { mesh: Some(mesh), name: Some(name.into()), ..Default::default() })
     }
 
