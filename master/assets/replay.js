@@ -8,12 +8,9 @@ const opening = { script: performance.now() };
 const D = JSON.parse(document.getElementById('replay-data').textContent);
 opening.parsed = performance.now();
 
-function bytes(b64) {
-  const s = atob(b64);
-  const u = new Uint8Array(s.length);
-  for (let i = 0; i < s.length; i++) u[i] = s.charCodeAt(i);
-  return u.buffer;
-}
+// the browser's own decoder where it has one (2025 on), else atob
+const bytes = (b64) =>
+  (Uint8Array.fromBase64 ? Uint8Array.fromBase64(b64) : Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))).buffer;
 const f32 = (b64) => new Float32Array(bytes(b64));
 const u32 = (b64) => new Uint32Array(bytes(b64));
 const u8 = (b64) => new Uint8Array(bytes(b64));
