@@ -3,14 +3,14 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+// milliseconds since navigation start at each stage of opening, for tests and tools (window.replay.opening)
+const opening = { script: performance.now() };
 const D = JSON.parse(document.getElementById('replay-data').textContent);
+opening.parsed = performance.now();
 
-function bytes(b64) {
-  const s = atob(b64);
-  const u = new Uint8Array(s.length);
-  for (let i = 0; i < s.length; i++) u[i] = s.charCodeAt(i);
-  return u.buffer;
-}
+// the browser's own decoder where it has one (2025 on), else atob
+const bytes = (b64) =>
+  (Uint8Array.fromBase64 ? Uint8Array.fromBase64(b64) : Uint8Array.from(atob(b64), (c) => c.charCodeAt(0))).buffer;
 const f32 = (b64) => new Float32Array(bytes(b64));
 const u32 = (b64) => new Uint32Array(bytes(b64));
 const u8 = (b64) => new Uint8Array(bytes(b64));
@@ -21,6 +21,7 @@ const view = document.getElementById('view');
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
 renderer.setPixelRatio(window.devicePixelRatio);
 view.appendChild(renderer.domElement);
+opening.context = performance.now();
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xf4f4f2);
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 20);
@@ -196,8 +197,10 @@ function tick(now) {
   controls.update();
   renderer.render(scene, camera);
   stats.rendered++;
+  opening.firstFrame ??= performance.now();
   requestAnimationFrame(tick);
 }
+opening.built = performance.now();
 show(0);
 requestAnimationFrame(tick);
 
@@ -214,5 +217,6 @@ window.replay = {
   project(p) { const v = new THREE.Vector3(...p).project(camera); return [(v.x + 1) / 2, (1 - v.y) / 2]; },
   play() { playing = true; playButton.textContent = 'pause'; last = null; },
   renderRate() { const r = stats.rendered / ((performance.now() - stats.since) / 1000); stats.rendered = 0; stats.since = performance.now(); return r; },
+  opening,
   ready: true,
 };
