@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable list in code by crates/fmi2; do not edit by hand. -->
-<fmiModelDescription fmiVersion="2.0" modelName="controller" guid="{9f374b9b-9adc-5e3b-9fff-1a4d66002fcd}" description="Controller of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): vision guide line, passage sequencer, Cartesian computed torque for the cutter, impedance for the puller" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="controller" guid="{76acb29e-0e17-52a3-a152-44e69bde17a7}" description="Controller of the meat-cutting cell (Long, Khalil &amp; Martinet, ICAR 2013): vision guide line, passage sequencer, Cartesian computed torque for the cutter, impedance for the puller" author="meat-cutting-cell developers" version="0.1.0" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"/>
@@ -2488,7 +2488,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 616 -->
-    <ScalarVariable name="plan_feasible" valueReference="615" description="False from the first passage whose plan failed a check (the cut out of the cutting robot&apos;s reach, intact links outside the cut&apos;s x range, the approach height not above the links, a depth that cuts no link); the log says which" causality="output" variability="discrete">
+    <ScalarVariable name="plan_feasible" valueReference="615" description="False from the first passage whose plan failed a check (the cut out of the cutting robot&apos;s reach, intact links outside the cut&apos;s x range, the approach height not above the links, a depth that cuts no link) or whose cut went where the camera sees no guide line near the knife; the log says which" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -8,7 +8,7 @@ use crate::feasibility::check_passage;
 use crate::pulling_robot::{pull_set_point, pulling_torque, PullingGains};
 use crate::sequencer::{Phase, SequenceConfig, Sequencer, SequencerEvent};
 use crate::trajectory::{heading_of, Desired, Quadratic};
-use crate::vision::{Camera, CameraEvent, LinkObservation};
+use crate::vision::{Camera, CameraEvent, LinkObservation, GUIDE_REACH};
 use lwr::{Matrix3, Robot, Vector3, Vector6, Vector7};
 use serde::{Deserialize, Serialize};
 
@@ -94,7 +94,8 @@ pub struct Outputs {
     /// 1-based passage (0 before the first, number of passages + 1 when done).
     pub passage: i32,
     pub phase: i32,
-    /// False from the first passage whose plan failed a check of [`crate::feasibility`] on.
+    /// False from the first passage whose plan failed a check of [`crate::feasibility`] on, or whose cut
+    /// went where the camera sees no guide line ([`Controller::note_guide_at_knife`]).
     pub plan_feasible: bool,
 }
 
@@ -125,8 +126,11 @@ pub struct State {
     pub outputs: Outputs,
     /// Largest position and orientation tracking errors of the cutter during cuts (m, rad): diagnostics.
     pub max_cut_error: [f64; 2],
-    /// Whether every passage so far passed the plan checks ([`crate::feasibility`]).
+    /// Whether every passage so far passed the plan checks ([`crate::feasibility`]) and had the guide line
+    /// at the knife throughout its cut.
     pub plan_feasible: bool,
+    /// The last passage (1-based) whose local update held Δy for want of the guide line at the knife.
+    pub update_held_in: Option<usize>,
 }
 
 /// The controller: parameters, the controller's robot models (derived from the parameters) and state.
@@ -204,6 +208,7 @@ impl Controller {
             outputs: Outputs { plan_feasible: true, ..Outputs::default() },
             max_cut_error: [0.0; 2],
             plan_feasible: true,
+            update_held_in: None,
         };
         Self { params, cutter, puller, state }
     }
@@ -232,6 +237,7 @@ impl Controller {
                 self.command_cutter(&d, inp);
             }
         }
+        self.note_guide_at_knife(t, target[0], log);
 
         let puller_ok =
             joints_plausible(&self.puller, &inp.puller_q, &inp.puller_qd) && wrench_plausible(&inp.puller_wrench);
@@ -322,6 +328,35 @@ impl Controller {
         }
     }
 
+    /// In experiment 2, while the knife cuts at `x` where the camera sees no column of the guide line (its fit
+    /// would be extrapolated, [`crate::vision::GuideLine::sees`]), Δy holds ([`Controller::advance`]): warns
+    /// once per passage and lowers `plan_feasible`, the meat having left the guide line the cut follows (§3.9).
+    fn note_guide_at_knife(&mut self, t: f64, x: f64, log: &mut Vec<Message>) {
+        let (Some(seq), Some((_, g))) = (self.state.sequencer.as_ref(), self.state.camera.held.as_ref()) else {
+            return;
+        };
+        let passage = seq.passage + 1;
+        let cutting = self.params.local_update && seq.cut_curve().is_some();
+        if !cutting || g.sees(x) || self.state.update_held_in == Some(passage) {
+            return;
+        }
+        let (first, last) =
+            (g.columns.first().copied().unwrap_or(f64::NAN), g.columns.last().copied().unwrap_or(f64::NAN));
+        log.push(warning(
+            t,
+            format_args!(
+                "passage {passage}: the knife at x = {x:.3} m is {:.3} m from the nearest column the camera sees \
+                 (x {first:.3} to {last:.3} m), beyond {GUIDE_REACH} column spacings of {:.3} m: the guide line's fit \
+                 is not the meat there; the local update holds Δy = {:.1} mm",
+                g.distance_to_columns(x),
+                g.column_pitch,
+                self.state.dy * 1e3
+            ),
+        ));
+        self.state.update_held_in = Some(passage);
+        self.state.plan_feasible = false;
+    }
+
     /// The cutting robot's torques for the desired state `d` (eqs. 15–17), clamped to the limits and
     /// held if not finite; the largest tracking errors of the cuts are kept as diagnostics.
     fn command_cutter(&mut self, d: &Desired, inp: &Inputs) {
@@ -385,10 +420,11 @@ impl Controller {
             Some(s) => s,
             None => return,
         };
-        let raw = match (self.params.local_update, seq.cut_curve(), self.state.camera.curve()) {
-            (true, Some(fitted), Some(current)) => {
+        // Eq. (19) needs y_g at the knife: where the camera sees no column near it, Δy holds.
+        let raw = match (self.params.local_update, seq.cut_curve(), self.state.camera.held.as_ref()) {
+            (true, Some(fitted), Some((_, current))) => {
                 let x = self.state.outputs.target[0];
-                current.y(x) - fitted.y(x)
+                current.y_near(x).map_or(self.state.dy, |y_g| y_g - fitted.y(x))
             }
             (true, Some(_), None) => self.state.dy, // no camera: hold
             _ => 0.0,
@@ -562,5 +598,54 @@ mod tests {
         let a = c.compute(0.0, &inp, &mut log);
         let b = c.compute(0.0, &inp, &mut log);
         assert_eq!(a, b);
+    }
+
+    /// Experiment 2 to mid-cut of passage 1 on the nominal grid, then `seen` columns intact, each raised by 1 cm
+    /// per column from the first (a valley the fit follows where it is seen); Δy before the change, after
+    /// 0.5 s, and the log of that half second.
+    fn half_a_second_on(seen: std::ops::Range<usize>) -> (f64, f64, bool, Vec<Message>) {
+        let mut c = Controller::new(Params { local_update: true, ..Params::default() });
+        let nominal = Inputs::default();
+        let h = 1e-3;
+        let mut t = 0.0;
+        for _ in 0..4500 {
+            c.step(t, h, &nominal, &mut vec![]);
+            t += h;
+        }
+        let before = c.state.dy;
+        let mut bent = nominal.clone();
+        for (k, l) in bent.links.iter_mut().enumerate() {
+            let column = k / LAYERS;
+            l.intact = seen.contains(&column);
+            l.p[1] += 0.01 * column as f64;
+        }
+        let mut log = vec![];
+        let mut feasible = true;
+        for _ in 0..500 {
+            feasible = c.step(t, h, &bent, &mut log).plan_feasible;
+            t += h;
+        }
+        (before, c.state.dy, feasible, log)
+    }
+
+    /// The irregular valley's last passage (docs/results.md "Other meats"): the knife past the last columns the
+    /// camera still sees, whose fit extrapolated there lies centimetres off the meat. Eq. (19) has no y_g there,
+    /// so Δy holds (bit for bit), the controller says so once and `plan_feasible` falls; with the columns
+    /// around the knife seen, the same valley is followed.
+    #[test]
+    fn the_local_update_holds_where_the_camera_sees_no_column_near_the_knife() {
+        let (before, after, feasible, log) = half_a_second_on(0..4);
+        assert_eq!(after.to_bits(), before.to_bits(), "Δy {before} → {after}");
+        let warnings: Vec<&str> = log.iter().filter(|m| m.warning).map(|m| m.text.as_str()).collect();
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        assert!(
+            warnings[0].contains("passage 1: the knife at x = 0.") && warnings[0].contains("holds"),
+            "{warnings:?}"
+        );
+        assert!(!feasible);
+
+        let (before, after, feasible, log) = half_a_second_on(0..13);
+        assert!((after - before).abs() > 0.01, "the valley seen at the knife is followed: Δy {before} → {after}");
+        assert!(feasible && log.iter().all(|m| !m.warning), "{log:?}");
     }
 }

@@ -181,8 +181,8 @@ fn build_table() -> (Vec<ScalarVariable>, Vec<Slot>) {
     t.boolean_output(
         names::PLAN_FEASIBLE,
         "False from the first passage whose plan failed a check (the cut out of the cutting robot's reach, intact \
-         links outside the cut's x range, the approach height not above the links, a depth that cuts no link); \
-         the log says which",
+         links outside the cut's x range, the approach height not above the links, a depth that cuts no link) or \
+         whose cut went where the camera sees no guide line near the knife; the log says which",
     );
     slots.push(Slot::PlanFeasible);
     debug_assert_eq!(t.len(), slots.len());

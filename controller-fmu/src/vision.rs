@@ -40,6 +40,9 @@ impl std::fmt::Display for VisionError {
 pub const MAX_GUIDE_SLOPE: f64 = 1.0;
 /// Midpoints farther than this from the world origin (m) are treated as sensor garbage and ignored.
 pub const PLAUSIBLE_RADIUS: f64 = 5.0;
+/// How far from the nearest column the camera sees (in column spacings) the guide line's fit still stands
+/// for it: the cut starts and ends one spacing beyond the block's first and last columns (docs/design.md §3.7).
+pub const GUIDE_REACH: f64 = 2.0;
 /// Guide-line samples per segment between neighbouring columns' top links.
 pub const SAMPLES_PER_SEGMENT: usize = 4;
 
@@ -98,14 +101,30 @@ fn guide_heights(all: &[[f64; 3]], guide: &[(f64, f64, f64)]) -> Vec<f64> {
     guide.iter().map(|&(x, z, outside)| surface.y_at(x, z).unwrap_or(outside)).collect()
 }
 
-/// Per column of `layers` links, the intact link with the greatest height (its midpoint), by x.
-fn column_tops(links: &[LinkObservation], layers: usize) -> Vec<[f64; 3]> {
-    let mut tops: Vec<[f64; 3]> = links
+/// Per column of `layers` links, the intact link with the greatest height: the column's index and the
+/// link's midpoint, by x.
+fn column_tops(links: &[LinkObservation], layers: usize) -> Vec<(usize, [f64; 3])> {
+    let mut tops: Vec<(usize, [f64; 3])> = links
         .chunks(layers.max(1))
-        .filter_map(|col| col.iter().filter(|l| plausible(l)).max_by(|a, b| a.p[2].total_cmp(&b.p[2])).map(|l| l.p))
+        .enumerate()
+        .filter_map(|(c, col)| {
+            let top = col.iter().filter(|l| plausible(l)).max_by(|a, b| a.p[2].total_cmp(&b.p[2]));
+            top.map(|l| (c, l.p))
+        })
         .collect();
-    tops.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    tops.sort_by(|a, b| a.1[0].total_cmp(&b.1[0]));
     tops
+}
+
+/// The spacing of the link columns along x (m), from the tops of the first and last columns seen and
+/// their indices (0 with fewer than two columns).
+fn column_pitch(tops: &[(usize, [f64; 3])]) -> f64 {
+    let first = tops.iter().min_by_key(|t| t.0);
+    let last = tops.iter().max_by_key(|t| t.0);
+    match (first, last) {
+        (Some(a), Some(b)) if b.0 > a.0 => (b.1[0] - a.1[0]).abs() / (b.0 - a.0) as f64,
+        _ => 0.0,
+    }
 }
 
 /// The guide points (x, z) along the polyline through the tops, [`SAMPLES_PER_SEGMENT`] per segment,
@@ -132,6 +151,28 @@ pub struct GuideLine {
     /// Mean height of the top intact links (m).
     pub z_top: f64,
     pub intact: usize,
+    /// x of each column's top intact link, ascending (m): where the camera sees the guide line.
+    pub columns: Vec<f64>,
+    /// Spacing of the link columns along x (m), from the columns seen.
+    pub column_pitch: f64,
+}
+
+impl GuideLine {
+    /// Distance (m) along x from `x` to the nearest column the guide line was extracted from.
+    pub fn distance_to_columns(&self, x: f64) -> f64 {
+        self.columns.iter().map(|c| (c - x).abs()).fold(f64::INFINITY, f64::min)
+    }
+
+    /// Whether the camera sees the guide line at `x`: a column it was extracted from lies within
+    /// [`GUIDE_REACH`] column spacings. Farther, the fit would be extrapolated from columns elsewhere.
+    pub fn sees(&self, x: f64) -> bool {
+        self.distance_to_columns(x) <= GUIDE_REACH * self.column_pitch
+    }
+
+    /// The guide line's y at `x` (eq. 7's curve), where the camera sees it ([`GuideLine::sees`]).
+    pub fn y_near(&self, x: f64) -> Option<f64> {
+        self.sees(x).then(|| self.curve.y(x))
+    }
 }
 
 /// Extracts the guide line from the links (ordered column-major, `layers` per column, top layer first
@@ -141,10 +182,12 @@ pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine,
     if intact.is_empty() {
         return Err(VisionError::NoIntactLinks);
     }
-    let tops = column_tops(links, layers);
-    if tops.len() < 3 {
-        return Err(VisionError::TooFewColumns(tops.len()));
+    let indexed = column_tops(links, layers);
+    if indexed.len() < 3 {
+        return Err(VisionError::TooFewColumns(indexed.len()));
     }
+    let column_pitch = column_pitch(&indexed);
+    let tops: Vec<[f64; 3]> = indexed.iter().map(|t| t.1).collect();
     // Sample the surface along the polyline through the tops.
     let guide = guide_samples(&tops);
     let heights = guide_heights(&intact, &guide);
@@ -159,7 +202,8 @@ pub fn guide_line(links: &[LinkObservation], layers: usize) -> Result<GuideLine,
         return Err(VisionError::BadFit(format!("slope {steepest:.3} exceeds {MAX_GUIDE_SLOPE}")));
     }
     let z_top = tops.iter().map(|p| p[2]).sum::<f64>() / tops.len() as f64;
-    Ok(GuideLine { points, curve, z_top, intact: intact.len() })
+    let columns = tops.iter().map(|p| p[0]).collect();
+    Ok(GuideLine { points, curve, z_top, intact: intact.len(), columns, column_pitch })
 }
 
 /// An intact link with a plausible midpoint.
@@ -403,7 +447,8 @@ mod tests {
                 }
             }
             let all: Vec<[f64; 3]> = links.iter().filter(|l| plausible(l)).map(|l| l.p).collect();
-            let guide = guide_samples(&column_tops(&links, 10));
+            let tops: Vec<[f64; 3]> = column_tops(&links, 10).into_iter().map(|t| t.1).collect();
+            let guide = guide_samples(&tops);
             let heights = guide_heights(&all, &guide);
             assert_eq!(heights.len(), 4 * 12);
             for (i, (&(x, z, outside), y)) in guide.iter().zip(&heights).enumerate() {
@@ -436,7 +481,8 @@ mod tests {
                 link(0.44, z2 - 0.02),
             ];
             let all: Vec<[f64; 3]> = links.iter().map(|l| l.p).collect();
-            let guide = guide_samples(&column_tops(&links, 3));
+            let tops: Vec<[f64; 3]> = column_tops(&links, 3).into_iter().map(|t| t.1).collect();
+            let guide = guide_samples(&tops);
             for (&(x, z, outside), y) in guide.iter().zip(guide_heights(&all, &guide)) {
                 let want = brute_force_delaunay_y(&all, [x, z]).unwrap_or(outside);
                 assert!((y - want).abs() <= 1e-12, "slope {k}: {y} vs {want}");
@@ -477,6 +523,28 @@ mod tests {
         let g2 = guide_line(&cut, 10).unwrap();
         assert!((g2.z_top - 0.345).abs() < 1e-12 && g2.intact == 104);
         assert!((g2.curve.y(0.5) - want.y(0.5) + 0.15 * 0.02).abs() < 1e-4);
+    }
+
+    /// The camera sees the guide line within two column spacings of a column it comes from: over the whole cut
+    /// (one spacing beyond the block) with every column, and not far past the last ones left.
+    #[test]
+    fn the_guide_line_is_seen_near_its_columns_only() {
+        let g = guide_line(&nominal_links(), 10).unwrap();
+        assert!((g.column_pitch - 0.02).abs() < 1e-12 && g.columns.len() == 13, "{g:?}");
+        assert!((0..=30).all(|i| g.sees(0.34 + 0.01 * i as f64)), "every x of the cut and a spacing beyond");
+        let mut left = nominal_links();
+        left.iter_mut().enumerate().for_each(|(k, l)| l.intact = k / 10 < 4);
+        let g = guide_line(&left, 10).unwrap();
+        assert_eq!(g.columns.len(), 4);
+        assert!((g.column_pitch - 0.02).abs() < 1e-12);
+        assert!(g.sees(0.44 + 0.0399) && !g.sees(0.44 + 0.0401) && g.y_near(0.5).is_none());
+        assert_eq!(g.y_near(0.45), Some(g.curve.y(0.45)));
+        // columns 0, 2 and 9 only: the spacing still follows from their indices, and the gap is not seen
+        let mut sparse = nominal_links();
+        sparse.iter_mut().enumerate().for_each(|(k, l)| l.intact = [0, 2, 9].contains(&(k / 10)));
+        let g = guide_line(&sparse, 10).unwrap();
+        assert!((g.column_pitch - 0.02).abs() < 1e-12);
+        assert!(g.sees(0.44) && !g.sees(0.50) && g.sees(0.53));
     }
 
     #[test]

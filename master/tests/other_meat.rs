@@ -1,8 +1,9 @@
-//! A meat whose valley differs from the default (examples/meats/tilted-valley.toml: another curvature, tilt,
-//! lean and twist; on a coarse mesh so that the suite can reduce it) through both experiments — the paper's
-//! point, docs/results.md "Other meats": experiment 2's online update (eqs. 18–19) cuts two layers per passage
-//! and every link, where experiment 1, following the curve fitted at each passage's start, misses links.
-//! On the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
+//! Example meats unlike the default (examples/meats/, docs/results.md "Other meats"), on a coarse mesh so that
+//! the suite can reduce them, through the experiments. The tilted valley (another curvature, tilt, lean and
+//! twist) is the paper's point: experiment 2's online update (eqs. 18–19) cuts two layers per passage and every
+//! link, where experiment 1, following the curve fitted at each passage's start, misses links. The irregular
+//! valley (a height map) is where the update must know where the camera sees the guide line (docs/design.md
+//! §3.9). On the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
 mod common;
 
@@ -14,19 +15,20 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The tilted valley on a 12 × 3 × 10 mesh (the link grid's resolution in x and z), 30 modes per muscle.
-fn tilted_valley(dir: &Path) -> PathBuf {
-    let toml = xtask::workspace_root().join("examples/meats/tilted-valley.toml");
+/// The example meat `examples/meats/<name>.toml` on a 12 × 3 × 10 mesh (the link grid's resolution in x and
+/// z), 30 modes per muscle, reduced into `dir`.
+fn coarse(name: &str, dir: &Path) -> PathBuf {
+    let toml = xtask::workspace_root().join(format!("examples/meats/{name}.toml"));
     let mut d = MeatDescription::read(&toml).expect("the example meat reads");
     d.mesh = Resolution { nx: 12, ny: 3, nz: 10 };
     (d.modes.a, d.modes.b) = (30, 30);
-    let path = dir.join("tilted-valley.modes");
+    let path = dir.join(format!("{name}.modes"));
     d.reduce().expect("the example meat reduces").write(&path).expect("write the modal file");
     path
 }
 
-/// Links intact after each passage of `experiment` on the meat of `modes`.
-fn links_after_passages(experiment: &str, modes: &Path, out: &Path) -> Vec<f64> {
+/// `experiment` on the meat of `modes` into `out`, which must run to its end; the scenario's summary.
+fn scenario(experiment: &str, modes: &Path, out: &Path) -> Value {
     let status = Command::new(env!("CARGO_BIN_EXE_master"))
         .arg("run")
         .arg("--plant")
@@ -52,16 +54,41 @@ fn links_after_passages(experiment: &str, modes: &Path, out: &Path) -> Vec<f64> 
     assert!(status.success(), "{experiment}: {status}");
     let text = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
     let summary: Value = serde_json::from_str(&text).expect("json");
-    let after = summary["scenario"]["links_intact_after_passage"].as_array().expect("per passage").clone();
+    summary["scenario"].clone()
+}
+
+/// Links intact after each passage, from a scenario's summary.
+fn links_after_passages(summary: &Value) -> Vec<f64> {
+    let after = summary["links_intact_after_passage"].as_array().expect("per passage");
     after.iter().map(|v| v.as_f64().expect("a count")).collect()
 }
 
 #[test]
 fn on_a_valley_unlike_the_default_the_online_update_cuts_every_link_and_the_fitted_curve_does_not() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let modes = tilted_valley(dir.path());
-    let exp2 = links_after_passages("exp2", &modes, &dir.path().join("exp2"));
+    let modes = coarse("tilted-valley", dir.path());
+    let exp2 = links_after_passages(&scenario("exp2", &modes, &dir.path().join("exp2")));
     assert_eq!(exp2, [104.0, 78.0, 52.0, 26.0, 0.0], "exp2: two layers (26 links) per passage, all in the end");
-    let exp1 = links_after_passages("exp1", &modes, &dir.path().join("exp1"));
+    let exp1 = links_after_passages(&scenario("exp1", &modes, &dir.path().join("exp1")));
     assert!(exp1[0] > exp2[0], "exp1 must miss links in passage 1 on this valley: {exp1:?}");
+}
+
+/// In the irregular valley's last passage the knife, past the last columns it cut, was far from the four
+/// columns left behind it, whose fit, extrapolated to the knife, lay 12 cm off the meat: following it, the
+/// local update drove the cutter into its stretched-elbow singularity, and the run failed (docs/results.md
+/// "Other meats"). Where the camera sees no guide line near the knife, Δy holds: the run ends, every passage
+/// cuts, and the controller says so (the warning, `plan_feasible` false in the summary).
+#[test]
+fn on_the_irregular_valley_the_online_update_holds_where_the_camera_sees_no_guide_line() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let modes = coarse("irregular-valley", dir.path());
+    let out = dir.path().join("exp2");
+    let summary = scenario("exp2", &modes, &out);
+    let after = links_after_passages(&summary);
+    assert_eq!(after.len(), 5, "{after:?}");
+    assert!(after.windows(2).all(|w| w[1] < w[0]) && after[0] < 130.0, "every passage cuts links: {after:?}");
+    assert_eq!(summary["plan_feasible"], Value::Bool(false), "{summary}");
+    let log = std::fs::read_to_string(out.join("fmu.log")).expect("fmu.log");
+    let held: Vec<&str> = log.lines().filter(|l| l.contains("the local update holds")).collect();
+    assert!(held.len() == 1 && held[0].contains("passage 5"), "{log}");
 }

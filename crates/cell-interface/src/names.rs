@@ -211,7 +211,8 @@ pub const GUIDE_DY: &str = "guide.dy";
 pub const PASSAGE: &str = "passage";
 /// The current phase, [`crate::Phase::number`] (Integer).
 pub const PHASE: &str = "phase";
-/// Controller output: false from the first passage whose plan failed a feasibility check (Boolean).
+/// Controller output: false from the first passage whose plan failed a feasibility check, or whose cut went
+/// where the camera sees no guide line near the knife (Boolean).
 pub const PLAN_FEASIBLE: &str = "plan_feasible";
 
 /// Controller parameter: experiment 2 (online local update, eqs. 18–19) when true.
