@@ -8,6 +8,7 @@
 
 use crate::camera::{self, Camera, Vision};
 use crate::cell::{seven, Cell, CellParams, CellState, CutMode};
+use crate::params::with_meat_defaults;
 use cell_interface::grid;
 use cell_interface::names::{self, Joint, Robot};
 use fmi2::export::variables::RealParam;
@@ -447,7 +448,8 @@ impl PlantFmu {
         Ok(match slot {
             Slot::CutterQ0(i) => self.params.cutter_q0[i],
             Slot::PullerQ0(i) => self.params.puller_q0[i],
-            Slot::Param(i) => (REAL_PARAMS[i].get)(&self.params),
+            // The value in force: for a parameter the meat sets, the meat's unless set (crate::params).
+            Slot::Param(i) => (REAL_PARAMS[i].get)(self.cell.params()),
             Slot::VisionParam(i) => (VISION_PARAMS[i].get)(&self.vision),
             Slot::CutterTau(i) => self.cell.cutter_tau[i],
             Slot::PullerTau(i) => self.cell.puller_tau[i],
@@ -516,7 +518,7 @@ impl PlantFmu {
     fn rebuild(&mut self) -> Result<(), String> {
         let _ = self.read_meat();
         let (tc, tp) = (self.cell.cutter_tau, self.cell.puller_tau);
-        self.cell = Cell::new(self.data.clone(), self.params.clone())?;
+        self.cell = Cell::new(self.data.clone(), with_meat_defaults(&self.params, &self.data.params))?;
         self.cell.cutter_tau = tc;
         self.cell.puller_tau = tp;
         self.needs_rebuild = false;

@@ -7,6 +7,7 @@
 //!   the vision primitives; the semi-implicit Euler integrator and its stability margins.
 //! - [`camera`]: the vision primitives as camera frames, held between frames.
 //! - [`fmu`]: the variable table (docs/design.md §4 names) and the [`fmi2::export::FmuModel`] glue.
+//! - [`params`]: the parameters whose start value stands for the loaded meat's.
 //!
 //! # Resources
 //! The FMU reads `resources/meat.modes` through `fmuResourceLocation`: the meat's modal file,
@@ -33,5 +34,6 @@
 pub mod camera;
 pub mod cell;
 pub mod fmu;
+pub mod params;
 
 fmi2::export_fmu!(fmu::PlantFmu);

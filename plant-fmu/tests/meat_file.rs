@@ -9,29 +9,28 @@ use cell_interface::names::{self, Joint, Robot, MEAT_FILE};
 use fmi2::import::{Fmu, ImportError, Instance};
 use meat::material::Material;
 use meat::mesh::Resolution;
-use meat::modal_file::ModalData;
+use meat::modal_file::{ModalData, StoredParams};
 use meat::pipeline::{ReduceParams, Reduction};
 use plant::cell::{Cell, CellParams};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-/// A coarse meat twice as dense as the default (6 × 3 × 5 elements, 20 modes per muscle and B's grasp
-/// corrections), written to `dir`.
-fn other_meat(dir: &Path) -> PathBuf {
-    let params = ReduceParams {
-        resolution: Resolution { nx: 6, ny: 3, nz: 5 },
-        modes_a: 20,
-        modes_b: 20,
-        material_a: Material { density: 2100.0, ..Material::default() },
-        material_b: Material { density: 2100.0, ..Material::default() },
-        ..Default::default()
-    };
+/// A coarse meat (6 × 3 × 5 elements, 20 modes per muscle and B's grasp corrections) with `params`' other
+/// fields, written to `dir/name`.
+fn coarse_meat(dir: &Path, name: &str, params: ReduceParams) -> PathBuf {
+    let params = ReduceParams { resolution: Resolution { nx: 6, ny: 3, nz: 5 }, modes_a: 20, modes_b: 20, ..params };
     let (modes_a, modes_b) = (params.modes_a, params.modes_b);
     let red = Reduction::new(params).expect("reduce");
     let (ma, mb) = red.modes(modes_a, modes_b, true).expect("modes");
-    let path = dir.join("dense.modes");
+    let path = dir.join(name);
     red.modal_data(&ma, &mb).write(&path).expect("write the modal file");
     path
+}
+
+/// A coarse meat twice as dense as the default, written to `dir`.
+fn other_meat(dir: &Path) -> PathBuf {
+    let dense = Material { density: 2100.0, ..Material::default() };
+    coarse_meat(dir, "dense.modes", ReduceParams { material_a: dense, material_b: dense, ..Default::default() })
 }
 
 struct Plant {
@@ -85,9 +84,10 @@ impl Plant {
     }
 }
 
-/// The same outputs from a cell built from `data` (camera: the frame at t = 0, the only one before 40 ms).
-fn cell_outputs(data: ModalData, steps: usize) -> Vec<u64> {
-    let mut cell = Cell::new(data, CellParams::default()).expect("the cell builds");
+/// The same outputs from a cell built from `data` with `params` (camera: the frame at t = 0, the only one
+/// before 40 ms).
+fn cell_outputs(data: ModalData, params: CellParams, steps: usize) -> Vec<u64> {
+    let mut cell = Cell::new(data, params).expect("the cell builds");
     let frame = cell.link_midpoints();
     for _ in 0..steps {
         cell.advance(1e-3).expect("a step");
@@ -115,12 +115,42 @@ fn another_meat_file_sets_everything_that_follows_from_the_meat() {
     shipped.init(None).expect("the default initializes");
     // At rest: the initial midpoints and camera frame of the loaded meat; after 30 ms under zero torques
     // (the arms fall, the grasp spring drags B): its masses, modes and grasp rest offset.
-    assert_eq!(dense.outputs(), cell_outputs(data.clone(), 0), "at t = 0");
+    assert_eq!(dense.outputs(), cell_outputs(data.clone(), CellParams::default(), 0), "at t = 0");
     dense.steps(30);
     shipped.steps(30);
-    assert_eq!(dense.outputs(), cell_outputs(data, 30), "at t = 30 ms");
-    assert_eq!(shipped.outputs(), cell_outputs(default, 30), "the default meat");
+    assert_eq!(dense.outputs(), cell_outputs(data, CellParams::default(), 30), "at t = 30 ms");
+    assert_eq!(shipped.outputs(), cell_outputs(default, CellParams::default(), 30), "the default meat");
     assert_ne!(dense.outputs(), shipped.outputs());
+}
+
+/// A meat whose description gives other link properties (`[links]` stiffness 800 N/m, damping 5 N·s/m) has
+/// them in the plant unless the parameter is set (plant-fmu/src/params.rs): left at its start value, or set to
+/// it as tools that write every start value back do, the file's; set to another value, that one. The value
+/// in force reads back, and the run is that of a cell built with it.
+#[test]
+fn a_meats_link_properties_hold_unless_the_parameter_is_set_to_another_value() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let stored = StoredParams { link_stiffness: 800.0, link_damping: 5.0, ..StoredParams::default() };
+    let path = coarse_meat(dir.path(), "links.modes", ReduceParams { stored, ..Default::default() });
+    let data = ModalData::read(&path).expect("the file reads");
+    let fmu = Fmu::load(common::plant_fmu()).expect("the FMU loads");
+    let start = CellParams::default();
+    let with_links = |k: f64| CellParams { link_stiffness: k, link_damping: 5.0, ..start.clone() };
+    let (k, c) = ("link_stiffness", "link_damping");
+    for (set, in_force) in [(None, 800.0), (Some(start.link_stiffness), 800.0), (Some(600.0), 600.0)] {
+        let mut p = Plant::instantiated(&fmu);
+        if let Some(v) = set {
+            p.inst.set_real(&[p.vr[k]], &[v]).expect("set before initialization");
+        }
+        p.init(Some(path.to_str().expect("a UTF-8 path"))).unwrap_or_else(|e| panic!("{e}: {}", p.log()));
+        let mut read = [f64::NAN; 2];
+        p.inst.get_real(&[p.vr[k], p.vr[c]], &mut read).expect("the parameters read back");
+        assert_eq!(read, [in_force, 5.0], "{k} set to {set:?}");
+        p.steps(30);
+        assert_eq!(p.outputs(), cell_outputs(data.clone(), with_links(in_force), 30), "{k} set to {set:?}");
+    }
+    // the link properties show in those 30 ms
+    assert_ne!(cell_outputs(data.clone(), with_links(800.0), 30), cell_outputs(data, start, 30));
 }
 
 /// The damaged files: what is written (None: nothing), what the log must say.
