@@ -20,6 +20,8 @@ use crate::summary::{
 };
 use crate::system::{parse_setting, Setting, System, VarRef};
 use fmi2::model_description::{BaseType, Causality};
+use meat::description::MeatDescription;
+use meat::modal_file::ModalData;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -39,6 +41,9 @@ pub struct RunReport {
     pub stopped: Option<Stop>,
     /// What was written to summary.json.
     pub summary: Summary,
+    /// For `--experiment`: the description the plant's modal file records (the meat the scenario's metrics
+    /// measure); None otherwise, or for a file that records none.
+    pub meat: Option<MeatDescription>,
 }
 
 /// The stepping's figures, for the report and the summary.
@@ -48,6 +53,7 @@ struct Stepped {
     final_time: f64,
     wall: f64,
     stopped: Option<Stop>,
+    meat: Option<MeatDescription>,
 }
 
 /// Why the stepping ended before the stop time, at the last communication point reached.
@@ -100,6 +106,7 @@ pub fn run(args: &RunArgs) -> Result<RunReport> {
         wall: s.wall,
         stopped: s.stopped,
         summary,
+        meat: s.meat,
     })
 }
 
@@ -160,7 +167,9 @@ fn run_into(
         "master: {how}{steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}",
         out.display()
     );
-    Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, stopped })
+    let modal_file = args.experiment.as_ref().and_then(|_| plant_modal_file(&system, &settings));
+    let meat = modal_file.and_then(|f| ModalData::read(&f).ok()).and_then(|d| d.description);
+    Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, stopped, meat })
 }
 
 /// `--record`, and with `--replay` what the replay needs (every output is recorded when `--record` is absent).
@@ -172,21 +181,26 @@ fn record_patterns(args: &RunArgs) -> Vec<String> {
     patterns
 }
 
-/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file (its `meat_file`
-/// if set).
-fn write_replay(system: &System, settings: &[Setting], out: &Path) -> Result<()> {
+/// The plant instance's modal file (its `meat_file` if set, else the one it ships); None without an instance
+/// `plant`.
+fn plant_modal_file(system: &System, settings: &[Setting]) -> Option<PathBuf> {
     use cell_interface::names::{MEAT_FILE, PLANT};
-    let (i, plant) = system
-        .index(PLANT)
-        .and_then(|i| Some((i, system.components.get(i)?)))
-        .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?;
+    let i = system.index(PLANT)?;
+    let plant = system.components.get(i)?;
     let meat_file = system.find_in(i, MEAT_FILE).ok().and_then(|r| {
         settings.iter().rev().find(|s| s.target == r).and_then(|s| match &s.value {
             crate::system::Value::String(v) => Some(v.as_str()),
             _ => None,
         })
     });
-    let w = crate::replay::write(out, &crate::replay::modal_file(&plant.fmu, meat_file))?;
+    Some(crate::replay::modal_file(&plant.fmu, meat_file))
+}
+
+/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file.
+fn write_replay(system: &System, settings: &[Setting], out: &Path) -> Result<()> {
+    let modal_file = plant_modal_file(system, settings)
+        .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?;
+    let w = crate::replay::write(out, &modal_file)?;
     eprintln!(
         "master: replay: {} and {} ({} frames, written in {:.2} s)",
         w.glb.display(),

@@ -14,6 +14,7 @@
 //! and `passages` parameters in its model description, plus [`STOP_MARGIN`].
 
 pub mod figures;
+pub mod geometry;
 pub mod metrics;
 pub mod summary;
 
@@ -237,7 +238,7 @@ fn run_and_judge(args: &RunArgs, experiment: &str, seq: Sequence, figures: bool)
     }
     let out = report.out.clone();
     let csv = out.join("results.csv");
-    let data = metrics::Data::read(&csv)?;
+    let data = metrics::Data::read(&csv, geometry::MeatGeometry::of(report.meat.as_ref()))?;
     let m = metrics::compute(&data, &seq, report.wall, report.final_time);
     let files = if figures { figures::experiment(&out, experiment, &data, &m)? } else { Vec::new() };
     let summary = ScenarioSummary {

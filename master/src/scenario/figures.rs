@@ -107,16 +107,18 @@ pub fn passage_lines(d: &Data, p: u32) -> Vec<Line> {
     let Some(&i0) = rows.first() else { return Vec::new() };
     let z = d.knife[2][i0];
     let (xs, ys) = (d.links_x(i0), d.links_y(i0));
+    let (x_lo, x_hi) = d.meat.x_span();
+    let along = |k: usize| x_lo + (x_hi - x_lo) * k as f64 / 120.0;
     let initial: Vec<(f64, f64)> = (0..=120)
         .filter_map(|k| {
-            let x = 0.37 + 0.26 * k as f64 / 120.0;
-            metrics::surface(xs, ys, x, z).map(|(y, _)| (mm(x), mm(y)))
+            let x = along(k);
+            d.meat.surface(xs, ys, x, z).map(|(y, _)| (mm(x), mm(y)))
         })
         .collect();
     let (a0, a1, a2) = (d.guide[0][i0], d.guide[1][i0], d.guide[2][i0]);
     let fitted: Vec<(f64, f64)> = (0..=120)
         .map(|k| {
-            let x = 0.37 + 0.26 * k as f64 / 120.0;
+            let x = along(k);
             (mm(x), mm(a2 * x * x + a1 * x + a0))
         })
         .collect();
@@ -131,8 +133,8 @@ pub fn passage_lines(d: &Data, p: u32) -> Vec<Line> {
         .collect();
     let initial_top: Vec<(f64, f64)> = (0..=120)
         .filter_map(|k| {
-            let x = 0.37 + 0.26 * k as f64 / 120.0;
-            metrics::top_intact_guide(xs, ys, d.links_intact(i0), x).map(|(y, _)| (mm(x), mm(y)))
+            let x = along(k);
+            d.meat.top_intact_guide(xs, ys, d.links_intact(i0), x).map(|(y, _)| (mm(x), mm(y)))
         })
         .collect();
     let knife = rows.iter().map(|&i| (mm(d.knife[0][i]), mm(d.knife[1][i]))).collect();

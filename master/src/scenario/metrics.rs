@@ -1,24 +1,23 @@
 //! The scenario metrics of docs/design.md §6, from the recorded `results.csv`.
 //!
 //! The guide line is measured independently of the controller, from the plant's ground-truth link midpoints
-//! and flags (`truth.link[k].*`, not what the camera saw): the
-//! deformed aponeurosis surface y(x, z) is interpolated on the 13 × 10 grid of all link midpoints
-//! (piecewise linear in x along each layer using the midpoints' recorded x and y, linear in z between the
-//! two layers bracketing the knife; the layers' nominal depths are used for z, as the midpoints move less
-//! than 1.5 mm in z, which changes y by under 0.25 mm through the surface's 0.15 slope in z). Below the
-//! bottom layer (passage 5 cuts at 0.27 m, the bottom layer is at 0.275 m) the bottom layer is continued
-//! with the design's slope ∂y/∂z = 0.15. The distance is perpendicular in the xy plane:
-//! |y_knife − y_s(x_knife, z_knife)| / √(1 + (∂y_s/∂x)²). Only samples whose knife x lies within the grid
-//! (the links' x range) count.
+//! and flags (`truth.link[k].*`, not what the camera saw), against the loaded meat's geometry
+//! ([`MeatGeometry`]: its link grid and surface, not the default block's): the deformed aponeurosis surface
+//! y(x, z) is interpolated on the 13 × 10 grid of all link midpoints (piecewise linear in x along each layer
+//! using the midpoints' recorded x and y, linear in z between the two layers bracketing the knife at their
+//! rest depths, as the midpoints move less than 1.5 mm in z, which changes y by under 0.25 mm through the
+//! default surface's 0.15 slope in z). Below the bottom layer (the last passage may cut there: on the default
+//! block at 0.27 m, 5 mm below it) the bottom layer is continued with the described surface's shape. The
+//! distance is perpendicular in the xy plane: |y_knife − y_s(x_knife, z_knife)| / √(1 + (∂y_s/∂x)²). Only
+//! samples whose knife x lies within the grid (the links' x range) count.
 
+use super::geometry::MeatGeometry;
 use crate::error::{Error, Result};
-use cell_interface::grid::{self, layer_z, COLUMNS, LAYERS, LINKS};
+use cell_interface::grid::LINKS;
 use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
 use cell_interface::Phase;
 use std::path::Path;
 
-/// The nominal surface's lean ∂y_s/∂z (docs/design.md §2.2), used only below the bottom layer.
-pub const NOMINAL_DYDZ: f64 = 0.15;
 /// Half the aponeurosis thickness plus the cutting tolerance, g/2 + d (m).
 pub const LAYER_HALF_WIDTH: f64 = 0.002 + 0.002;
 /// The pulling force set point (N).
@@ -47,6 +46,8 @@ pub struct Data {
     pub link_intact: Vec<bool>,
     /// The controller's `plan_feasible` per row; empty when the results do not have it.
     pub plan_feasible: Vec<bool>,
+    /// The meat the plant ran.
+    pub meat: MeatGeometry,
 }
 
 impl Data {
@@ -66,8 +67,8 @@ impl Data {
         &self.link_intact[row * LINKS..(row + 1) * LINKS]
     }
 
-    /// Reads the columns from a `results.csv` written with [`super::record`].
-    pub fn read(path: &Path) -> Result<Data> {
+    /// Reads the columns from a `results.csv` written with [`super::record`] of a run on `meat`.
+    pub fn read(path: &Path, meat: MeatGeometry) -> Result<Data> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         let mut lines = text.lines();
         let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
@@ -98,7 +99,7 @@ impl Data {
         let c_ly: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_coord(k, 1))).collect::<Result<_>>()?;
         let c_li: Vec<usize> = (0..LINKS).map(|k| plant(&names::truth_link_intact(k))).collect::<Result<_>>()?;
         let c_pf = controller(names::PLAN_FEASIBLE).ok();
-        let mut d = Data::default();
+        let mut d = Data { meat, ..Data::default() };
         let mut fields: Vec<f64> = Vec::with_capacity(header.len());
         for (n, line) in lines.enumerate() {
             if line.is_empty() {
@@ -154,73 +155,10 @@ impl Data {
     }
 }
 
-/// y and ∂y/∂x of layer `l` at `x`, piecewise linear over its 13 columns; `None` outside them.
-fn layer_y(xs: &[f64], ys: &[f64], l: usize, x: f64) -> Option<(f64, f64)> {
-    for c in 0..COLUMNS - 1 {
-        let (i0, i1) = (c * LAYERS + l, (c + 1) * LAYERS + l);
-        let (x0, x1) = (xs[i0], xs[i1]);
-        if x >= x0 && x <= x1 && x1 > x0 {
-            let s = (ys[i1] - ys[i0]) / (x1 - x0);
-            return Some((ys[i0] + s * (x - x0), s));
-        }
-    }
-    None
-}
-
-/// The aponeurosis surface at (x, z) from the link midpoints `xs`, `ys` of one row: (y, ∂y/∂x).
-pub fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
-    let bottom = LAYERS - 1;
-    if z >= layer_z(0) {
-        return layer_y(xs, ys, 0, x);
-    }
-    if z <= layer_z(bottom) {
-        return layer_y(xs, ys, bottom, x).map(|(y, s)| (y + NOMINAL_DYDZ * (z - layer_z(bottom)), s));
-    }
-    let l = (((grid::Z_TOP - z) / grid::Z_STEP).floor() as usize).min(bottom - 1);
-    let w = (layer_z(l) - z) / grid::Z_STEP;
-    let (ya, sa) = layer_y(xs, ys, l, x)?;
-    let (yb, sb) = layer_y(xs, ys, l + 1, x)?;
-    Some(((1.0 - w) * ya + w * yb, (1.0 - w) * sa + w * sb))
-}
-
-/// The current guide line as docs/design.md §3 defines it, from the plant alone: per column the midpoint of the
-/// top intact link, piecewise linear in x; (y, ∂y/∂x) at `x`. Before the first column with an intact link
-/// (in the last passage nothing intact remains behind the knife, which is at most one column spacing
-/// behind the first intact column) the first segment is continued for up to [`GUIDE_EXTRAPOLATION`];
-/// `None` elsewhere outside the intact columns.
-pub fn top_intact_guide(xs: &[f64], ys: &[f64], intact: &[bool], x: f64) -> Option<(f64, f64)> {
-    let top = |c: usize| (0..LAYERS).map(|l| c * LAYERS + l).find(|&i| intact[i]);
-    let mut prev: Option<usize> = None;
-    let mut first: Option<(usize, usize)> = None;
-    for c in 0..COLUMNS {
-        let Some(i1) = top(c) else { continue };
-        if let Some(i0) = prev {
-            let (x0, x1) = (xs[i0], xs[i1]);
-            if x1 > x0 && first.is_none() {
-                first = Some((i0, i1));
-            }
-            if x >= x0 && x <= x1 && x1 > x0 {
-                let s = (ys[i1] - ys[i0]) / (x1 - x0);
-                return Some((ys[i0] + s * (x - x0), s));
-            }
-        }
-        prev = Some(i1);
-    }
-    let (i0, i1) = first?;
-    if x < xs[i0] && x >= xs[i0] - GUIDE_EXTRAPOLATION {
-        let s = (ys[i1] - ys[i0]) / (xs[i1] - xs[i0]);
-        return Some((ys[i0] + s * (x - xs[i0]), s));
-    }
-    None
-}
-
-/// How far before the first intact column the guide line is continued (m): a column spacing and a bit.
-pub const GUIDE_EXTRAPOLATION: f64 = 0.025;
-
 /// The knife's distance to the top-intact guide line at row `i` (guide y, perpendicular distance).
 pub fn top_guide_distance(d: &Data, i: usize) -> Option<(f64, f64)> {
     let (x, y) = (d.knife[0][i], d.knife[1][i]);
-    let (yg, s) = top_intact_guide(d.links_x(i), d.links_y(i), d.links_intact(i), x)?;
+    let (yg, s) = d.meat.top_intact_guide(d.links_x(i), d.links_y(i), d.links_intact(i), x)?;
     Some((yg, perpendicular(y, yg, s)))
 }
 
@@ -232,7 +170,7 @@ pub fn perpendicular(y: f64, yc: f64, slope: f64) -> f64 {
 /// The knife's distance to the surface at row `i` (signed y difference, perpendicular distance).
 pub fn surface_distance(d: &Data, i: usize) -> Option<(f64, f64, f64)> {
     let (x, y, z) = (d.knife[0][i], d.knife[1][i], d.knife[2][i]);
-    let (ys, s) = surface(d.links_x(i), d.links_y(i), x, z)?;
+    let (ys, s) = d.meat.surface(d.links_x(i), d.links_y(i), x, z)?;
     Some((ys, y - ys, perpendicular(y, ys, s)))
 }
 
@@ -513,6 +451,15 @@ pub fn markdown_table(exps: &[(String, &Metrics)]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cell_interface::grid::{self, layer_z, COLUMNS, LAYERS};
+
+    fn surface(xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
+        MeatGeometry::default().surface(xs, ys, x, z)
+    }
+
+    fn top_intact_guide(xs: &[f64], ys: &[f64], intact: &[bool], x: f64) -> Option<(f64, f64)> {
+        MeatGeometry::default().top_intact_guide(xs, ys, intact, x)
+    }
 
     fn grid(f: impl Fn(f64, f64) -> f64) -> (Vec<f64>, Vec<f64>) {
         let mut xs = vec![0.0; LINKS];
