@@ -7,7 +7,7 @@
 
 mod common;
 
-use cell_interface::names::PLANT;
+use cell_interface::names::{CONTROLLER, DEPTHS, PLANT};
 use common::packed;
 use meat::description::MeatDescription;
 use meat::mesh::Resolution;
@@ -29,6 +29,11 @@ fn coarse(name: &str, dir: &Path) -> PathBuf {
 
 /// `experiment` on the meat of `modes` into `out`, which must run to its end; the scenario's summary.
 fn scenario(experiment: &str, modes: &Path, out: &Path) -> Value {
+    scenario_with(experiment, modes, &[], out)
+}
+
+/// The same with `--set` values `set`.
+fn scenario_with(experiment: &str, modes: &Path, set: &[String], out: &Path) -> Value {
     let status = Command::new(env!("CARGO_BIN_EXE_master"))
         .arg("run")
         .arg("--plant")
@@ -47,6 +52,7 @@ fn scenario(experiment: &str, modes: &Path, out: &Path) -> Value {
         ])
         .arg("--set")
         .arg(format!("{PLANT}.meat_file={}", modes.display()))
+        .args(set.iter().flat_map(|s| ["--set", s]))
         .arg("--out")
         .arg(out)
         .status()
@@ -91,4 +97,31 @@ fn on_the_irregular_valley_the_online_update_holds_where_the_camera_sees_no_guid
     let log = std::fs::read_to_string(out.join("fmu.log")).expect("fmu.log");
     let held: Vec<&str> = log.lines().filter(|l| l.contains("the local update holds")).collect();
     assert!(held.len() == 1 && held[0].contains("passage 5"), "{log}");
+}
+
+/// A block 20 % longer and deeper (examples/meats/long-deep.toml), with the controller's cut geometry set to it
+/// as the example says: both experiments cut two layers per passage, and the metrics measure the knife against
+/// the meat's own layers (12 mm apart, the bottom at 0.256 m), not the default block's (10 mm, 0.275 m), on
+/// which exp2's knife–surface distance grew with depth (RMS 2.0, 2.8, 3.5, 3.9 mm in passages 1–4).
+#[test]
+fn on_a_longer_deeper_block_the_metrics_follow_the_meats_link_grid() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let modes = coarse("long-deep", dir.path());
+    let depths = [0.346, 0.322, 0.298, 0.274, 0.25];
+    let mut set: Vec<String> = ["block.x_start=0.356", "block.x_end=0.644", "approach_margin=0.024"]
+        .iter()
+        .map(|s| format!("{CONTROLLER}.{s}"))
+        .collect();
+    set.extend(depths.iter().zip(DEPTHS).map(|(d, name)| format!("{CONTROLLER}.{name}={d}")));
+    let mut passages = Vec::new();
+    for experiment in ["exp1", "exp2"] {
+        let summary = scenario_with(experiment, &modes, &set, &dir.path().join(experiment));
+        assert_eq!(links_after_passages(&summary), [104.0, 78.0, 52.0, 26.0, 0.0], "{experiment}");
+        assert_eq!(summary["plan_feasible"], Value::Bool(true), "{experiment}");
+        passages = summary["passages"].as_array().expect("passages").clone();
+    }
+    for p in &passages[..4] {
+        let rms = p["distance_to_surface_at_knife_depth"]["rms_mm"].as_f64().expect("an RMS");
+        assert!(rms < 2.0, "exp2, passage {}: knife–surface RMS {rms} mm", p["passage"]);
+    }
 }

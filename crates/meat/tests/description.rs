@@ -120,7 +120,7 @@ fn the_rest_link_midpoints_lie_on_the_described_surface() {
 /// docs/meat-description.md gives the command that reduces them in full).
 #[test]
 fn every_example_meat_passes_the_checks() {
-    for name in ["default.toml", "stiff.toml", "tilted-valley.toml", "irregular-valley.toml"] {
+    for name in ["default.toml", "stiff.toml", "tilted-valley.toml", "irregular-valley.toml", "long-deep.toml"] {
         example(name).reduce_params().unwrap_or_else(|e| panic!("{name}: {e}"));
     }
 }
