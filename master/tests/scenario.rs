@@ -5,7 +5,6 @@
 mod common;
 
 use common::packed;
-use master::scenario::metrics::LAYER_HALF_WIDTH;
 use master::scenario::{run_experiment, Scenario};
 
 #[test]
@@ -104,7 +103,7 @@ fn both_experiments_in_full_cut_every_link_and_the_local_update_tracks_closer() 
         assert!(m.within_open_layer, "open-layer margin {} mm", m.open_layer_margin * 1e3);
         for p in &m.passages[..4] {
             assert!(
-                p.to_surface.max <= LAYER_HALF_WIDTH,
+                p.to_surface.max <= m.layer_half_width,
                 "passage {}: knife {} mm from the surface",
                 p.passage,
                 p.to_surface.max * 1e3

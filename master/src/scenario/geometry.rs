@@ -5,16 +5,29 @@
 
 use cell_interface::grid::{COLUMNS, LAYERS};
 use meat::description::MeatDescription;
+use meat::geometry::BlockGeometry;
 use meat::links::LinkGrid;
 use meat::surface::CuttingSurface;
 
-/// The loaded meat's link grid and surface.
-#[derive(Debug, Clone, Default)]
+/// The plant's default cut tolerance d (m): a link within d of the knife in the xy plane is cut.
+pub const CUT_TOLERANCE: f64 = 0.002;
+
+/// The loaded meat's link grid, surface and layer.
+#[derive(Debug, Clone)]
 pub struct MeatGeometry {
     /// Where the links are at rest: 13 columns × 10 layers (the FMUs' interface), placed by the meat.
     pub grid: LinkGrid,
     /// The described surface y_s(x, z) (m), at rest.
     surface: CuttingSurface,
+    /// The aponeurosis layer's thickness g (m).
+    layer_thickness: f64,
+}
+
+impl Default for MeatGeometry {
+    fn default() -> Self {
+        let block = BlockGeometry::default();
+        MeatGeometry { grid: LinkGrid::default(), surface: block.surface, layer_thickness: block.layer_thickness }
+    }
 }
 
 /// y and ∂y/∂x of layer `l` at `x`, piecewise linear over its 13 columns' midpoints; `None` outside them.
@@ -37,7 +50,13 @@ impl MeatGeometry {
         let Some(d) = description else { return MeatGeometry::default() };
         // The description was checked when it was reduced; a surface that no longer builds leaves the default.
         let surface = d.reduce_params().map(|p| p.geometry.surface).unwrap_or_default();
-        MeatGeometry { grid: d.link_grid(), surface }
+        MeatGeometry { grid: d.link_grid(), surface, layer_thickness: d.block.layer_thickness }
+    }
+
+    /// Half the aponeurosis layer plus the cut tolerance, g/2 + d (m): how far from the surface the knife
+    /// still cuts links without leaving the closed layer.
+    pub fn layer_half_width(&self) -> f64 {
+        0.5 * self.layer_thickness + CUT_TOLERANCE
     }
 
     /// z of layer `l` at rest (m).
@@ -141,6 +160,10 @@ mod tests {
         assert!((y - y_s(0.5, 0.26)).abs() > 2.5e-3, "{y}");
         let (lo, hi) = g.x_span();
         assert!((lo - 0.344).abs() < 1e-12 && (hi - 0.656).abs() < 1e-12);
+        // the closed layer the knife should stay in: the meat's g/2 + d
+        assert_eq!(MeatGeometry::default().layer_half_width(), 0.004);
+        let thick = MeatDescription::from_toml("[block]\nlayer_thickness = 0.006").expect("a description");
+        assert!((MeatGeometry::of(Some(&thick)).layer_half_width() - 0.005).abs() < 1e-15);
     }
 
     #[test]

@@ -18,8 +18,6 @@ use cell_interface::names::{self, Joint, Robot, CONTROLLER, PLANT};
 use cell_interface::Phase;
 use std::path::Path;
 
-/// Half the aponeurosis thickness plus the cutting tolerance, g/2 + d (m).
-pub const LAYER_HALF_WIDTH: f64 = 0.002 + 0.002;
 /// The pulling force set point (N).
 pub const PULL: f64 = 100.0;
 /// The controller's recorded `phase` while cutting.
@@ -281,6 +279,8 @@ pub struct Metrics {
     pub force_before_last: Force,
     /// Largest knife–surface distance during the cuts, against g/2 + d.
     pub max_excursion: f64,
+    /// The meat's g/2 + d (m).
+    pub layer_half_width: f64,
     pub within_layer: bool,
     pub open_layer_margin: f64,
     pub within_open_layer: bool,
@@ -332,7 +332,8 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
             if let Some((_, _, dist)) = surface_distance(d, i) {
                 q.to_surface.add(dist);
                 q.to_controller.add(guide_distance(d, i));
-                q.open_layer_margin = q.open_layer_margin.max(dist - (LAYER_HALF_WIDTH + 0.5 * d.opening[i].max(0.0)));
+                q.open_layer_margin =
+                    q.open_layer_margin.max(dist - (d.meat.layer_half_width() + 0.5 * d.opening[i].max(0.0)));
             }
             if let Some((_, dist)) = top_guide_distance(d, i) {
                 q.to_guide.add(dist);
@@ -349,7 +350,8 @@ pub fn compute(d: &Data, seq: &super::Sequence, wall: f64, final_time: f64) -> M
         m.passages.push(q);
     }
     m.max_excursion = m.to_surface.max;
-    m.within_layer = m.to_surface.n > 0 && m.max_excursion <= LAYER_HALF_WIDTH;
+    m.layer_half_width = d.meat.layer_half_width();
+    m.within_layer = m.to_surface.n > 0 && m.max_excursion <= m.layer_half_width;
     m.within_open_layer = m.to_surface.n > 0 && m.open_layer_margin <= 0.0;
     m.puller_y_initial = py.first().copied().unwrap_or(f64::NAN);
     m.puller_y_final = py.last().copied().unwrap_or(f64::NAN);

@@ -1,7 +1,7 @@
 //! The `"scenario"` key of an experiment's `summary.json`: its metrics (docs/design.md §6) and how it was run.
 //! Distances in mm, forces in N, positions in m, times in s; a metric without samples is `null`.
 
-use super::metrics::{Dist, Force, Metrics, Passage, LAYER_HALF_WIDTH, PULL};
+use super::metrics::{Dist, Force, Metrics, Passage, PULL};
 use super::Sequence;
 use crate::summary::Summary;
 use serde::Serialize;
@@ -187,7 +187,7 @@ impl From<&Metrics> for MetricsSummary {
                 pull_force: (&m.force).into(),
                 pull_force_passages_before_last: (&m.force_before_last).into(),
                 max_excursion_mm: m.max_excursion * 1e3,
-                layer_half_width_mm: LAYER_HALF_WIDTH * 1e3,
+                layer_half_width_mm: m.layer_half_width * 1e3,
                 within_layer: m.within_layer,
                 open_layer_margin_mm: m.open_layer_margin * 1e3,
                 within_open_layer: m.within_open_layer,
