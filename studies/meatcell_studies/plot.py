@@ -1,12 +1,13 @@
 """`study plot DIR`: figures of a results folder, in DIR/plots/ as SVG and PNG. A swept grid parameter: each metric
-against it, one column per experiment; two swept grid parameters: a map of the success rate over them; sampled
-parameters: histograms of the metrics, each metric against each sampled parameter, and the success rate with its
-Wilson interval. "Success" is the study file's
-`[success]` conditions (docs/studies.md), or a completed run when it has none."""
+against it, one column per experiment, and the success rate against it with its Wilson interval; two swept grid
+parameters: a map of the success rate over them, and one of each success condition; sampled parameters: histograms
+of the metrics, each metric and the success rate against each sampled parameter, and the overall success rate.
+"Success" is the study file's `[success]` conditions (docs/studies.md), or a completed run when it has none."""
 from __future__ import annotations
 
 import math
 import pathlib
+import re
 
 import matplotlib
 
@@ -20,6 +21,7 @@ METRICS_PER_FIGURE = 6
 SET_UP = {"scenario.cut.layer_half_width_mm", "scenario.links_intact_initial", "scenario.puller_y_initial_m",
           "scenario.stop"}
 Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile: a 95 % two-sided interval
+BINS = 5  # a sampled parameter's range is cut into this many equal bins for its success rate
 
 
 def plot(folder) -> list:
@@ -35,33 +37,49 @@ def plot(folder) -> list:
     swept = [name for name, values in study.grid.items() if len(values) > 1]
     metrics = metric_columns(rows, study.plot)
     written = []
+    groups = condition_groups(study.success)
     for name in swept:
-        written += sweep_figures(rows, name, study.experiments, metrics, out, line=len(swept) == 1)
+        others = [n for n in swept if n != name]
+        written += sweep_figures(rows, name, study.experiments, metrics, out, line=not others,
+                                 colour=others[0] if len(others) == 1 else None)
+        written += save(success_curves(rows, name, study.experiments, groups, bins=None),
+                        out / f"success-{_slug(name)}")
     if len(swept) == 2:
         written += save(success_map(rows, swept, study.experiments), out / "map")
+        if groups:
+            written += save(condition_maps(rows, swept, study.experiments, groups), out / "map-conditions")
     if study.sampling:
         written += save(histograms(rows, metrics, study.experiments), out / "histograms")
         for name in sorted(study.sampling.parameters):
             written += sweep_figures(rows, name, study.experiments, metrics, out, line=False)
+            written += save(success_curves(rows, name, study.experiments, groups, bins=BINS),
+                            out / f"success-{_slug(name)}")
     written += save(success_rates(rows, study.experiments), out / "success")
     return written
 
 
 def succeeded(row: dict, conditions: dict) -> bool:
     """A completed run that meets every condition; a condition on a missing or null metric does not hold."""
-    if row.get("status") != "completed":
+    return row.get("status") == "completed" and all(_meets(row.get(c), cond) for c, cond in conditions.items())
+
+
+def _meets(value, cond: dict) -> bool:
+    if value is None:
         return False
+    if "equals" in cond and value != cond["equals"]:
+        return False
+    if "min" in cond and not value >= cond["min"]:
+        return False
+    return not ("max" in cond and not value <= cond["max"])
+
+
+def condition_groups(conditions: dict) -> dict:
+    """The success conditions by metric, the items of a list metric together (`links_intact_after_passage[1]` …
+    `[5]`: one group), so each group's figure says which part of success fails."""
+    groups = {}
     for column, cond in conditions.items():
-        value = row.get(column)
-        if value is None:
-            return False
-        if "equals" in cond and value != cond["equals"]:
-            return False
-        if "min" in cond and not value >= cond["min"]:
-            return False
-        if "max" in cond and not value <= cond["max"]:
-            return False
-    return True
+        groups.setdefault(re.sub(r"\[\d+\]$", "", column), {})[column] = cond
+    return groups
 
 
 def wilson(successes: int, n: int, z: float = Z95) -> tuple:
@@ -84,30 +102,42 @@ def metric_columns(rows: list, chosen=()) -> list:
         n.startswith("scenario.") and "[" not in n and not n.endswith(".samples") and n not in SET_UP))
 
 
-def sweep_figures(rows, name, experiments, metrics, out, line: bool) -> list:
+def sweep_figures(rows, name, experiments, metrics, out, line: bool, colour=None) -> list:
+    """Each metric against `name`, a column per experiment; with `colour`, the points coloured by that other
+    swept parameter, so its effect shows at each value of `name`."""
     written = []
     for page, start in enumerate(range(0, len(metrics), METRICS_PER_FIGURE), start=1):
         chunk = metrics[start:start + METRICS_PER_FIGURE]
         fig, axes = plt.subplots(len(chunk), len(experiments), squeeze=False, sharex=True, sharey="row",
-                                 figsize=(4.5 * len(experiments), 2.2 * len(chunk)))
+                                 figsize=(4.5 * len(experiments) + (1 if colour else 0), 2.2 * len(chunk)),
+                                 layout="constrained" if colour else None)
         for col, experiment in enumerate(experiments):
             mine = [r for r in rows if r["experiment"] == experiment and _number(r.get(name))]
             for i, metric in enumerate(chunk):
-                _sweep_panel(axes[i][col], mine, name, metric, line)
+                points = _sweep_panel(axes[i][col], mine, name, metric, line, colour)
             axes[0][col].set_title(f"{experiment} ({sum(r['status'] != 'completed' for r in mine)} failed)")
             axes[-1][col].set_xlabel(name)
+        if colour and points is not None:
+            fig.colorbar(points, ax=axes.ravel().tolist(), label=colour, shrink=0.5)
         written += save(fig, out / f"sweep-{_slug(name)}-{page}")
     return written
 
 
-def _sweep_panel(ax, rows, name, metric, line: bool):
+def _sweep_panel(ax, rows, name, metric, line: bool, colour=None):
+    """Returns the coloured points (for the colour bar), or None."""
     done = sorted((r for r in rows if r["status"] == "completed" and _number(r.get(metric))), key=lambda r: r[name])
-    ax.plot([r[name] for r in done], [r[metric] for r in done], "o-" if line else "o", ms=3)
+    points = None
+    if colour:
+        points = ax.scatter([r[name] for r in done], [r[metric] for r in done], c=[r[colour] for r in done], s=9,
+                            cmap="viridis")
+    else:
+        ax.plot([r[name] for r in done], [r[metric] for r in done], "o-" if line else "o", ms=3)
     failed = [r[name] for r in rows if r["status"] != "completed"]
     if failed:
         ax.plot(failed, [0.0] * len(failed), "rx", transform=ax.get_xaxis_transform(), clip_on=False)
     ax.set_ylabel(metric.removeprefix("scenario.").removeprefix("final."), fontsize=7)
     ax.grid(alpha=0.3)
+    return points
 
 
 def success_map(rows, names, experiments):
@@ -130,6 +160,100 @@ def success_map(rows, names, experiments):
         ax.set_title(f"{experiment}: success")
     fig.colorbar(image, ax=axes[0].tolist(), label="share of points that succeed")
     return fig
+
+
+def condition_maps(rows, names, experiments, groups):
+    """The map of `success_map` for the whole of success and then for each condition group alone, a row each."""
+    xs = sorted({r[names[0]] for r in rows})
+    ys = sorted({r[names[1]] for r in rows})
+    panels = [("success", None), *groups.items()]
+    fig, axes = plt.subplots(len(panels), len(experiments), squeeze=False, sharex=True, sharey=True,
+                             figsize=(3.6 * len(experiments) + 1, 2.6 * len(panels)), layout="constrained")
+    for row_axes, (label, conditions) in zip(axes, panels):
+        for ax, experiment in zip(row_axes, experiments):
+            grid = [[_share([_holds(r, conditions) for r in rows if r["experiment"] == experiment
+                             and r[names[0]] == x and r[names[1]] == y]) for x in xs] for y in ys]
+            image = ax.imshow([[math.nan if v is None else v for v in line] for line in grid], origin="lower",
+                              vmin=0, vmax=1, cmap="RdYlGn", aspect="auto")
+            ax.set_title(f"{experiment}: {_condition_text(label, conditions)}", fontsize=7)
+            ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=6)
+            ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=6)
+        row_axes[0].set_ylabel(names[1], fontsize=7)
+    for ax in axes[-1]:
+        ax.set_xlabel(names[0], fontsize=7)
+    fig.colorbar(image, ax=axes.ravel().tolist(), label="share of points that meet it", shrink=0.6)
+    return fig
+
+
+def success_curves(rows, name, experiments, groups, bins):
+    """The success rate against one parameter with its 95 % Wilson interval, the experiments on the same axes,
+    then each condition group's rate: at each grid value over the other parameters (`bins` None), or over `bins`
+    equal intervals of a sampled parameter's range."""
+    panels = [("success", None), *groups.items()]
+    cols = min(2, len(panels))
+    fig, axes = plt.subplots(math.ceil(len(panels) / cols), cols, squeeze=False, sharex=True, sharey=True,
+                             figsize=(4.6 * cols, 2.8 * math.ceil(len(panels) / cols)))
+    mine = [r for r in rows if _number(r.get(name))]
+    centres, members = _classes(mine, name, bins)
+    width = (max(centres) - min(centres) if len(centres) > 1 else 1.0) / 80
+    for ax, (label, conditions) in zip(axes.flat, panels):
+        for i, experiment in enumerate(experiments):
+            outcomes = [[_holds(r, conditions) for r in m if r["experiment"] == experiment] for m in members]
+            kept = [(c, sum(o), len(o)) for c, o in zip(centres, outcomes) if o]
+            xs = [c + (i - (len(experiments) - 1) / 2) * width for c, _, _ in kept]
+            rates = [k / n for _, k, n in kept]
+            intervals = [wilson(k, n) for _, k, n in kept]
+            ax.errorbar(xs, rates, yerr=[[r - lo for r, (lo, _) in zip(rates, intervals)],
+                                         [hi - r for r, (_, hi) in zip(rates, intervals)]],
+                        marker="o", ms=4, capsize=3, label=experiment)
+        ax.set_title(_condition_text(label, conditions), fontsize=7)
+        ax.set_ylim(-0.05, 1.05)
+        ax.grid(alpha=0.3)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("rate (95 % Wilson)", fontsize=7)
+    for ax in list(axes.flat)[len(panels) - cols:len(panels)]:
+        ax.xaxis.set_tick_params(labelbottom=True)
+        ax.set_xlabel(name + (f" ({bins} bins)" if bins and len(centres) == bins else ""), fontsize=7)
+    axes[0][0].legend(fontsize=7)
+    return fig
+
+
+def _classes(rows, name, bins):
+    """The x positions and the rows at each: the distinct values, or the centres of `bins` equal intervals."""
+    values = sorted({r[name] for r in rows})
+    if bins is None or len(values) <= bins:
+        return values, [[r for r in rows if r[name] == v] for v in values]
+    low, high = values[0], values[-1]
+    size = (high - low) / bins
+    index = [min(int((r[name] - low) / size), bins - 1) for r in rows]
+    return ([low + (b + 0.5) * size for b in range(bins)],
+            [[r for r, i in zip(rows, index) if i == b] for b in range(bins)])
+
+
+def _holds(row: dict, conditions) -> bool:
+    """Success when `conditions` is None, else the given conditions only."""
+    return row["success"] if conditions is None else succeeded(row, conditions)
+
+
+def _label(group: str) -> str:
+    return group.removeprefix("scenario.").removeprefix("cut.").removeprefix("final.")
+
+
+def _condition_text(group: str, conditions) -> str:
+    """"success", or the group's conditions: `links_intact_after_passage = 104 / 78 / 52 / 26 / 0`."""
+    if conditions is None:
+        return group
+    signs = {"equals": "=", "min": "≥", "max": "≤"}
+    parts = [" ".join(f"{signs[k]} {_value(v)}" for k, v in cond.items()) for cond in conditions.values()]
+    if len(set(p.split()[0] for p in parts)) == 1 and len(parts) > 1:
+        return f"{_label(group)} {parts[0].split()[0]} " + " / ".join(p.split(maxsplit=1)[1] for p in parts)
+    return f"{_label(group)} " + ", ".join(parts)
+
+
+def _value(v) -> str:
+    return str(v).lower() if isinstance(v, bool) else f"{v:g}" if isinstance(v, (int, float)) else str(v)
 
 
 def histograms(rows, metrics, experiments):

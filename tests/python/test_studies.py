@@ -306,6 +306,73 @@ def test_success_and_its_wilson_interval():
     assert plot.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
 
 
+CONDITIONS = {"scenario.links_intact_after_passage[1]": {"equals": 104},
+              "scenario.links_intact_after_passage[2]": {"equals": 78},
+              "scenario.cut.pull_force_passages_before_last.max_deviation_pct": {"max": 5}}
+
+
+def synthetic_rows():
+    """2 × 2 grid × both experiments, made up: exp1 leaves a link in passage 2 at k = 600, every point at μ = 0.1
+    pulls 6 % off; exp2 meets the rest."""
+    rows, pull = [], "scenario.cut.pull_force_passages_before_last.max_deviation_pct"
+    for experiment in ("exp1", "exp2"):
+        for k in (200.0, 600.0):
+            for mu in (0.1, 0.6):
+                rows.append({"key": f"{experiment}-{k}-{mu}", "experiment": experiment, "status": "completed",
+                             "plant.link_stiffness": k, "plant.table_friction": mu,
+                             "scenario.links_intact_after_passage[1]": 104.0,
+                             "scenario.links_intact_after_passage[2]": 79.0 if (experiment, k) == ("exp1", 600.0)
+                             else 78.0,
+                             pull: 6.0 if mu == 0.1 else 2.0})
+    for row in rows:
+        row["success"] = plot.succeeded(row, CONDITIONS)
+    return rows
+
+
+def _rates(ax):
+    """experiment → the success rates an errorbar panel draws."""
+    return {c.get_label(): list(c.lines[0].get_ydata()) for c in ax.containers}
+
+
+def test_success_by_condition_against_a_parameter():
+    rows = synthetic_rows()
+    groups = plot.condition_groups(CONDITIONS)
+    assert list(groups) == ["scenario.links_intact_after_passage", "scenario.cut.pull_force_passages_before_last"
+                            ".max_deviation_pct"], "a list metric's items are one group"
+    assert plot._condition_text(*next(iter(groups.items()))) == "links_intact_after_passage = 104 / 78"
+    fig = plot.success_curves(rows, "plant.link_stiffness", ["exp1", "exp2"], groups, bins=None)
+    overall, links, pull = fig.axes[:3]
+    # at each stiffness, over the two frictions: μ = 0.1 always fails the pull; exp1's k = 600 the links
+    assert _rates(overall) == {"exp1": [0.5, 0.0], "exp2": [0.5, 0.5]}
+    assert _rates(links) == {"exp1": [1.0, 0.0], "exp2": [1.0, 1.0]}
+    assert _rates(pull) == {"exp1": [0.5, 0.5], "exp2": [0.5, 0.5]}
+    low, high = overall.containers[0].lines[2][0].get_segments()[1][:, 1]  # exp1 at k = 600: 0 of 2
+    assert (low, high) == pytest.approx(plot.wilson(0, 2))
+    # a sampled parameter: equal bins of its range, each point in one
+    sampled = [{**r, "plant.table_friction": 0.1 + 0.5 * i / 7} for i, r in enumerate(rows)]
+    centres, members = plot._classes(sampled, "plant.table_friction", 3)
+    assert centres == pytest.approx([0.1 + 0.5 / 6, 0.35, 0.6 - 0.5 / 6])
+    assert sorted(len(m) for m in members) == [2, 3, 3] and sum(map(len, members)) == len(rows)
+
+
+def test_plots_of_a_two_parameter_grid_map_each_condition(tmp_path):
+    rows = synthetic_rows()
+    out = store.Store(tmp_path)
+    for row in rows:
+        out.add({k: v for k, v in row.items() if k != "success"})
+    out.close()
+    conditions = "\n".join(f'"{c}" = {{ {next(iter(v))} = {next(iter(v.values()))} }}' for c, v in CONDITIONS.items())
+    (tmp_path / store.STUDY_COPY).write_text(
+        "[grid]\nplant.link_stiffness = [200, 600]\nplant.table_friction = [0.1, 0.6]\n[success]\n" + conditions)
+    names = {pathlib.Path(p).stem for p in plot.plot(tmp_path)}
+    assert {"map", "map-conditions", "success", "success-plant_link_stiffness",
+            "success-plant_table_friction"} <= names
+    fig = plot.condition_maps(rows, ["plant.link_stiffness", "plant.table_friction"], ["exp1", "exp2"],
+                              plot.condition_groups(CONDITIONS))
+    links_exp1 = fig.axes[2].get_images()[0].get_array()  # row 2 (the links), exp1; rows are frictions
+    assert links_exp1.tolist() == [[1.0, 0.0], [1.0, 0.0]]
+
+
 @pytest.mark.parametrize("name", ["stiffness.toml", "monte-carlo.toml"])
 def test_the_example_studies_name_real_parameters(name):
     from meatcell_studies import fmus
