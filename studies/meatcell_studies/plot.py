@@ -89,7 +89,8 @@ def wilson(successes: int, n: int, z: float = Z95) -> tuple:
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return (max(0.0, centre - half), min(1.0, centre + half))
+    # at 0 and n successes the bound is exactly 0 or 1; rounding would put it a hair past the rate
+    return (0.0 if successes == 0 else centre - half, 1.0 if successes == n else centre + half)
 
 
 def metric_columns(rows: list, chosen=()) -> list:

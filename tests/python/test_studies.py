@@ -304,6 +304,11 @@ def test_success_and_its_wilson_interval():
     # Wilson's 95 % interval for 5 of 10 and for 0 of 10, as tabulated for the score interval
     assert plot.wilson(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
     assert plot.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+    # the rate itself is inside: an error bar never has a negative length, at 0 and at n successes too
+    for n in range(1, 40):
+        for k in range(n + 1):
+            low, high = plot.wilson(k, n)
+            assert 0.0 <= low <= k / n <= high <= 1.0, (k, n)
 
 
 CONDITIONS = {"scenario.links_intact_after_passage[1]": {"equals": 104},
