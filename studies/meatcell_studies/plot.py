@@ -22,6 +22,7 @@ SET_UP = {"scenario.cut.layer_half_width_mm", "scenario.links_intact_initial", "
           "scenario.stop"}
 Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile: a 95 % two-sided interval
 BINS = 5  # a sampled parameter's range is cut into this many equal bins for its success rate
+SIGNS = {"equals": "=", "min": "≥", "max": "≤"}
 
 
 def plot(folder) -> list:
@@ -47,7 +48,7 @@ def plot(folder) -> list:
     if len(swept) == 2:
         written += save(success_map(rows, swept, study.experiments), out / "map")
         if groups:
-            written += save(condition_maps(rows, swept, study.experiments, groups), out / "map-conditions")
+            written += save(success_map(rows, swept, study.experiments, groups), out / "map-conditions")
     if study.sampling:
         written += save(histograms(rows, metrics, study.experiments), out / "histograms")
         for name in sorted(study.sampling.parameters):
@@ -70,7 +71,9 @@ def _meets(value, cond: dict) -> bool:
         return False
     if "min" in cond and not value >= cond["min"]:
         return False
-    return not ("max" in cond and not value <= cond["max"])
+    if "max" in cond and not value <= cond["max"]:
+        return False
+    return True
 
 
 def condition_groups(conditions: dict) -> dict:
@@ -141,48 +144,30 @@ def _sweep_panel(ax, rows, name, metric, line: bool, colour=None):
     return points
 
 
-def success_map(rows, names, experiments):
-    """Per experiment, the share of successful points at each (x, y) of the grid (1 or 0 without sampling)."""
+def success_map(rows, names, experiments, groups=None):
+    """Per experiment, the share of successful points at each (x, y) of the grid (1 or 0 without sampling); with
+    `groups`, a row of the same maps for each condition group alone below it."""
     xs = sorted({r[names[0]] for r in rows})
     ys = sorted({r[names[1]] for r in rows})
-    fig, axes = plt.subplots(1, len(experiments), squeeze=False, figsize=(4.5 * len(experiments) + 1, 4),
-                             layout="constrained")
-    for ax, experiment in zip(axes[0], experiments):
-        grid = [[_share([r["success"] for r in rows if r["experiment"] == experiment and r[names[0]] == x
-                         and r[names[1]] == y]) for x in xs] for y in ys]
-        image = ax.imshow(grid, origin="lower", vmin=0, vmax=1, cmap="RdYlGn", aspect="auto")
-        for j, row in enumerate(grid):
-            for i, share in enumerate(row):
-                ax.text(i, j, "–" if share is None else f"{share:.0%}", ha="center", va="center", fontsize=7)
-        ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=7)
-        ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=7)
-        ax.set_xlabel(names[0])
-        ax.set_ylabel(names[1])
-        ax.set_title(f"{experiment}: success")
-    fig.colorbar(image, ax=axes[0].tolist(), label="share of points that succeed")
-    return fig
-
-
-def condition_maps(rows, names, experiments, groups):
-    """The map of `success_map` for the whole of success and then for each condition group alone, a row each."""
-    xs = sorted({r[names[0]] for r in rows})
-    ys = sorted({r[names[1]] for r in rows})
-    panels = [("success", None), *groups.items()]
+    panels = [("success", None), *(groups or {}).items()]
     fig, axes = plt.subplots(len(panels), len(experiments), squeeze=False, sharex=True, sharey=True,
-                             figsize=(3.6 * len(experiments) + 1, 2.6 * len(panels)), layout="constrained")
+                             figsize=(4.5 * len(experiments) + 1, 3.6 * len(panels) + 0.4), layout="constrained")
     for row_axes, (label, conditions) in zip(axes, panels):
         for ax, experiment in zip(row_axes, experiments):
             grid = [[_share([_holds(r, conditions) for r in rows if r["experiment"] == experiment
                              and r[names[0]] == x and r[names[1]] == y]) for x in xs] for y in ys]
             image = ax.imshow([[math.nan if v is None else v for v in line] for line in grid], origin="lower",
                               vmin=0, vmax=1, cmap="RdYlGn", aspect="auto")
-            ax.set_title(f"{experiment}: {_condition_text(label, conditions)}", fontsize=7)
-            ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=6)
-            ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=6)
-        row_axes[0].set_ylabel(names[1], fontsize=7)
+            for j, line in enumerate(grid):
+                for i, share in enumerate(line):
+                    ax.text(i, j, "–" if share is None else f"{share:.0%}", ha="center", va="center", fontsize=6)
+            ax.set_title(f"{experiment}: {_condition_text(label, conditions)}", fontsize=8)
+            ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs], rotation=45, fontsize=7)
+            ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys], fontsize=7)
+        row_axes[0].set_ylabel(names[1])
     for ax in axes[-1]:
-        ax.set_xlabel(names[0], fontsize=7)
-    fig.colorbar(image, ax=axes.ravel().tolist(), label="share of points that meet it", shrink=0.6)
+        ax.set_xlabel(names[0])
+    fig.colorbar(image, ax=axes.ravel().tolist(), label="share of points that succeed (meet it)", shrink=0.8)
     return fig
 
 
@@ -243,14 +228,14 @@ def _label(group: str) -> str:
 
 
 def _condition_text(group: str, conditions) -> str:
-    """"success", or the group's conditions: `links_intact_after_passage = 104 / 78 / 52 / 26 / 0`."""
+    """"success", or the group's conditions: `within_open_layer = true`, `links_intact_after_passage = 104 / 78 /
+    52 / 26 / 0` (the items of a list metric under one sign)."""
     if conditions is None:
         return group
-    signs = {"equals": "=", "min": "≥", "max": "≤"}
-    parts = [" ".join(f"{signs[k]} {_value(v)}" for k, v in cond.items()) for cond in conditions.values()]
-    if len(set(p.split()[0] for p in parts)) == 1 and len(parts) > 1:
-        return f"{_label(group)} {parts[0].split()[0]} " + " / ".join(p.split(maxsplit=1)[1] for p in parts)
-    return f"{_label(group)} " + ", ".join(parts)
+    terms = [(SIGNS[kind], _value(v)) for cond in conditions.values() for kind, v in cond.items()]
+    if len(conditions) > 1 and len({sign for sign, _ in terms}) == 1 and len(terms) == len(conditions):
+        return f"{_label(group)} {terms[0][0]} " + " / ".join(v for _, v in terms)
+    return f"{_label(group)} " + ", ".join(f"{sign} {v}" for sign, v in terms)
 
 
 def _value(v) -> str:

@@ -290,7 +290,8 @@ def test_plots_of_a_sweep(stiffness_study):
     assert not [c for c in default if "passages[" in c or c.endswith(".samples")]
     written = plot.plot(tmp / "local")  # the study file names two columns to plot: one page
     names = {pathlib.Path(p).name for p in written}
-    assert names == {f"{stem}.{ext}" for stem in ("sweep-plant_link_stiffness-1", "success") for ext in ("svg", "png")}
+    stems = ("sweep-plant_link_stiffness-1", "success-plant_link_stiffness", "success")
+    assert names == {f"{stem}.{ext}" for stem in stems for ext in ("svg", "png")}
     assert all(pathlib.Path(p).stat().st_size > 1000 for p in written)
 
 
@@ -345,6 +346,7 @@ def test_success_by_condition_against_a_parameter():
     assert list(groups) == ["scenario.links_intact_after_passage", "scenario.cut.pull_force_passages_before_last"
                             ".max_deviation_pct"], "a list metric's items are one group"
     assert plot._condition_text(*next(iter(groups.items()))) == "links_intact_after_passage = 104 / 78"
+    assert plot._condition_text(*list(groups.items())[1]) == "pull_force_passages_before_last.max_deviation_pct ≤ 5"
     fig = plot.success_curves(rows, "plant.link_stiffness", ["exp1", "exp2"], groups, bins=None)
     overall, links, pull = fig.axes[:3]
     # at each stiffness, over the two frictions: μ = 0.1 always fails the pull; exp1's k = 600 the links
@@ -372,8 +374,8 @@ def test_plots_of_a_two_parameter_grid_map_each_condition(tmp_path):
     names = {pathlib.Path(p).stem for p in plot.plot(tmp_path)}
     assert {"map", "map-conditions", "success", "success-plant_link_stiffness",
             "success-plant_table_friction"} <= names
-    fig = plot.condition_maps(rows, ["plant.link_stiffness", "plant.table_friction"], ["exp1", "exp2"],
-                              plot.condition_groups(CONDITIONS))
+    fig = plot.success_map(rows, ["plant.link_stiffness", "plant.table_friction"], ["exp1", "exp2"],
+                           plot.condition_groups(CONDITIONS))
     links_exp1 = fig.axes[2].get_images()[0].get_array()  # row 2 (the links), exp1; rows are frictions
     assert links_exp1.tolist() == [[1.0, 0.0], [1.0, 0.0]]
 
