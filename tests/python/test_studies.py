@@ -391,6 +391,24 @@ def test_the_example_studies_name_real_parameters(name):
         assert column.startswith("scenario."), column
 
 
+def test_the_showcase_studies_name_real_parameters_and_make_200_runs():
+    """docs/studies.md's showcase: every file runs against today's FMUs, judges success on scenario metrics, draws
+    columns that exist, and together they are at least the 200 runs #17 asks for."""
+    from meatcell_studies import fmus
+
+    info = {n: fmus.read(fmu_path(n)) for n in ("plant", "controller")}
+    files = sorted((pathlib.Path(__file__).parents[2] / "studies" / "showcase").glob("*.toml"))
+    keys = set()
+    for path in files:
+        study = spec.load(path)
+        points = design.points(study, info)
+        assert len(points) == len({p.key for p in points}), path.name
+        keys |= {p.key for p in points}
+        assert study.success and all(c.startswith("scenario.") for c in study.success), path.name
+        assert all(c.startswith("scenario.") for c in study.plot), path.name
+    assert len(keys) >= 200
+
+
 def test_the_grid_is_the_full_factorial_and_keys_follow_the_fmus(tmp_path):
     from meatcell_studies.fmus import Fmu
 
