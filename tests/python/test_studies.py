@@ -290,7 +290,8 @@ def test_plots_of_a_sweep(stiffness_study):
     assert not [c for c in default if "passages[" in c or c.endswith(".samples")]
     written = plot.plot(tmp / "local")  # the study file names two columns to plot: one page
     names = {pathlib.Path(p).name for p in written}
-    assert names == {f"{stem}.{ext}" for stem in ("sweep-plant_link_stiffness-1", "success") for ext in ("svg", "png")}
+    stems = ("sweep-plant_link_stiffness-1", "success-plant_link_stiffness", "success")
+    assert names == {f"{stem}.{ext}" for stem in stems for ext in ("svg", "png")}
     assert all(pathlib.Path(p).stat().st_size > 1000 for p in written)
 
 
@@ -304,6 +305,79 @@ def test_success_and_its_wilson_interval():
     # Wilson's 95 % interval for 5 of 10 and for 0 of 10, as tabulated for the score interval
     assert plot.wilson(5, 10) == pytest.approx((0.2366, 0.7634), abs=1e-4)
     assert plot.wilson(0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+    # the rate itself is inside: an error bar never has a negative length, at 0 and at n successes too
+    for n in range(1, 40):
+        for k in range(n + 1):
+            low, high = plot.wilson(k, n)
+            assert 0.0 <= low <= k / n <= high <= 1.0, (k, n)
+
+
+CONDITIONS = {"scenario.links_intact_after_passage[1]": {"equals": 104},
+              "scenario.links_intact_after_passage[2]": {"equals": 78},
+              "scenario.cut.pull_force_passages_before_last.max_deviation_pct": {"max": 5}}
+
+
+def synthetic_rows():
+    """2 × 2 grid × both experiments, made up: exp1 leaves a link in passage 2 at k = 600, every point at μ = 0.1
+    pulls 6 % off; exp2 meets the rest."""
+    rows, pull = [], "scenario.cut.pull_force_passages_before_last.max_deviation_pct"
+    for experiment in ("exp1", "exp2"):
+        for k in (200.0, 600.0):
+            for mu in (0.1, 0.6):
+                rows.append({"key": f"{experiment}-{k}-{mu}", "experiment": experiment, "status": "completed",
+                             "plant.link_stiffness": k, "plant.table_friction": mu,
+                             "scenario.links_intact_after_passage[1]": 104.0,
+                             "scenario.links_intact_after_passage[2]": 79.0 if (experiment, k) == ("exp1", 600.0)
+                             else 78.0,
+                             pull: 6.0 if mu == 0.1 else 2.0})
+    for row in rows:
+        row["success"] = plot.succeeded(row, CONDITIONS)
+    return rows
+
+
+def _rates(ax):
+    """experiment → the success rates an errorbar panel draws."""
+    return {c.get_label(): list(c.lines[0].get_ydata()) for c in ax.containers}
+
+
+def test_success_by_condition_against_a_parameter():
+    rows = synthetic_rows()
+    groups = plot.condition_groups(CONDITIONS)
+    assert list(groups) == ["scenario.links_intact_after_passage", "scenario.cut.pull_force_passages_before_last"
+                            ".max_deviation_pct"], "a list metric's items are one group"
+    assert plot._condition_text(*next(iter(groups.items()))) == "links_intact_after_passage = 104 / 78"
+    assert plot._condition_text(*list(groups.items())[1]) == "pull_force_passages_before_last.max_deviation_pct ≤ 5"
+    fig = plot.success_curves(rows, "plant.link_stiffness", ["exp1", "exp2"], groups, bins=None)
+    overall, links, pull = fig.axes[:3]
+    # at each stiffness, over the two frictions: μ = 0.1 always fails the pull; exp1's k = 600 the links
+    assert _rates(overall) == {"exp1": [0.5, 0.0], "exp2": [0.5, 0.5]}
+    assert _rates(links) == {"exp1": [1.0, 0.0], "exp2": [1.0, 1.0]}
+    assert _rates(pull) == {"exp1": [0.5, 0.5], "exp2": [0.5, 0.5]}
+    low, high = overall.containers[0].lines[2][0].get_segments()[1][:, 1]  # exp1 at k = 600: 0 of 2
+    assert (low, high) == pytest.approx(plot.wilson(0, 2))
+    # a sampled parameter: equal bins of its range, each point in one
+    sampled = [{**r, "plant.table_friction": 0.1 + 0.5 * i / 7} for i, r in enumerate(rows)]
+    centres, members = plot._classes(sampled, "plant.table_friction", 3)
+    assert centres == pytest.approx([0.1 + 0.5 / 6, 0.35, 0.6 - 0.5 / 6])
+    assert sorted(len(m) for m in members) == [2, 3, 3] and sum(map(len, members)) == len(rows)
+
+
+def test_plots_of_a_two_parameter_grid_map_each_condition(tmp_path):
+    rows = synthetic_rows()
+    out = store.Store(tmp_path)
+    for row in rows:
+        out.add({k: v for k, v in row.items() if k != "success"})
+    out.close()
+    conditions = "\n".join(f'"{c}" = {{ {next(iter(v))} = {next(iter(v.values()))} }}' for c, v in CONDITIONS.items())
+    (tmp_path / store.STUDY_COPY).write_text(
+        "[grid]\nplant.link_stiffness = [200, 600]\nplant.table_friction = [0.1, 0.6]\n[success]\n" + conditions)
+    names = {pathlib.Path(p).stem for p in plot.plot(tmp_path)}
+    assert {"map", "map-conditions", "success", "success-plant_link_stiffness",
+            "success-plant_table_friction"} <= names
+    fig = plot.success_map(rows, ["plant.link_stiffness", "plant.table_friction"], ["exp1", "exp2"],
+                           plot.condition_groups(CONDITIONS))
+    links_exp1 = fig.axes[2].get_images()[0].get_array()  # row 2 (the links), exp1; rows are frictions
+    assert links_exp1.tolist() == [[1.0, 0.0], [1.0, 0.0]]
 
 
 @pytest.mark.parametrize("name", ["stiffness.toml", "monte-carlo.toml"])
@@ -315,6 +389,24 @@ def test_the_example_studies_name_real_parameters(name):
     assert len(points) == len({p.key for p in points}) >= 60
     for column in study.success:
         assert column.startswith("scenario."), column
+
+
+def test_the_showcase_studies_name_real_parameters_and_make_200_runs():
+    """docs/studies.md's showcase: every file runs against today's FMUs, judges success on scenario metrics, draws
+    columns that exist, and together they are at least the 200 runs #17 asks for."""
+    from meatcell_studies import fmus
+
+    info = {n: fmus.read(fmu_path(n)) for n in ("plant", "controller")}
+    files = sorted((pathlib.Path(__file__).parents[2] / "studies" / "showcase").glob("*.toml"))
+    keys = set()
+    for path in files:
+        study = spec.load(path)
+        points = design.points(study, info)
+        assert len(points) == len({p.key for p in points}), path.name
+        keys |= {p.key for p in points}
+        assert study.success and all(c.startswith("scenario.") for c in study.success), path.name
+        assert all(c.startswith("scenario.") for c in study.plot), path.name
+    assert len(keys) >= 200
 
 
 def test_the_grid_is_the_full_factorial_and_keys_follow_the_fmus(tmp_path):
