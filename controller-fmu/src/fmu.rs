@@ -315,9 +315,10 @@ impl FmuModel for ControllerFmu {
         self.apply_passages();
         self.controller.reset();
         self.time = self.start_time;
+        // The outputs at the start time are computed when first read (or at the first step), from the inputs
+        // the importer has set by then: its camera sample and first plan at t₀ see the connected plant, not the
+        // inputs' start values.
         self.dirty = true;
-        self.outputs();
-        self.flush(log);
         Ok(())
     }
 

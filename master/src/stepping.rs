@@ -486,6 +486,17 @@ impl Node {
         get(&mut self.instance, &self.read, bus)
     }
 
+    /// Whether every input of this FMU is fed by an output of one of `done`.
+    fn fed_only_by(&self, done: &[Node]) -> bool {
+        let within = |kind: usize, sources: &[usize]| {
+            sources.iter().all(|s| done.iter().any(|n| n.read[kind].range().contains(s)))
+        };
+        within(0, &self.in_real.sources)
+            && within(1, &self.in_integer.sources)
+            && within(2, &self.in_boolean.sources)
+            && within(3, &self.in_string.sources)
+    }
+
     /// Reads the record-only variables (for a row).
     fn read_recorded(&mut self, bus: &mut Bus) -> Result<()> {
         get(&mut self.instance, &self.record, bus)
@@ -699,11 +710,30 @@ impl Simulation {
             node.instance.enter_initialization_mode()?;
             node.instance.exit_initialization_mode()?;
         }
+        self.read_initial_outputs()?;
         for node in &mut self.nodes {
-            node.read_outputs(&mut self.bus)?;
             node.read_recorded(&mut self.bus)?;
         }
         self.initialized = true;
+        Ok(())
+    }
+
+    /// The outputs at t₀, FMU by FMU in order. By default an FMU fed only by FMUs read before it first gets its
+    /// inputs from their outputs, so that its own outputs at t₀ (the controller's first torques, its camera
+    /// sample and first passage's plan at t₀) come from the system it is connected to, not from its inputs'
+    /// start values; the others keep their start values until the first step. With `--first-step-inputs zero`
+    /// nothing is set before the first step (fmpy's order).
+    fn read_initial_outputs(&mut self) -> Result<()> {
+        let propagate = self.options.first_inputs == FirstInputs::Outputs;
+        let all = self.options.set_all_inputs;
+        for i in 0..self.nodes.len() {
+            let (done, rest) = self.nodes.split_at_mut(i);
+            let Some(node) = rest.first_mut() else { break };
+            if propagate && node.fed_only_by(done) {
+                node.write_inputs(&self.bus, all)?;
+            }
+            node.read_outputs(&mut self.bus)?;
+        }
         Ok(())
     }
 

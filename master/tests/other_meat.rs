@@ -1,7 +1,8 @@
 //! Example meats unlike the default (examples/meats/, docs/results.md "Other meats"), on a coarse mesh so that
 //! the suite can reduce them, through the experiments. The tilted valley (another curvature, tilt, lean and
 //! twist) is the paper's point: experiment 2's online update (eqs. 18–19) cuts two layers per passage and every
-//! link, where experiment 1, following the curve fitted at each passage's start, misses links. The irregular
+//! link, and its knife follows the valley closer than experiment 1's, which follows the curve fitted at each
+//! passage's start while the valley leans away from it as the knife goes down. The irregular
 //! valley (a height map) is where the update must know where the camera sees the guide line (docs/design.md
 //! §3.9). On the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
@@ -69,14 +70,21 @@ fn links_after_passages(summary: &Value) -> Vec<f64> {
     after.iter().map(|v| v.as_f64().expect("a count")).collect()
 }
 
+/// Knife–guide line distance RMS over the cuts (mm), from a scenario's summary.
+fn knife_to_guide_rms(summary: &Value) -> f64 {
+    summary["cut"]["distance_to_guide_line"]["rms_mm"].as_f64().expect("an RMS")
+}
+
 #[test]
-fn on_a_valley_unlike_the_default_the_online_update_cuts_every_link_and_the_fitted_curve_does_not() {
+fn on_a_valley_unlike_the_default_the_online_update_cuts_every_layer_and_follows_it_closer() {
     let dir = tempfile::tempdir().expect("tempdir");
     let modes = coarse("tilted-valley", dir.path());
-    let exp2 = links_after_passages(&scenario("exp2", &modes, &dir.path().join("exp2")));
-    assert_eq!(exp2, [104.0, 78.0, 52.0, 26.0, 0.0], "exp2: two layers (26 links) per passage, all in the end");
-    let exp1 = links_after_passages(&scenario("exp1", &modes, &dir.path().join("exp1")));
-    assert!(exp1[0] > exp2[0], "exp1 must miss links in passage 1 on this valley: {exp1:?}");
+    let exp2 = scenario("exp2", &modes, &dir.path().join("exp2"));
+    let after = links_after_passages(&exp2);
+    assert_eq!(after, [104.0, 78.0, 52.0, 26.0, 0.0], "exp2: two layers (26 links) per passage, all in the end");
+    let exp1 = scenario("exp1", &modes, &dir.path().join("exp1"));
+    let (rms1, rms2) = (knife_to_guide_rms(&exp1), knife_to_guide_rms(&exp2));
+    assert!(rms2 < 0.6 * rms1, "exp2's knife must follow the valley closer: RMS {rms2} mm against exp1's {rms1} mm");
 }
 
 /// In the irregular valley's last passage the knife, past the last columns it cut, was far from the four
