@@ -3,6 +3,7 @@ completes (the record resumption reads: a crash loses at most the line being wri
 `results.csv`, the same rows as a table, rewritten from it (atomically: a reader never sees half a file)."""
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import pathlib
@@ -16,6 +17,7 @@ JOURNAL = "points.jsonl"
 PARQUET = "results.parquet"
 CSV = "results.csv"
 STUDY_COPY = "study.toml"
+LOCK = ".lock"
 # the columns that lead the table, in this order; parameters follow, then every metric by name
 LEADING = ("key", "experiment", "sample", "seed")
 OUTCOME = ("status", "error", "exit_code", "final_time", "wall_time_s", "real_time_factor", "master_process_s",
@@ -28,10 +30,22 @@ def is_done(row: dict) -> bool:
     return row.get("status") in FINAL_STATUSES and (row.get("status") != "failed" or row.get("exit_code") is not None)
 
 
+class FolderInUse(OSError):
+    """Another `study run` writes the folder."""
+
+
 class Store:
     def __init__(self, folder, rewrite_every_s: float = 2.0):
         self.folder = pathlib.Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        # Two runs on one folder would both append to the journal and race on the tables' renames; the lock
+        # goes with the process, however it ends.
+        self._lock = open(self.folder / LOCK, "w")
+        try:
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            self._lock.close()
+            raise FolderInUse(f"{self.folder}: another `study run` is writing this folder") from None
         self.rows = read_journal(self.folder / JOURNAL)
         self.rewrite_every_s = rewrite_every_s
         self._written_at = 0.0
@@ -56,6 +70,7 @@ class Store:
     def close(self):
         self.write_tables()
         self._journal.close()
+        self._lock.close()
 
 
 def read_journal(path: pathlib.Path) -> dict:

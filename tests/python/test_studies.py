@@ -426,3 +426,14 @@ def test_the_grid_is_the_full_factorial_and_keys_follow_the_fmus(tmp_path):
     assert [p.key for p in design.points(study, fmus)] == [p.key for p in points]
     rebuilt = {**fmus, "plant": Fmu("p", "{guid-3}", fmus["plant"].parameters)}
     assert not {p.key for p in design.points(study, rebuilt)} & {p.key for p in points}, "another plant, other points"
+
+
+def test_a_folder_another_run_writes_is_refused_and_free_again_after_it(tmp_path):
+    first = store.Store(tmp_path / "out")
+    with pytest.raises(store.FolderInUse, match="another `study run` is writing"):
+        store.Store(tmp_path / "out")
+    first.add({"key": "k", "status": "completed"})
+    first.close()
+    again = store.Store(tmp_path / "out")
+    assert again.done_keys() == {"k"}
+    again.close()
