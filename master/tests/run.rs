@@ -499,9 +499,10 @@ fn a_recorded_output_that_feeds_no_input_is_read_only_for_written_rows() {
         // y (connected and recorded) is read at t0 and after every step: n + 1 reads at t_n.
         assert_eq!(column(&h, &rows, "a.y"), n.iter().map(|n| n + 1.0).collect::<Vec<_>>(), "{order}");
         // The input b.u (recorded only) holds the a.y set in the last step, as an every-step read has it:
-        // Jacobi a.y at t_{n-1} (n reads), Gauss-Seidel a.y at t_n (n + 1); the start value 0 at t0.
+        // Jacobi a.y at t_{n-1} (n reads), Gauss-Seidel a.y at t_n (n + 1); at t0 the a.y read at t0 (1), set
+        // before b's outputs were read (b is fed by a only, and a is read first).
         let later = if order == "jacobi" { 0.0 } else { 1.0 };
-        let b_u: Vec<f64> = n.iter().map(|&n| if n == 0.0 { 0.0 } else { n + later }).collect();
+        let b_u: Vec<f64> = n.iter().map(|&n| if n == 0.0 { 1.0 } else { n + later }).collect();
         assert_eq!(column(&h, &rows, "b.u"), b_u, "{order}");
         let s = summary(&out);
         assert_eq!(s["variables"]["a.costly"]["final"], 16.0, "{s}");
@@ -732,11 +733,15 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
         let (r_sets, i_sets, b_sets) =
             (column(&hd, &rows, "b.r_sets"), column(&hd, &rows, "b.i_sets"), column(&hd, &rows, "b.b_sets"));
         let (r, i, bb) = (column(&hd, &rows, "b.r"), column(&hd, &rows, "b.i"), column(&hd, &rows, "b.b"));
-        let mut expected = [0.0f64; 3];
+        // With first-step inputs from the outputs, b (fed by a only, read after it) gets a's outputs at t0 before
+        // its own are read: every input of b is set once at t0, and that is the value set before step 0.
+        let at_t0 = (first == "outputs").then(|| probe_slow_outputs(0.0));
+        let mut expected = [if at_t0.is_some() { 1.0 } else { 0.0 }; 3];
+        assert_eq!([r_sets[0], i_sets[0], b_sets[0]], expected, "{name}: sets at t0");
         for n in 0..steps {
-            // Row n + 1: b has been set in the steps 0..=n; the first (and with --set-all-inputs every) step
+            // Row n + 1: b has been set in the steps 0..=n; the first set (and with --set-all-inputs every one)
             // sets every input, the others those that differ from the value set before (bit for bit).
-            let (x, prev) = (offered[n], n.checked_sub(1).and_then(|m| offered.get(m)).copied());
+            let (x, prev) = (offered[n], n.checked_sub(1).and_then(|m| offered.get(m)).copied().or(at_t0));
             let changed = prev.map_or([true; 3], |(pr, pi, pb)| [!same(x.0, pr), x.1 != pi, x.2 != pb]);
             for (e, c) in expected.iter_mut().zip(changed) {
                 *e += f64::from(u8::from(set_all || c));
@@ -756,10 +761,21 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
             );
             assert_eq!((i[n + 1], bb[n + 1]), (f64::from(x.1), f64::from(u8::from(x.2))), "{name}, n = {n}");
         }
-        // b.u is fed by a.y, a new value every step: set in every step either way.
-        assert_eq!(column(&hd, &rows, "b.u_sets"), (0..=steps).map(|n| n as f64).collect::<Vec<_>>(), "{name}");
+        // b.u is fed by a.y, a new value every step: set in every step either way, and at t0 with first-step
+        // inputs from the outputs, where Jacobi's first step then offers the same a.y again (set only with
+        // --set-all-inputs).
+        let u_sets: Vec<f64> = (0..=steps)
+            .map(|n| match (order, first, set_all) {
+                (_, "zero", _) => n as f64,
+                ("jacobi", _, false) => n.max(1) as f64,
+                _ => (n + 1) as f64,
+            })
+            .collect();
+        let b_u_sets = column(&hd, &rows, "b.u_sets");
+        assert_eq!(b_u_sets, u_sets, "{name}");
         if set_all {
-            assert_eq!(expected, [steps as f64; 3], "{name}: every input set every step");
+            let all = if at_t0.is_some() { steps + 1 } else { steps };
+            assert_eq!(expected, [all as f64; 3], "{name}: every input set every step");
         } else if (order, first) == ("jacobi", "outputs") {
             // r changes at k = 1 … 6 (-0.0 → 0.0 included, NaN → NaN not), i at k = 2, 4, 6, b at k = 1, 3, 4, 6.
             assert_eq!(expected, [7.0, 4.0, 5.0], "{name}");
@@ -769,10 +785,12 @@ fn an_input_is_set_only_when_its_value_changed_unless_set_all_inputs() {
         }
         let s = summary(&out);
         assert_eq!(s["experiment"]["set_all_inputs"], set_all, "{name}");
-        let set = 2.0 * steps as f64 + expected.iter().sum::<f64>();
+        // a.u is set in every step; b's four inputs are offered at t0 too with first-step inputs from the outputs.
+        let set = steps as f64 + b_u_sets[steps] + expected.iter().sum::<f64>();
+        let offered = 5 * steps + if at_t0.is_some() { 4 } else { 0 };
         assert_eq!(
             s["input_values"],
-            serde_json::json!({"offered": 5 * steps, "set": set as u64}),
+            serde_json::json!({"offered": offered, "set": set as u64}),
             "{name}: a.u, b.u and b.r, b.i, b.b"
         );
     }
