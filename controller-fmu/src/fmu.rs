@@ -315,10 +315,12 @@ impl FmuModel for ControllerFmu {
         self.apply_passages();
         self.controller.reset();
         self.time = self.start_time;
-        // The outputs at the start time are computed when first read (or at the first step), from the inputs
-        // the importer has set by then: its camera sample and first plan at t₀ see the connected plant, not the
-        // inputs' start values.
+        // The camera sample and first plan at t₀ come from the inputs set by now: a master that sets them in
+        // initialization mode from the plant's outputs (ours does) gets the connected meat, one that does not,
+        // their start values (the default meat at rest), never the garbage of a zero first step.
         self.dirty = true;
+        self.outputs();
+        self.flush(log);
         Ok(())
     }
 

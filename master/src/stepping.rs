@@ -691,11 +691,16 @@ impl Simulation {
         self.options.schedule.time(self.steps_done)
     }
 
-    /// Sets up and initializes every instance, applying `settings` before initialization, then reads the
-    /// outputs at `t0`: every variable on the bus, the record-only ones too (`t0` is always a row).
+    /// Sets up and initializes the instances one after the other, in order, applying `settings` before
+    /// initialization and reading each one's outputs at `t0` after it; then the record-only variables (`t0` is
+    /// always a row).
     pub fn initialize(&mut self, system: &System, settings: &[Setting]) -> Result<()> {
         let s = self.options.schedule;
-        for (ci, node) in self.nodes.iter_mut().enumerate() {
+        let propagate = self.options.first_inputs == FirstInputs::Outputs;
+        let all = self.options.set_all_inputs;
+        for ci in 0..self.nodes.len() {
+            let (done, rest) = self.nodes.split_at_mut(ci);
+            let Some(node) = rest.first_mut() else { break };
             node.instance.setup_experiment(self.options.tolerance, s.start, Some(s.stop))?;
             for set in settings.iter().filter(|x| x.target.component == ci) {
                 let Some(v) = system.variable(set.target) else { continue };
@@ -708,32 +713,19 @@ impl Simulation {
                 }
             }
             node.instance.enter_initialization_mode()?;
+            // An FMU fed only by FMUs initialized before it gets their outputs at t₀ as inputs in initialization
+            // mode, so that its own state and outputs at t₀ (the controller's camera sample and first plan) come
+            // from the system it is connected to, not from its inputs' start values.
+            if propagate && node.fed_only_by(done) {
+                node.write_inputs(&self.bus, all)?;
+            }
             node.instance.exit_initialization_mode()?;
+            node.read_outputs(&mut self.bus)?;
         }
-        self.read_initial_outputs()?;
         for node in &mut self.nodes {
             node.read_recorded(&mut self.bus)?;
         }
         self.initialized = true;
-        Ok(())
-    }
-
-    /// The outputs at t₀, FMU by FMU in order. By default an FMU fed only by FMUs read before it first gets its
-    /// inputs from their outputs, so that its own outputs at t₀ (the controller's first torques, its camera
-    /// sample and first passage's plan at t₀) come from the system it is connected to, not from its inputs'
-    /// start values; the others keep their start values until the first step. With `--first-step-inputs zero`
-    /// nothing is set before the first step (fmpy's order).
-    fn read_initial_outputs(&mut self) -> Result<()> {
-        let propagate = self.options.first_inputs == FirstInputs::Outputs;
-        let all = self.options.set_all_inputs;
-        for i in 0..self.nodes.len() {
-            let (done, rest) = self.nodes.split_at_mut(i);
-            let Some(node) = rest.first_mut() else { break };
-            if propagate && node.fed_only_by(done) {
-                node.write_inputs(&self.bus, all)?;
-            }
-            node.read_outputs(&mut self.bus)?;
-        }
         Ok(())
     }
 
