@@ -7,6 +7,7 @@ import logging
 import os
 import pathlib
 import signal
+import threading
 import time
 
 import cloudpickle
@@ -89,17 +90,39 @@ def run(study: Study, out, scheduler=None, workers=None, max_points=None, show_p
     counts = {"points": len(pts), "run": 0, "failed": 0, "elapsed_s": 0.0}
     try:
         if todo:
-            with dask_client(scheduler, workers) as client:
+            with dask_client(scheduler, workers) as client, _ctrl_c() as interrupted:
                 link = _dashboard(client)
                 if link:
                     log(f"study: Dask dashboard at {link}")
-                _submit_all(client, study, todo, store, counts, Progress(len(todo), enabled=show_progress))
+                _submit_all(client, study, todo, store, counts, Progress(len(todo), enabled=show_progress),
+                            interrupted)
     finally:
         store.close()
     return counts
 
 
-def _submit_all(client, study, todo, store, counts, progress):
+@contextlib.contextmanager
+def _ctrl_c():
+    """An event set by Ctrl-C (SIGINT), which also raises KeyboardInterrupt as usual: the submission loop checks it
+    after each point, so that an interrupt that lands inside Dask's own code (which may swallow it) still stops
+    the study."""
+    interrupted = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield interrupted
+        return
+
+    def on_sigint(signum, frame):
+        interrupted.set()
+        signal.default_int_handler(signum, frame)
+
+    previous = signal.signal(signal.SIGINT, on_sigint)
+    try:
+        yield interrupted
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _submit_all(client, study, todo, store, counts, progress, interrupted):
     """Keeps about two tasks per worker thread in flight, so no worker waits and Ctrl-C has little to cancel."""
     threads = max(1, sum(client.nthreads().values()))
     window = 2 * threads
@@ -119,6 +142,8 @@ def _submit_all(client, study, todo, store, counts, progress):
         while queue and len(pending) < window:
             submit()
         for f in futures:
+            if interrupted.is_set():
+                raise KeyboardInterrupt
             p = pending.pop(f)
             row = _result(f, p)
             if queue:
@@ -131,6 +156,8 @@ def _submit_all(client, study, todo, store, counts, progress):
             counts["run"] += 1
             counts["failed"] += failed
             progress.update(done=not failed, failed=failed, running=min(len(pending), threads))
+        if interrupted.is_set():
+            raise KeyboardInterrupt
     except KeyboardInterrupt:
         client.cancel(list(pending), force=True)
         raise
