@@ -15,6 +15,31 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("FMU_DIR") or ROOT / "target" / "fmu")
 
 
+# fmpy formats an FMU's log messages in a native proxy (fmpy/logging/logging.c) that keeps one Python logger for
+# the whole process, the one of the last callbacks it wrapped: a `simulate_fmu(..., logger=...)` leaves it pointing
+# at that call's callback, freed after the call, and the next FMU that logs through fmpy's default callbacks then
+# crashes the process (a segmentation fault in fmi2DoStep: seen with test_plant_meat_file.py's logger before
+# test_ssp_interop.py). Before each test the proxy is pointed back at a logger that lives as long as the session.
+_FMPY_LOGGER = {}
+
+
+@pytest.fixture(autouse=True)
+def _fmpy_log_proxy_points_at_a_live_logger():
+    try:
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+        from fmpy.logging import addLoggerProxy
+    except ImportError:  # a test environment without fmpy has no proxy to mend
+        yield
+        return
+    if not _FMPY_LOGGER:
+        _FMPY_LOGGER["logger"] = fmi2CallbackLoggerTYPE(printLogMessage)
+        _FMPY_LOGGER["callbacks"] = fmi2CallbackFunctions()
+    # the proxy takes a struct's logger only if it is not the proxy itself, and puts itself in its place
+    _FMPY_LOGGER["callbacks"].logger = _FMPY_LOGGER["logger"]
+    addLoggerProxy(ctypes.byref(_FMPY_LOGGER["callbacks"]))
+    yield
+
+
 def fmu_path(name):
     path = FMU_DIR / f"{name}.fmu"
     if not path.exists():
