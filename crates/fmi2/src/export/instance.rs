@@ -365,11 +365,8 @@ impl<M: FmuModel> Instance<M> {
                 Err(status) => return status,
             };
             if s.bounded {
-                if let VariableKind::Integer { min, max, .. } = &self.var(s).kind {
-                    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                        let name = &self.var(s).name;
-                        return self.error(&format!("fmi2SetInteger: `{name}` = {x} is outside [{min:?}, {max:?}]"));
-                    }
+                if let Some(why) = self.integer_refused(s, x) {
+                    return self.error(&format!("fmi2SetInteger: {why}"));
                 }
             }
             if let Err(e) = self.model.set_integer(vr, x) {
@@ -377,6 +374,18 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         fmi2OK
+    }
+
+    /// Why `x` cannot be set to the Integer of `s` (outside its declared bounds), if it cannot.
+    #[inline(never)]
+    fn integer_refused(&self, s: Slot, x: i32) -> Option<String> {
+        let v = self.var(s);
+        match &v.kind {
+            VariableKind::Integer { min, max, .. } if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) => {
+                Some(format!("`{}` = {x} is outside [{min:?}, {max:?}]", v.name))
+            }
+            _ => None,
+        }
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> fmi2Status {
