@@ -247,14 +247,43 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Checks that `vr` of type `ty` may be set now.
+    /// Checks that `vr` of type `ty` may be set in `phase` (the call's: [`Instance::set_phase`]).
     #[inline(always)]
-    fn settable(&self, function: &str, vr: u32, ty: BaseType) -> Result<Slot, fmi2Status> {
+    fn settable(&self, function: &str, vr: u32, ty: BaseType, phase: SetPhase) -> Result<Slot, fmi2Status> {
         let s = self.lookup(function, vr, ty)?;
-        if s.settable_in(self.set_phase()) {
+        if s.settable_in(phase) {
             return Ok(s);
         }
         Err(self.not_settable_error(function, s))
+    }
+
+    /// Shared body of the numeric and Boolean setters: per value, its reference, type and settability, then
+    /// `refused` where the variable declares bounds, then the model's setter. Stops at the first failure with
+    /// fmi2Error; the values before it stay set.
+    #[inline(always)]
+    fn set_values<T: Copy + std::fmt::Display>(
+        &mut self,
+        function: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        values: &[T],
+        refused: impl Fn(&Self, Slot, T) -> Option<String>,
+        set: impl Fn(&mut M, u32, T) -> Result<(), String>,
+    ) -> fmi2Status {
+        let phase = self.set_phase();
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let s = match self.settable(function, vr, ty, phase) {
+                Ok(s) => s,
+                Err(status) => return status,
+            };
+            if let Some(why) = refused(self, s, x) {
+                return self.error(&format!("{function}: {why}"));
+            }
+            if let Err(e) = set(&mut self.model, vr, x) {
+                return self.error(&format!("{function}: `{}` = {x}: {e}", self.var(s).name));
+            }
+        }
+        fmi2OK
     }
 
     #[cold]
@@ -319,22 +348,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let s = match self.settable("fmi2SetReal", vr, BaseType::Real) {
-                Ok(s) => s,
-                Err(status) => return status,
-            };
-            // NaN is never a meaningful value to set: refused here, once for every model.
-            if x.is_nan() || s.bounded {
-                if let Some(why) = self.real_refused(s, x) {
-                    return self.error(&format!("fmi2SetReal: {why}"));
-                }
-            }
-            if let Err(e) = self.model.set_real(vr, x) {
-                return self.error(&format!("fmi2SetReal: `{}` = {x}: {e}", self.var(s).name));
-            }
-        }
-        fmi2OK
+        // NaN is never a meaningful value to set: refused here, once for every model.
+        let refused = |i: &Self, s: Slot, x: f64| if x.is_nan() || s.bounded { i.real_refused(s, x) } else { None };
+        self.set_values("fmi2SetReal", BaseType::Real, vrs, values, refused, |m, vr, x| m.set_real(vr, x))
     }
 
     /// Why `x` cannot be set to the Real of `s` (NaN, or outside its declared bounds), if it cannot.
@@ -359,21 +375,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let s = match self.settable("fmi2SetInteger", vr, BaseType::Integer) {
-                Ok(s) => s,
-                Err(status) => return status,
-            };
-            if s.bounded {
-                if let Some(why) = self.integer_refused(s, x) {
-                    return self.error(&format!("fmi2SetInteger: {why}"));
-                }
-            }
-            if let Err(e) = self.model.set_integer(vr, x) {
-                return self.error(&format!("fmi2SetInteger: `{}` = {x}: {e}", self.var(s).name));
-            }
-        }
-        fmi2OK
+        let refused = |i: &Self, s: Slot, x: i32| if s.bounded { i.integer_refused(s, x) } else { None };
+        self.set_values("fmi2SetInteger", BaseType::Integer, vrs, values, refused, |m, vr, x| m.set_integer(vr, x))
     }
 
     /// Why `x` cannot be set to the Integer of `s` (outside its declared bounds), if it cannot.
@@ -393,15 +396,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> fmi2Status {
-        for (vr, &x) in vrs.iter().zip(values) {
-            if let Err(s) = self.settable("fmi2SetBoolean", *vr, BaseType::Boolean) {
-                return s;
-            }
-            if let Err(e) = self.model.set_boolean(*vr, x) {
-                return self.error(&format!("fmi2SetBoolean: `{}` = {x}: {e}", self.var_name(*vr)));
-            }
-        }
-        fmi2OK
+        self.set_values(
+            "fmi2SetBoolean",
+            BaseType::Boolean,
+            vrs,
+            values,
+            |_, _, _| None,
+            |m, vr, x| m.set_boolean(vr, x),
+        )
     }
 
     /// `fmi2GetBoolean` into the C ABI's `int`s. `out` is written also on failure (the values before the
@@ -421,11 +423,6 @@ impl<M: FmuModel> Instance<M> {
         self.set_boolean(vrs, &b)
     }
 
-    /// The name of a variable, for messages.
-    fn var_name(&self, vr: u32) -> &str {
-        self.desc.variable(vr).map_or("?", |v| v.name.as_str())
-    }
-
     /// Returns the strings' buffers; the pointers stay valid until the next call on this instance.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<&[CString], fmi2Status> {
         self.strings.clear();
@@ -440,8 +437,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> fmi2Status {
+        let phase = self.set_phase();
         for (vr, x) in vrs.iter().zip(values) {
-            let s = match self.settable("fmi2SetString", *vr, BaseType::String) {
+            let s = match self.settable("fmi2SetString", *vr, BaseType::String, phase) {
                 Ok(s) => s,
                 Err(status) => return status,
             };
