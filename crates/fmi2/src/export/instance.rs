@@ -77,6 +77,9 @@ pub struct Instance<M: FmuModel> {
     last_successful_time: f64,
     /// Buffers behind the pointers `fmi2GetString` returned; valid until the next call, as the standard asks.
     strings: Vec<CString>,
+    /// The Boolean getters' and setters' values as `bool`, between the C ABI's `int`s and the model; kept
+    /// between calls so that a call allocates nothing.
+    bools: Vec<bool>,
     /// The last lists of value references that passed the getters' type check (see [`Instance::check_get_list`]).
     checked_gets: Vec<(BaseType, Vec<u32>)>,
     /// Live snapshots by address, so that a pointer the host passes back is checked before it is used.
@@ -101,6 +104,7 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             last_successful_time: 0.0,
             strings: Vec::new(),
+            bools: Vec::new(),
             checked_gets: Vec::new(),
             snapshots: HashMap::new(),
         }
@@ -409,18 +413,25 @@ impl<M: FmuModel> Instance<M> {
     /// `fmi2GetBoolean` into the C ABI's `int`s. `out` is written also on failure (the values before the
     /// failing one, `fmi2False` after it).
     pub fn get_boolean_c(&mut self, vrs: &[u32], out: &mut [crate::sys::fmi2Boolean]) -> fmi2Status {
-        let mut b = vec![false; vrs.len()];
+        let mut b = std::mem::take(&mut self.bools);
+        b.clear();
+        b.resize(vrs.len(), false);
         let s = self.get_boolean(vrs, &mut b);
         for (o, x) in out.iter_mut().zip(&b) {
             *o = crate::sys::fmi2Boolean::from(*x);
         }
+        self.bools = b;
         s
     }
 
     /// `fmi2SetBoolean` from the C ABI's `int`s (non-zero is true).
     pub fn set_boolean_c(&mut self, vrs: &[u32], values: &[crate::sys::fmi2Boolean]) -> fmi2Status {
-        let b: Vec<bool> = values.iter().map(|&x| x != 0).collect();
-        self.set_boolean(vrs, &b)
+        let mut b = std::mem::take(&mut self.bools);
+        b.clear();
+        b.extend(values.iter().map(|&x| x != 0));
+        let s = self.set_boolean(vrs, &b);
+        self.bools = b;
+        s
     }
 
     /// Returns the strings' buffers; the pointers stay valid until the next call on this instance.
