@@ -3,7 +3,7 @@
 //! point is one such run), and a run that fails still writes its summary with the status and the error.
 //! Passage 1 only, on the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{CONTROLLER, PASSAGES, PLANT};
 use common::packed;

@@ -131,8 +131,13 @@ const CHILD: &str = "MASTER_INTERRUPT_CHILD";
 /// status and output.
 fn child(name: &str) -> (ExitStatus, String) {
     let exe = std::env::current_exe().expect("the test binary");
+    // The harness names a test by its path below the crate root (this file is a module of tests/suite.rs).
+    let test = match module_path!().split_once("::") {
+        Some((_, module)) => format!("{module}::{name}"),
+        None => name.to_owned(),
+    };
     let child = Command::new(exe)
-        .args(["--exact", name, "--nocapture", "--test-threads", "1"])
+        .args(["--exact", &test, "--nocapture", "--test-threads", "1"])
         .env(CHILD, name)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -2,7 +2,7 @@
 //! initialization. A copy of the shipped meat gives the default run byte for byte; a damaged copy fails the
 //! run at initialization with the plant's reason. On the packed plant of target/fmu (scripts/test.sh packs it).
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{MEAT_FILE, PLANT};
 use std::path::{Path, PathBuf};

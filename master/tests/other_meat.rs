@@ -6,7 +6,7 @@
 //! valley (a height map) is where the update must know where the camera sees the guide line (docs/design.md
 //! §3.9). On the packed FMUs of target/fmu (scripts/test.sh packs them before `cargo test`).
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{CONTROLLER, DEPTHS, PLANT};
 use common::packed;

@@ -4,7 +4,7 @@
 //! what a replay needs gets an error that names it; `master replay DIR` writes the same files later from the
 //! directory alone. The Khronos validator, the browser and Blender check the files (tests/python/test_replay.py).
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{self, Muscle, PLANT};
 use common::packed;

@@ -2,7 +2,7 @@
 //! (scripts/test.sh packs them before `cargo test`): experiment 2 with passage 1 only (the controller's
 //! `passages` = 1, 9 s + the margin), and both experiments in full.
 
-mod common;
+use crate::common;
 
 use common::packed;
 use master::scenario::{run_experiment, Scenario};

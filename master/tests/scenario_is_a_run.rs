@@ -3,7 +3,7 @@
 //! plant's default parameters and the same `--record`. Passage 1 only (10 s), on the packed FMUs of
 //! target/fmu (scripts/test.sh packs them before `cargo test`).
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{CONTROLLER, PASSAGES};
 use common::packed;

@@ -4,7 +4,7 @@
 //! runs alone with zero torques (the arms fall, the grasp spring drags the meat), so the camera never changes
 //! the cell, and the truth outputs are the same in every run.
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{self, CAMERA_DROPOUT, CAMERA_LATENCY, CAMERA_NOISE, CAMERA_PERIOD, CAMERA_SEED};
 use fmi2::import::{Fmu, Instance};

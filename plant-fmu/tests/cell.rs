@@ -1,7 +1,7 @@
 //! The cell model on its own (no FMI): falling arms against `lwr`, gravity compensation, static
 //! balance under a held pull, stability margins, convergence in the internal step, determinism.
 
-mod common;
+use crate::common;
 
 use common::{cell, computed_torque, force_hold, gravity, meat_energy_by_definition, KnifeScript};
 use lwr::{Data, Matrix6, Vector6, Vector7};

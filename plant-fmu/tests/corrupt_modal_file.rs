@@ -2,7 +2,7 @@
 //! FMI entry points (issue 15): fmi2Instantiate returns NULL and logs a message that names the file and
 //! the fault, the host goes on, and the same FMU with the good file back instantiates and steps.
 
-mod common;
+use crate::common;
 
 use fmi2::import::{Fmu, ImportError, Instance, LogRecord};
 use fmi2::model_description::{BaseType, Causality};

@@ -4,7 +4,7 @@
 //! torques, the power of every damper and of the table friction, the links a cut removes and the
 //! knife drag's work. Each balance closes only if the robot–meat coupling is power-consistent.
 
-mod common;
+use crate::common;
 
 use common::{cell, computed_torque, gravity, link_energy, meat_energy_by_definition, KnifeScript};
 use lwr::{Data, Matrix3, Model, Vector3, Vector6, Vector7};

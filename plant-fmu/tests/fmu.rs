@@ -3,7 +3,7 @@
 //! state bit-identically, refuses bad input naming the variable and recovers after fmi2Reset, and
 //! refuses a missing or foreign modal file.
 
-mod common;
+use crate::common;
 
 use common::{cell, computed_torque, gravity, layers_above, meat_energy_by_definition, KnifeScript};
 use fmi2::export::{Context, FmuModel};

@@ -5,7 +5,7 @@
 //! and moments: a dropped moment transfer `d₀ × (−f)`, a dropped `θ × d₀` or `θ̇ × d₀`, a wrong sign of
 //! the meat's reaction leave the wrench off its gradient.
 
-mod common;
+use crate::common;
 
 use common::cell;
 use lwr::math::log3;

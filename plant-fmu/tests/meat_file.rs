@@ -3,7 +3,7 @@
 //! and a missing or damaged file fails fmi2ExitInitializationMode naming the file and the fault, after which
 //! fmi2Reset and the default meat, or a good file, initialize.
 
-mod common;
+use crate::common;
 
 use cell_interface::names::{self, Joint, Robot, MEAT_FILE};
 use fmi2::import::{Fmu, ImportError, Instance};

@@ -6,6 +6,8 @@
 //!   its variable names in a string literal (a crate that wrote `"cutter.tau[{}]"` itself would keep the
 //!   old name when the interface changes). Tests (`tests/`, `benches/`, the `#[cfg(test)]` module that
 //!   ends a file) may spell names: they check the interface from outside.
+//! - Every integration test file runs: in a crate whose tests are one binary (`tests/suite.rs`,
+//!   docs/testing.md), each `tests/*.rs` file is a module of it or a `[[test]]` of its own.
 
 use std::path::{Path, PathBuf};
 use xtask::source::{lines_with_word, pieces, Piece};
@@ -134,4 +136,38 @@ fn the_name_rule_tells_names_from_prose() {
     ] {
         assert!(!spells_a_name(prose), "{prose}");
     }
+}
+
+#[test]
+fn every_integration_test_file_is_in_a_test_binary() {
+    let root = xtask::workspace_root();
+    let mut suites = Vec::new();
+    for dir in ["crates", "tests", "."] {
+        for e in std::fs::read_dir(root.join(dir)).into_iter().flatten().flatten() {
+            if e.path().join("tests/suite.rs").is_file() {
+                suites.push(e.path());
+            }
+        }
+    }
+    assert!(suites.len() >= 7, "found only {} crates with tests/suite.rs", suites.len());
+    let mut missing = Vec::new();
+    for krate in &suites {
+        let suite = std::fs::read_to_string(krate.join("tests/suite.rs")).unwrap_or_default();
+        let manifest = std::fs::read_to_string(krate.join("Cargo.toml")).unwrap_or_default();
+        assert!(
+            manifest.contains("autotests = false"),
+            "{}: tests/suite.rs without autotests = false",
+            krate.display()
+        );
+        for e in std::fs::read_dir(krate.join("tests")).into_iter().flatten().flatten() {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let Some(module) = name.strip_suffix(".rs") else { continue };
+            let in_suite = suite.lines().any(|l| l.trim() == format!("mod {module};"));
+            let own_target = manifest.contains(&format!("path = \"tests/{name}\""));
+            if !(in_suite || own_target) {
+                missing.push(krate.join("tests").join(&name));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "test files in no test binary (add `mod NAME;` to tests/suite.rs): {missing:?}");
 }

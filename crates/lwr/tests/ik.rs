@@ -1,6 +1,6 @@
 //! Damped-least-squares inverse kinematics.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use lwr::{ik, kinematics, Data, IkError, Model, Placement, Robot, Vector3, Vector7};

@@ -1,6 +1,6 @@
 //! Cross-checks between the algorithms on seeded random states (Pinocchio's `unittest/*.cpp` style).
 
-mod common;
+use crate::common;
 
 use common::{models, Rng};
 use lwr::{

@@ -1,7 +1,7 @@
 //! Reduction, modal file, dynamics, cutting and statics on a coarse mesh (fast in the dev profile),
 //! with the default-mesh statics comparison as an ignored test.
 
-mod common;
+use crate::common;
 
 use common::seeded_state;
 use std::sync::OnceLock;

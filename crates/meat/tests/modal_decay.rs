@@ -5,7 +5,7 @@
 //! `q(t) = e^(−ζωt) (q₀ cos ω_d t + (q̇₀ + ζω q₀)/ω_d sin ω_d t)`, ω_d = ω√(1 − ζ²), mode by mode: a modal
 //! damping or stiffness term off by any factor, or a mode coupled to another, shows.
 
-mod common;
+use crate::common;
 
 use common::seeded_state;
 use meat::dynamics::modal_accelerations;

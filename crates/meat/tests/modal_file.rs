@@ -2,7 +2,7 @@
 //! damage (empty, bad magic, another version, truncated, too long, a flipped bit) and each kind of
 //! nonsense a wrong writer could put behind a valid checksum gives its own error, never a panic.
 
-mod common;
+use crate::common;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;

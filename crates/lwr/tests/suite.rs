@@ -1,0 +1,7 @@
+//! The integration tests of this crate, as one test binary: each file of `tests/` is a module here (a
+//! binary per file would link the crate and its dependencies once per file).
+
+mod common;
+mod fixtures;
+mod ik;
+mod properties;

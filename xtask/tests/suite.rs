@@ -1,0 +1,6 @@
+//! The integration tests of this crate, as one test binary: each file of `tests/` is a module here (a
+//! binary per file would link the crate and its dependencies once per file).
+
+mod build_once;
+mod source_rules;
+mod ssp;
