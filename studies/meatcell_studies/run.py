@@ -35,9 +35,12 @@ def dask_client(scheduler: str | None, workers: int | None):
         return
     # A point whose worker process dies is retried once (the scheduler counts the workers lost with a task), then
     # recorded as failed. A worker holds only the task it runs, so its death counts against no other point.
+    # The local cluster's own logs are silenced up to CRITICAL: what fails is the points', recorded with their
+    # errors, and closing the cluster races its workers' heartbeats, which would log a traceback at ERROR.
     with dask.config.set(LOCAL_SCHEDULER_CONFIG):
         with LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                          dashboard_address=":0", silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+                          dashboard_address=":0", silence_logs=logging.CRITICAL) as cluster, \
+                Client(cluster) as client:
             client.register_plugin(_CtrlCToClient())
             yield client
 
