@@ -8,7 +8,7 @@ use super::surface::Surface;
 use crate::error::Result;
 use cell_interface::names::{self, Joint, Muscle, Robot, CONTROLLER, PLANT};
 use lwr::{Model, Vector3, Vector7, NJ};
-use meat::modal_file::ModalData;
+use meat::modal_file::{ModalData, MuscleData};
 use nalgebra::{Rotation3, UnitQuaternion};
 
 /// Frames per simulated second (issue 18).
@@ -71,9 +71,6 @@ pub struct Scene {
     pub links_intact: Vec<i32>,
 }
 
-/// The table top's height (docs/design.md §2.2), for the table solid.
-const TABLE_TOP: f64 = 0.27;
-
 impl Scene {
     /// The frames of the recorded rows (read at [`FPS`]) with the modal file's surfaces.
     pub fn build(rows: &Columns, modes: &ModalData) -> Result<Scene> {
@@ -102,7 +99,7 @@ impl Scene {
         Ok(Scene {
             times: pick("time")?,
             arms: [arm(Robot::Cutter, rows)?, arm(Robot::Puller, rows)?],
-            fixed: fixed_solids(),
+            fixed: fixed_solids(&modes.a, &modes.b),
             surfaces: [Surface::new(&modes.a), Surface::new(&modes.b)],
             q,
             link_rest,
@@ -216,11 +213,22 @@ fn segment(v: Vector3, width: [f64; 2], color: [f64; 3]) -> Solid {
     }
 }
 
-/// The table under the meat and a pedestal under each arm (flange at z = 0 up to MDH frame 0).
-fn fixed_solids() -> Vec<Solid> {
+/// The table under the meat, 8 cm wider than both muscles on each side, its top at the lowest node of
+/// muscle B, which rests on it (docs/design.md §2.2); and a pedestal under each arm (flange at z = 0 up to MDH
+/// frame 0).
+fn fixed_solids(a: &MuscleData, b: &MuscleData) -> Vec<Solid> {
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in a.positions.iter().chain(&b.positions) {
+        for c in 0..3 {
+            lo[c] = lo[c].min(p[c]);
+            hi[c] = hi[c].max(p[c]);
+        }
+    }
+    let top = b.positions.iter().map(|p| p[2]).fold(f64::INFINITY, f64::min);
+    const MARGIN: f64 = 0.08;
     let table = Solid {
-        pose: Pose { translation: [0.5, 0.22, TABLE_TOP - 0.01], ..Pose::IDENTITY },
-        size: [0.4, 0.4, 0.02],
+        pose: Pose { translation: [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, top - 0.01], ..Pose::IDENTITY },
+        size: [hi[0] - lo[0] + 2.0 * MARGIN, hi[1] - lo[1] + 2.0 * MARGIN, 0.02],
         color: [0.45, 0.3, 0.18],
     };
     let pedestal = |y: f64| Solid {
@@ -229,4 +237,40 @@ fn fixed_solids() -> Vec<Solid> {
         color: [0.3, 0.3, 0.32],
     };
     vec![table, pedestal(0.0), pedestal(0.4)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn muscle(positions: Vec<[f64; 3]>) -> MuscleData {
+        MuscleData {
+            mass: 1.0,
+            omega: vec![],
+            kind: vec![],
+            modal_mass: vec![],
+            zeta: vec![],
+            node_ids: (0..positions.len() as u32).collect(),
+            positions,
+            shapes: vec![],
+            quads: vec![],
+        }
+    }
+
+    #[test]
+    fn the_table_lies_under_the_meat_it_is_given() {
+        // The default block (docs/design.md §2.2): A over y 0.10..0.237, B over 0.2145..0.34, both from z 0.27.
+        let a = muscle(vec![[0.38, 0.10, 0.27], [0.62, 0.237, 0.37]]);
+        let b = muscle(vec![[0.38, 0.2145, 0.27], [0.62, 0.34, 0.37]]);
+        let t = &fixed_solids(&a, &b)[0];
+        let close = |x: [f64; 3], y: [f64; 3]| x.iter().zip(y).all(|(p, q)| (p - q).abs() < 1e-12);
+        assert!(close(t.pose.translation, [0.5, 0.22, 0.26]), "{:?}", t.pose.translation);
+        assert!(close(t.size, [0.4, 0.4, 0.02]), "{:?}", t.size);
+        // A meat 20 % longer and resting 5 cm lower: the table follows it.
+        let a = muscle(vec![[0.35, 0.10, 0.22], [0.638, 0.237, 0.34]]);
+        let b = muscle(vec![[0.35, 0.2145, 0.22], [0.638, 0.34, 0.34]]);
+        let t = &fixed_solids(&a, &b)[0];
+        assert!(close(t.pose.translation, [0.494, 0.22, 0.21]), "{:?}", t.pose.translation);
+        assert!(close(t.size, [0.448, 0.4, 0.02]), "{:?}", t.size);
+    }
 }
