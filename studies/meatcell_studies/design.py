@@ -73,9 +73,11 @@ def draw(sampling: Sampling) -> list:
     return [{name: transform(sampling.parameters[name], float(u)) for name, u in zip(names, row)} for row in cube]
 
 
-def transform(dist: Distribution, u: float) -> float:
+def transform(dist: Distribution, u: float) -> float | int:
     """The distribution's quantile at u ∈ [0, 1) (inverse transform sampling)."""
     p = dist.params
+    if dist.kind == "integers":  # each of low..high with probability 1/(high - low + 1)
+        return min(p["low"] + math.floor((p["high"] - p["low"] + 1) * u), p["high"])
     if dist.kind == "uniform":
         return p["low"] + (p["high"] - p["low"]) * u
     u = min(max(u, 1e-12), 1 - 1e-12)  # the normal quantile is infinite at 0 and 1

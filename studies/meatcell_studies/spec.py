@@ -8,7 +8,8 @@ import tomllib
 
 EXPERIMENTS = ("exp1", "exp2")
 SAMPLING_METHODS = ("monte-carlo", "lhs")
-DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"), "lognormal": ("mu", "sigma")}
+DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"), "lognormal": ("mu", "sigma"),
+                 "integers": ("low", "high")}
 RANGE_KEYS = {"start", "stop", "num", "step"}
 CONDITION_KEYS = {"min", "max", "equals"}
 # The master adds the columns the scenario's metrics need to any --record list; without one it would record every
@@ -186,6 +187,12 @@ def _sampling(table) -> Sampling:
         want = DISTRIBUTIONS[kind]
         if set(spec) - {"dist"} != set(want):
             raise StudyError(f"sample.parameters.{name}: a {kind} distribution takes {want}")
+        if kind == "integers":
+            low, high = spec["low"], spec["high"]
+            if not (isinstance(low, int) and isinstance(high, int)) or isinstance(low, bool) or low > high:
+                raise StudyError(f"sample.parameters.{name}: integers takes whole numbers low <= high")
+            params[name] = Distribution(kind, {"low": low, "high": high})
+            continue
         params[name] = Distribution(kind, {k: float(spec[k]) for k in want})
     if not params:
         raise StudyError("sample.parameters: no distribution given")

@@ -277,6 +277,22 @@ def test_samples_are_reproducible_and_monte_carlo_extends(tmp_path):
     assert all(s["plant.link_stiffness"] > 0 for s in lhs)
 
 
+def test_integers_are_sampled_for_integer_parameters(tmp_path):
+    def sampling(method, n, low=3, high=9):
+        doc = {"sample": {"method": method, "n": n, "seed": 1, "parameters": {
+            "plant.camera_seed": {"dist": "integers", "low": low, "high": high}}}}
+        return spec.parse(doc, base=tmp_path).sampling
+
+    mc = [s["plant.camera_seed"] for s in design.draw(sampling("monte-carlo", 200))]
+    assert all(isinstance(v, int) and 3 <= v <= 9 for v in mc)
+    assert set(mc) == set(range(3, 10)), "every value of low..high is drawn"
+    lhs = sorted(s["plant.camera_seed"] for s in design.draw(sampling("lhs", 7)))
+    assert lhs == list(range(3, 10)), "a Latin hypercube of n = high - low + 1 takes each value once"
+    for low, high in ((5, 4), (0.5, 3), (True, 3)):
+        with pytest.raises(spec.StudyError, match="whole numbers"):
+            sampling("monte-carlo", 3, low, high)
+
+
 def test_a_misspelt_parameter_is_refused_before_anything_runs(master_bin, tmp_path):
     path = study_file(tmp_path, master_bin, {"plant.link_stifness": [1.0]})
     with pytest.raises(spec.StudyError, match="link_stifness"):
