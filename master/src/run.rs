@@ -156,8 +156,11 @@ fn run_into(
     outcome.plots = rows.draw(out);
     stepped?;
     flushed?;
+    // The plant's modal file, read once: the replay draws its meat, an experiment's metrics take its geometry.
+    let modal_file = (args.replay || args.experiment.is_some()).then(|| plant_modal_file(&system, &settings)).flatten();
+    let modes = modal_file.map(|f| ModalData::read(&f).map_err(|e| format!("{}: {e}", f.display())));
     if args.replay {
-        write_replay(&system, &settings, out)?;
+        write_replay(modes.as_ref(), out)?;
     }
     let how = match &stopped {
         Some(Stop::Interrupted(signal)) => format!("interrupted by {signal} after "),
@@ -167,8 +170,7 @@ fn run_into(
         "master: {how}{steps_done} steps to t = {final_time} s in {wall:.3} s (real-time factor {real_time_factor:.1}); results in {}",
         out.display()
     );
-    let modal_file = args.experiment.as_ref().and_then(|_| plant_modal_file(&system, &settings));
-    let meat = modal_file.and_then(|f| ModalData::read(&f).ok()).and_then(|d| d.description);
+    let meat = args.experiment.as_ref().and(modes).and_then(Result::ok).and_then(|d| d.description);
     Ok(Stepped { steps_done, rows: rows.csv.rows, final_time, wall, stopped, meat })
 }
 
@@ -196,11 +198,13 @@ fn plant_modal_file(system: &System, settings: &[Setting]) -> Option<PathBuf> {
     Some(crate::replay::modal_file(&plant.fmu, meat_file))
 }
 
-/// `replay.glb` and `replay.html` from the rows written and the plant instance's modal file.
-fn write_replay(system: &System, settings: &[Setting], out: &Path) -> Result<()> {
-    let modal_file = plant_modal_file(system, settings)
-        .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?;
-    let w = crate::replay::write(out, &modal_file)?;
+/// `replay.glb` and `replay.html` from the rows written and the plant instance's meat (None: no instance `plant`).
+fn write_replay(modes: Option<&std::result::Result<ModalData, String>>, out: &Path) -> Result<()> {
+    let modes = modes
+        .ok_or_else(|| Error::config("--replay needs an instance `plant` (--plant): its modal file draws the meat"))?
+        .as_ref()
+        .map_err(|e| Error::config(e.clone()))?;
+    let w = crate::replay::write_with(out, modes)?;
     eprintln!("master: replay: {w}");
     Ok(())
 }

@@ -57,11 +57,19 @@ impl std::fmt::Display for Written {
 pub fn write(out: &Path, modal_file: &Path) -> Result<Written> {
     let started = Instant::now();
     let modes = ModalData::read(modal_file).map_err(|e| Error::config(format!("{}: {e}", modal_file.display())))?;
+    let mut written = write_with(out, &modes)?;
+    written.seconds = started.elapsed().as_secs_f64();
+    Ok(written)
+}
+
+/// As [`write`], with the modal file already read.
+pub fn write_with(out: &Path, modes: &ModalData) -> Result<Written> {
+    let started = Instant::now();
     let rows = columns::Columns::read(&out.join("results.csv"), scene::FPS, record())?;
     if rows.frames() == 0 {
         return Err(Error::config(format!("{}: no rows to replay", out.join("results.csv").display())));
     }
-    let scene = scene::Scene::build(&rows, &modes)?;
+    let scene = scene::Scene::build(&rows, modes)?;
     let glb = out.join("replay.glb");
     let bytes = gltf::glb(&scene).map_err(|e| Error::config(format!("{}: {e}", glb.display())))?;
     std::fs::write(&glb, bytes).map_err(|e| Error::io(&glb, e))?;
