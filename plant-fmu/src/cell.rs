@@ -106,7 +106,7 @@ impl Default for CellParams {
             table_friction: 0.3,
             friction_velocity: 1e-2,
             modal_damping: 0.1,
-            cut_tolerance: 2e-3,
+            cut_tolerance: CutParams::default().tolerance,
             cut_test: CutMode::Swept,
             internal_step: 1e-3,
             knife_drag: 0.0,

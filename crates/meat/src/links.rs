@@ -50,7 +50,11 @@ impl LinkGrid {
     /// (x, z) of link `k` (m).
     pub fn point(&self, k: usize) -> (f64, f64) {
         let (col, layer) = (k / self.n_layers, k % self.n_layers);
-        (self.x_first + self.x_step * col as f64, self.z_top - self.z_step * layer as f64)
+        (self.x_first + self.x_step * col as f64, self.layer_z(layer))
+    }
+    /// z of layer `layer` (m).
+    pub fn layer_z(&self, layer: usize) -> f64 {
+        self.z_top - self.z_step * layer as f64
     }
     /// Layer index of link `k` (0 = top).
     pub fn layer(&self, k: usize) -> usize {

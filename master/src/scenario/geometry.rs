@@ -4,13 +4,11 @@
 //! layers' depths, the columns' spacing and the x range are the loaded meat's, not the default block's.
 
 use cell_interface::grid::{COLUMNS, LAYERS};
+use meat::cutting::CutParams;
 use meat::description::MeatDescription;
 use meat::geometry::BlockGeometry;
 use meat::links::LinkGrid;
 use meat::surface::CuttingSurface;
-
-/// The plant's default cut tolerance d (m): a link within d of the knife in the xy plane is cut.
-pub const CUT_TOLERANCE: f64 = 0.002;
 
 /// The loaded meat's link grid, surface and layer.
 #[derive(Debug, Clone)]
@@ -53,15 +51,10 @@ impl MeatGeometry {
         MeatGeometry { grid: d.link_grid(), surface, layer_thickness: d.block.layer_thickness }
     }
 
-    /// Half the aponeurosis layer plus the cut tolerance, g/2 + d (m): how far from the surface the knife
+    /// Half the aponeurosis layer plus the plant's default cut tolerance, g/2 + d (m): how far from the surface the knife
     /// still cuts links without leaving the closed layer.
     pub fn layer_half_width(&self) -> f64 {
-        0.5 * self.layer_thickness + CUT_TOLERANCE
-    }
-
-    /// z of layer `l` at rest (m).
-    pub fn layer_z(&self, l: usize) -> f64 {
-        self.grid.z_top - self.grid.z_step * l as f64
+        0.5 * self.layer_thickness + CutParams::default().tolerance
     }
 
     /// The x range the figures draw (m): the columns and half a spacing either side.
@@ -76,17 +69,17 @@ impl MeatGeometry {
     /// passage may cut there), the bottom layer continued with the described surface's shape.
     pub fn surface(&self, xs: &[f64], ys: &[f64], x: f64, z: f64) -> Option<(f64, f64)> {
         let bottom = LAYERS - 1;
-        if z >= self.layer_z(0) {
+        if z >= self.grid.layer_z(0) {
             return layer_y(xs, ys, 0, x);
         }
-        let z_bottom = self.layer_z(bottom);
+        let z_bottom = self.grid.layer_z(bottom);
         if z <= z_bottom {
             let below = self.surface.y(x, z) - self.surface.y(x, z_bottom);
             return layer_y(xs, ys, bottom, x).map(|(y, s)| (y + below, s));
         }
         let step = self.grid.z_step;
         let l = (((self.grid.z_top - z) / step).floor() as usize).min(bottom - 1);
-        let w = (self.layer_z(l) - z) / step;
+        let w = (self.grid.layer_z(l) - z) / step;
         let (ya, sa) = layer_y(xs, ys, l, x)?;
         let (yb, sb) = layer_y(xs, ys, l + 1, x)?;
         Some(((1.0 - w) * ya + w * yb, (1.0 - w) * sa + w * sb))
@@ -147,7 +140,7 @@ mod tests {
     #[test]
     fn the_surface_is_measured_on_the_meats_layers_not_the_default_blocks() {
         let (g, xs, ys) = long_deep();
-        assert!((g.layer_z(9) - 0.256).abs() < 1e-12 && (g.grid.x_step - 0.024).abs() < 1e-12, "{:?}", g.grid);
+        assert!((g.grid.layer_z(9) - 0.256).abs() < 1e-12 && (g.grid.x_step - 0.024).abs() < 1e-12, "{:?}", g.grid);
         // within the grid, and below the bottom layer (the last passage cuts at 0.25 m): the surface to the
         // linear interpolation's error in x, y_s,xx · 0.024² / 8 = 1.6 · 0.024² / 8 m
         for (x, z) in [(0.36, 0.36), (0.5, 0.30), (0.64, 0.262), (0.45, 0.25), (0.62, 0.364)] {
